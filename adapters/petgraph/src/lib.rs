@@ -1,0 +1,1 @@
+//! petgraph adapter (in progress)
