@@ -9,8 +9,47 @@
 //! Everything here is generic over the small [`Graph`] trait (dense `usize`
 //! ids, `neighbors(v)`); positions come separately through [`Geometry`], and
 //! only AutoBFG's primer seed and the skeleton embedding read them.
+//!
+//! Data flows one way: graph → [`Bfg`] → [`Bfg::distill`] → [`segment`] /
+//! [`Skeleton`]; [`auto_bfg`] and [`topo_bfg`] run the first steps.
+//!
+//! ```
+//! use bfg::{auto_bfg, segment, Csr, SeedOptions, SegmentOptions, Skeleton, SkeletonOptions};
+//! // A "T": a bar 0..=6 along x with a stem 7..=9 hanging from vertex 3.
+//! let mut edges: Vec<(usize, usize)> = (0..6).map(|i| (i, i + 1)).collect();
+//! edges.extend([(3, 7), (7, 8), (8, 9)]);
+//! let g = Csr::from_edges(10, edges).unwrap();
+//! let mut pos: Vec<[f64; 3]> = (0..7).map(|i| [i as f64, 0.0, 0.0]).collect();
+//! pos.extend((1..=3).map(|i| [3.0, -(i as f64), 0.0]));
+//!
+//! let a = auto_bfg(&g, &pos, &SeedOptions::default());
+//! let [_lone, caps, _pipes, junctions] = a.bfg.kind_counts();
+//! assert_eq!((caps, junctions), (3, 1));
+//! let seg = segment(&g, &a.bfg, &SegmentOptions::default());
+//! assert_eq!(seg.segment_count(), 4); // three arms and the junction
+//! let sk = Skeleton::new(&a.bfg, &pos, &SkeletonOptions::default());
+//! assert_eq!(sk.loops(), 0);
+//! ```
 #![deny(missing_docs)]
+// Index loops over parallel per-vertex arrays read better than zipped iterators.
+#![allow(clippy::needless_range_loop)]
 
+mod bfg;
+mod bfs;
+mod components;
+mod distill;
 mod graph;
+mod rng;
+mod seeding;
+mod segment;
+mod skeleton;
 
+pub use crate::bfg::{Bfg, BfgError, FrontKind};
+pub use bfs::bfs_levels;
+pub use components::Components;
+pub use distill::{Distilled, RoundTrace};
 pub use graph::{Csr, Geometry, Graph, GraphError, NONE};
+pub use rng::SplitMix64;
+pub use seeding::{auto_bfg, topo_bfg, Analysis, ComponentRun, SeedOptions, TipRule};
+pub use segment::{segment, PartKind, SegmentOptions, Segmentation};
+pub use skeleton::{NodePosition, Skeleton, SkeletonOptions};

@@ -1,0 +1,29 @@
+//! SplitMix64, the generator SPEC §4 fixes for TopoBFG's random seeds.
+
+/// The standard SplitMix64 generator (Steele, Lea & Flood 2014), so that
+/// TopoBFG's draws agree with any other implementation of SPEC §4.
+///
+/// ```
+/// let mut r = bfg::SplitMix64::new(0);
+/// assert_eq!(r.next_u64(), 0xE220A8397B1DCDAF);
+/// ```
+#[derive(Clone, Debug)]
+pub struct SplitMix64 {
+    state: u64,
+}
+
+impl SplitMix64 {
+    /// A generator seeded with `seed`.
+    pub fn new(seed: u64) -> Self {
+        SplitMix64 { state: seed }
+    }
+
+    /// The next 64-bit output.
+    pub fn next_u64(&mut self) -> u64 {
+        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+}

@@ -1,0 +1,321 @@
+//! Automatic seeding (SPEC §4): AutoBFG (Algorithm 3) and TopoBFG
+//! (Algorithm 4). Both run a *primer* BFG from one vertex per connected
+//! component, distil it, and seed the *final* BFG at the tips of the primer's
+//! caps — two traversals in all.
+
+use std::borrow::Cow;
+
+use crate::bfg::{Bfg, FrontKind};
+use crate::components::Components;
+use crate::distill::RoundTrace;
+use crate::graph::{Csr, Geometry, Graph};
+use crate::rng::SplitMix64;
+
+/// Which vertices of each primer cap seed the final BFG (SPEC §4 **[decision]**).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum TipRule {
+    /// The cap's own level-set vertices (the default).
+    #[default]
+    Core,
+    /// All of `vert(cap)`: core and absorbed (the dissertation's words).
+    Vert,
+    /// The vertices of `vert(cap)` at the highest primer level in it.
+    Deepest,
+}
+
+impl TipRule {
+    /// `core`, `vert` or `deepest`.
+    pub fn name(self) -> &'static str {
+        match self {
+            TipRule::Core => "core",
+            TipRule::Vert => "vert",
+            TipRule::Deepest => "deepest",
+        }
+    }
+}
+
+impl std::str::FromStr for TipRule {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "core" => Ok(TipRule::Core),
+            "vert" => Ok(TipRule::Vert),
+            "deepest" => Ok(TipRule::Deepest),
+            _ => Err(format!(
+                "unknown tip rule {s:?} (expected core, vert or deepest)"
+            )),
+        }
+    }
+}
+
+/// Options of [`auto_bfg`] and [`topo_bfg`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct SeedOptions {
+    /// How primer caps become final seeds.
+    pub tips: TipRule,
+}
+
+/// What happened in one connected component.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ComponentRun {
+    /// Smallest vertex id of the component (components come in this order).
+    pub first_vertex: u32,
+    /// Number of vertices.
+    pub vertex_count: usize,
+    /// The primer seed.
+    pub primer_seed: u32,
+    /// Number of final seeds (tips) from this component.
+    pub tip_count: usize,
+    /// True when the primer had no tips (it distilled to a single cap holding
+    /// the seed, or to a lone front) and the final BFG is the primer's.
+    pub final_is_primer: bool,
+    /// Distillation rounds of the primer.
+    pub primer_rounds: u32,
+    /// Distillation rounds of the final BFG (equal to `primer_rounds` when
+    /// `final_is_primer`).
+    pub distill_rounds: u32,
+}
+
+/// The result of [`auto_bfg`] or [`topo_bfg`]: the final distilled BFG and
+/// how it was reached.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Analysis {
+    /// The final, distilled BFG; fronts numbered component by component.
+    pub bfg: Bfg,
+    /// Distillation rounds of the final BFG, the maximum over components.
+    pub distill_rounds: u32,
+    /// One entry per connected component, in order of smallest vertex id.
+    pub components: Vec<ComponentRun>,
+    /// The final BFG's seeds.
+    pub final_seeds: Vec<u32>,
+    /// The final distillation, round by round.
+    pub trace: Vec<RoundTrace>,
+}
+
+/// AutoBFG (Algorithm 3): per connected component, the primer seed is the
+/// vertex nearest (Euclidean) to the mean position of the component's
+/// vertices (ties: smallest id); the final BFG is seeded at the distilled
+/// primer's cap tips and distilled.
+///
+/// Invariant to rigid motions of `geometry` (up to floating-point rounding
+/// on near-ties). A graph without vertices gives an empty BFG.
+///
+/// Cost: two BFG traversals, O(V + E); a third traversal (component
+/// labelling) only when the graph is not connected.
+///
+/// ```
+/// use bfg::{auto_bfg, Csr, SeedOptions};
+/// // A path of 7 vertices on the x axis: the primer seed is the middle one,
+/// // its caps are the two ends, and the final BFG runs between them.
+/// let g = Csr::from_edges(7, (0..6).map(|i| (i, i + 1))).unwrap();
+/// let pos: Vec<[f64; 3]> = (0..7).map(|i| [i as f64, 0.0, 0.0]).collect();
+/// let a = auto_bfg(&g, &pos, &SeedOptions::default());
+/// assert_eq!(a.components[0].primer_seed, 3);
+/// assert_eq!(a.final_seeds, vec![0, 6]);
+/// assert_eq!(a.bfg.kind_counts(), [0, 2, 5, 0]);
+/// ```
+pub fn auto_bfg<G, P>(graph: &G, geometry: &P, opts: &SeedOptions) -> Analysis
+where
+    G: Graph + ?Sized,
+    P: Geometry + ?Sized,
+{
+    let csr = as_csr(graph);
+    run(&csr, opts, |comps| {
+        (0..comps.count())
+            .map(|c| nearest_to_mean(comps.vertices_of(c), geometry))
+            .collect()
+    })
+}
+
+/// TopoBFG (Algorithm 4): like [`auto_bfg`] but the primer seed of each
+/// component is drawn at random — SplitMix64 seeded with `seed`, one draw per
+/// component in component order, index `next_u64() mod n_c` into the
+/// component's vertices sorted by id. Reads no geometry at all.
+///
+/// Cost: as [`auto_bfg`].
+///
+/// ```
+/// use bfg::{topo_bfg, Csr, SeedOptions};
+/// let g = Csr::from_edges(7, (0..6).map(|i| (i, i + 1))).unwrap();
+/// let a = topo_bfg(&g, 0, &SeedOptions::default());
+/// // Whatever the primer seed, the final BFG of a path runs end to end.
+/// assert_eq!(a.bfg.kind_counts()[1], 2);
+/// assert_eq!(a.bfg.loops(), 0);
+/// ```
+pub fn topo_bfg<G: Graph + ?Sized>(graph: &G, seed: u64, opts: &SeedOptions) -> Analysis {
+    let csr = as_csr(graph);
+    run(&csr, opts, |comps| {
+        let mut rng = SplitMix64::new(seed);
+        (0..comps.count())
+            .map(|c| {
+                let vs = comps.vertices_of(c);
+                vs[(rng.next_u64() % vs.len() as u64) as usize]
+            })
+            .collect()
+    })
+}
+
+fn as_csr<G: Graph + ?Sized>(graph: &G) -> Cow<'_, Csr> {
+    match graph.as_csr() {
+        Some(c) => Cow::Borrowed(c),
+        None => Cow::Owned(Csr::from_graph(graph)),
+    }
+}
+
+/// The vertex of `vs` nearest to their mean position (ties: first in `vs`).
+fn nearest_to_mean<P: Geometry + ?Sized>(vs: &[u32], geometry: &P) -> u32 {
+    let mut sum = [0.0f64; 3];
+    for &v in vs {
+        let p = geometry.position(v as usize);
+        for k in 0..3 {
+            sum[k] += p[k];
+        }
+    }
+    let n = vs.len() as f64;
+    let mean = sum.map(|s| s / n);
+    let mut best = vs[0];
+    let mut best_d = f64::INFINITY;
+    for &v in vs {
+        let p = geometry.position(v as usize);
+        let d = (p[0] - mean[0]).powi(2) + (p[1] - mean[1]).powi(2) + (p[2] - mean[2]).powi(2);
+        if d < best_d {
+            best_d = d;
+            best = v;
+        }
+    }
+    best
+}
+
+fn run(g: &Csr, opts: &SeedOptions, primer_seeds: impl Fn(&Components) -> Vec<u32>) -> Analysis {
+    let n = g.vertex_count();
+    if n == 0 {
+        return Analysis {
+            bfg: Bfg::empty(),
+            distill_rounds: 0,
+            components: Vec::new(),
+            final_seeds: Vec::new(),
+            trace: Vec::new(),
+        };
+    }
+    // Assume the graph is connected: then one primer traversal tells, and a
+    // connected graph pays no component labelling.
+    let single = Components::single(n);
+    let seeds = primer_seeds(&single);
+    let primer = build(g, &seeds, None);
+    let (comps, seeds, primer) = if primer.unreached().is_empty() {
+        (single, seeds, primer)
+    } else {
+        drop(primer);
+        let comps = Components::new(g);
+        let seeds = primer_seeds(&comps);
+        let primer = build(g, &seeds, Some(&comps));
+        (comps, seeds, primer)
+    };
+    let grouped = comps.count() > 1;
+    let primer = primer.into_distilled();
+
+    // Tips per component.
+    let pb = &primer.bfg;
+    let mut tips: Vec<u32> = Vec::new();
+    let mut tip_count = vec![0usize; comps.count()];
+    let mut scratch: Vec<u32> = Vec::new();
+    for f in 0..pb.front_count() {
+        if pb.kind(f) != FrontKind::Cap {
+            continue;
+        }
+        let c = pb.front_group(f) as usize;
+        let seed = seeds[c];
+        scratch.clear();
+        match opts.tips {
+            TipRule::Core => scratch.extend_from_slice(pb.core(f)),
+            TipRule::Vert => scratch.extend(pb.vert(f)),
+            TipRule::Deepest => {
+                let levels = pb.levels();
+                let deepest = pb.vert(f).map(|v| levels[v as usize]).max().unwrap_or(0);
+                scratch.extend(pb.vert(f).filter(|&v| levels[v as usize] == deepest));
+            }
+        }
+        for &v in &scratch {
+            if v != seed {
+                tips.push(v);
+                tip_count[c] += 1;
+            }
+        }
+    }
+    let mut final_seeds = tips;
+    for (c, &k) in tip_count.iter().enumerate() {
+        if k == 0 {
+            // The final BFG is the primer: seeding it again at the primer seed
+            // rebuilds the same BFG, and distilling that repeats the primer's
+            // distillation exactly (same fronts, same rounds).
+            final_seeds.push(seeds[c]);
+        }
+    }
+    final_seeds.sort_unstable();
+    final_seeds.dedup();
+    let primer_rounds = primer.group_rounds.clone();
+    drop(primer);
+
+    let fin = build(g, &final_seeds, grouped.then_some(&comps)).into_distilled();
+    let components = (0..comps.count())
+        .map(|c| ComponentRun {
+            first_vertex: comps.vertices_of(c)[0],
+            vertex_count: comps.vertices_of(c).len(),
+            primer_seed: seeds[c],
+            tip_count: tip_count[c],
+            final_is_primer: tip_count[c] == 0,
+            primer_rounds: primer_rounds[c],
+            distill_rounds: fin.group_rounds[c],
+        })
+        .collect();
+    Analysis {
+        distill_rounds: fin.rounds,
+        bfg: fin.bfg,
+        components,
+        final_seeds,
+        trace: fin.trace,
+    }
+}
+
+fn build(g: &Csr, seeds: &[u32], comps: Option<&Components>) -> Bfg {
+    let seeds: Vec<usize> = seeds.iter().map(|&s| s as usize).collect();
+    let group = comps.map(|c| (&c.of[..], c.count() as u32));
+    Bfg::build(g, &seeds, group).expect("seeds are in range and non-empty")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn splitmix_known_values() {
+        let mut r = SplitMix64::new(1234567);
+        assert_eq!(r.next_u64(), 6457827717110365317);
+        assert_eq!(r.next_u64(), 3203168211198807973);
+    }
+
+    #[test]
+    fn multi_component_runs_each_on_its_own() {
+        // Two paths (0..5 and 5..8) and an isolated vertex 8.
+        let mut e: Vec<(usize, usize)> = (0..4).map(|i| (i, i + 1)).collect();
+        e.extend((5..7).map(|i| (i, i + 1)));
+        let g = Csr::from_edges(9, e).unwrap();
+        let pos: Vec<[f64; 3]> = (0..9).map(|i| [i as f64, 0.0, 0.0]).collect();
+        let a = auto_bfg(&g, &pos, &SeedOptions::default());
+        assert_eq!(a.components.len(), 3);
+        assert_eq!(a.components[0].primer_seed, 2);
+        assert_eq!(a.components[1].primer_seed, 6);
+        assert_eq!(a.components[2].primer_seed, 8);
+        assert!(a.components[2].final_is_primer);
+        assert_eq!(a.final_seeds, vec![0, 4, 5, 7, 8]);
+        assert!(a.bfg.unreached().is_empty());
+        // Fronts numbered component by component: component 0's first.
+        let firsts: Vec<u32> = (0..a.bfg.front_count())
+            .map(|f| a.bfg.front_group(f))
+            .collect();
+        let mut sorted = firsts.clone();
+        sorted.sort();
+        assert_eq!(firsts, sorted);
+        assert_eq!(a.bfg.component_count(), 3);
+    }
+}
