@@ -1,1 +1,4 @@
-//! Integration tests.
+//! Integration tests of the core (one test binary, as ripgrep does).
+
+mod props;
+mod reference;
