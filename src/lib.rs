@@ -31,8 +31,6 @@
 //! assert_eq!(sk.loops(), 0);
 //! ```
 #![deny(missing_docs)]
-// Index loops over parallel per-vertex arrays read better than zipped iterators.
-#![allow(clippy::needless_range_loop)]
 
 mod bfg;
 mod bfs;
