@@ -1,1 +1,406 @@
-fn main() {}
+//! `bfg`: mesh info, BFG segmentation and curve-skeletons from the command
+//! line. Only parses flags, calls the libraries and prints.
+
+mod summary;
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use anyhow::{bail, Context, Result};
+use bfg::{NodePosition, SeedOptions, SegmentOptions, SkeletonOptions, TipRule};
+use bfg_mesh::analyse::{analyse, AnalyseOptions, Domain, Method};
+use bfg_mesh::dual::DualKind;
+use bfg_mesh::read::{read_mesh, ReadOptions};
+use bfg_mesh::write::{self, Labels, SkeletonData};
+use bfg_mesh::TriMesh;
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+
+/// Breadth-first graphs: topological segmentation and curve-skeletons of
+/// triangle meshes (OFF, OBJ, PLY, STL).
+#[derive(Parser)]
+#[command(name = "bfg", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Print what a mesh is: counts, components, boundary and non-manifold
+    /// edges, degenerate faces, genus.
+    Info(InfoArgs),
+    /// Segment meshes and write, per input, a coloured PLY, labels (.seg for
+    /// faces, .labels for vertices), a skeleton PLY and a JSON summary.
+    Segment(SegmentArgs),
+    /// Write the curve-skeleton of one mesh (PLY, OBJ or SWC by extension).
+    Skeleton(SkeletonArgs),
+}
+
+#[derive(Args)]
+struct InfoArgs {
+    /// Mesh files.
+    #[arg(required = true)]
+    meshes: Vec<PathBuf>,
+    /// Merge vertices with identical positions before reporting.
+    #[arg(long)]
+    weld: bool,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum MethodArg {
+    /// AutoBFG: primer seed nearest the centroid (rigid-invariant).
+    Auto,
+    /// TopoBFG: random primer seed from --seed (no geometry).
+    Topo,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum DualArg {
+    /// Faces sharing an edge (a negative control: close to one segment per face).
+    Edge,
+    /// Edge-sharing faces plus a fan around each vertex (the dissertation's choice).
+    Fan,
+    /// Faces sharing a vertex.
+    Vertex,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum TipsArg {
+    /// The cap's own level-set vertices.
+    Core,
+    /// All vertices the cap holds, absorbed ones included.
+    Vert,
+    /// The deepest vertices the cap holds.
+    Deepest,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum CentroidArg {
+    /// Centroid of the front's own vertices.
+    Core,
+    /// Centroid of all vertices the front holds.
+    Vert,
+}
+
+#[derive(Args, Clone)]
+struct AnalysisArgs {
+    /// Segment faces (through a dual graph) instead of vertices.
+    #[arg(long)]
+    faces: bool,
+    /// Dual graph for --faces.
+    #[arg(long, value_enum, default_value = "fan")]
+    dual: DualArg,
+    /// Primer seeding.
+    #[arg(long, value_enum, default_value = "auto")]
+    method: MethodArg,
+    /// Random seed of --method topo.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Which vertices of each primer cap seed the final BFG.
+    #[arg(long, value_enum, default_value = "core")]
+    tips: TipsArg,
+    /// Give junction vertices to their neighbouring segments.
+    #[arg(long)]
+    absorb_junctions: bool,
+    /// Skeleton node placement.
+    #[arg(long, value_enum, default_value = "core")]
+    centroid: CentroidArg,
+    /// Laplacian smoothing iterations of the skeleton.
+    #[arg(long, default_value_t = 10)]
+    smooth: u32,
+    /// Merge vertices with identical positions after reading (STL always is).
+    #[arg(long)]
+    weld: bool,
+}
+
+#[derive(Args)]
+struct SegmentArgs {
+    /// Mesh files.
+    #[arg(required = true)]
+    meshes: Vec<PathBuf>,
+    /// Output folder (created if missing).
+    #[arg(short, long)]
+    output: PathBuf,
+    #[command(flatten)]
+    analysis: AnalysisArgs,
+    /// Write ASCII PLY instead of binary.
+    #[arg(long)]
+    ascii: bool,
+    /// Worker threads (default: all cores).
+    #[arg(short, long)]
+    jobs: Option<usize>,
+    /// Write the JSON timings as 0, so outputs are byte-identical across runs.
+    #[arg(long)]
+    no_timing: bool,
+}
+
+#[derive(Args)]
+struct SkeletonArgs {
+    /// Mesh file.
+    mesh: PathBuf,
+    /// Output file: .ply (nodes and edges), .obj (`l` lines) or .swc.
+    #[arg(short, long)]
+    output: PathBuf,
+    #[command(flatten)]
+    analysis: AnalysisArgs,
+}
+
+impl AnalysisArgs {
+    fn options(&self) -> AnalyseOptions {
+        AnalyseOptions {
+            method: match self.method {
+                MethodArg::Auto => Method::Auto,
+                MethodArg::Topo => Method::Topo(self.seed),
+            },
+            domain: if self.faces {
+                Domain::Faces(match self.dual {
+                    DualArg::Edge => DualKind::Edge,
+                    DualArg::Fan => DualKind::Fan,
+                    DualArg::Vertex => DualKind::Vertex,
+                })
+            } else {
+                Domain::Vertices
+            },
+            seeding: SeedOptions {
+                tips: match self.tips {
+                    TipsArg::Core => TipRule::Core,
+                    TipsArg::Vert => TipRule::Vert,
+                    TipsArg::Deepest => TipRule::Deepest,
+                },
+            },
+            segment: SegmentOptions {
+                absorb_junctions: self.absorb_junctions,
+            },
+            skeleton: SkeletonOptions {
+                position: match self.centroid {
+                    CentroidArg::Core => NodePosition::Core,
+                    CentroidArg::Vert => NodePosition::Vert,
+                },
+                iterations: self.smooth,
+                ..SkeletonOptions::default()
+            },
+        }
+    }
+
+    fn read(&self, path: &Path) -> Result<TriMesh> {
+        Ok(read_mesh(path, &ReadOptions { weld: self.weld })?)
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Info(a) => info(a),
+        Command::Segment(a) => segment_all(a),
+        Command::Skeleton(a) => skeleton(a),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            if is_broken_pipe(&e) {
+                return ExitCode::SUCCESS;
+            }
+            eprintln!("bfg: {e:#}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn is_broken_pipe(e: &anyhow::Error) -> bool {
+    e.chain().any(|c| {
+        c.downcast_ref::<std::io::Error>()
+            .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+    })
+}
+
+fn info(a: InfoArgs) -> Result<ExitCode> {
+    use std::io::Write;
+    let mut failed = 0;
+    let stdout = std::io::stdout();
+    let mut out = stdout.lock();
+    for path in &a.meshes {
+        match read_mesh(path, &ReadOptions { weld: a.weld }) {
+            Ok(mesh) => {
+                let r = bfg_mesh::report::report(&mesh);
+                if a.json {
+                    let v = summary::report_json(path, &r);
+                    writeln!(out, "{}", serde_json::to_string(&v)?)?;
+                } else {
+                    writeln!(out, "{}\n{r}", path.display())?;
+                }
+            }
+            Err(e) => {
+                failed += 1;
+                eprintln!("error: {e}");
+            }
+        }
+    }
+    Ok(exit_for(failed))
+}
+
+fn exit_for(failed: usize) -> ExitCode {
+    if failed == 0 {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    }
+}
+
+fn segment_all(a: SegmentArgs) -> Result<ExitCode> {
+    std::fs::create_dir_all(&a.output)
+        .with_context(|| format!("cannot create output folder {}", a.output.display()))?;
+    check_unique_stems(&a.meshes)?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(a.jobs.unwrap_or(0))
+        .build()?;
+    let bar = ProgressBar::new(a.meshes.len() as u64);
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} meshes, {elapsed} elapsed, ETA {eta} {msg}")
+            .expect("valid template"),
+    );
+    let failed = AtomicUsize::new(0);
+    pool.install(|| {
+        a.meshes.par_iter().for_each(|path| {
+            if let Err(e) = segment_one(&a, path) {
+                failed.fetch_add(1, Ordering::Relaxed);
+                bar.suspend(|| eprintln!("error: {}: {e:#}", path.display()));
+            }
+            bar.inc(1);
+        })
+    });
+    bar.finish_and_clear();
+    let failed = failed.into_inner();
+    if failed > 0 {
+        eprintln!("bfg: {failed} of {} inputs failed", a.meshes.len());
+    }
+    Ok(exit_for(failed))
+}
+
+/// Two inputs with one stem would overwrite each other's outputs.
+fn check_unique_stems(paths: &[PathBuf]) -> Result<()> {
+    let mut stems: Vec<(String, &Path)> = paths.iter().map(|p| (stem(p), p.as_path())).collect();
+    stems.sort();
+    for w in stems.windows(2) {
+        if w[0].0 == w[1].0 {
+            bail!(
+                "{} and {} would write the same outputs ({}.*); rename one",
+                w[0].1.display(),
+                w[1].1.display(),
+                w[0].0
+            );
+        }
+    }
+    Ok(())
+}
+
+fn stem(p: &Path) -> String {
+    p.file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "mesh".into())
+}
+
+fn segment_one(a: &SegmentArgs, path: &Path) -> Result<()> {
+    let read_start = std::time::Instant::now();
+    let mesh = a.analysis.read(path)?;
+    let read_seconds = read_start.elapsed().as_secs_f64();
+    let opts = a.analysis.options();
+    let result = analyse(&mesh, &opts);
+    let report = bfg_mesh::report::report(&mesh);
+    let dir = &a.output;
+    let stem = stem(path);
+    let ply_opts = write::PlyOptions { ascii: a.ascii };
+
+    let mut w = write::create(&dir.join(format!("{stem}.ply")))?;
+    match opts.domain {
+        Domain::Faces(_) => {
+            let labels = &result.segmentation.labels;
+            write::write_ply_segmented_with(&mut w, &mesh, Labels::PerFace(labels), &ply_opts)?;
+            let mut s = write::create(&dir.join(format!("{stem}.seg")))?;
+            write::write_seg(&mut s, labels)?;
+            flush(s)?;
+        }
+        Domain::Vertices => {
+            let labels = &result.segmentation.labels;
+            write::write_ply_segmented_with(&mut w, &mesh, Labels::PerVertex(labels), &ply_opts)?;
+            let mut s = write::create(&dir.join(format!("{stem}.labels")))?;
+            write::write_seg(&mut s, labels)?;
+            flush(s)?;
+        }
+    }
+    flush(w)?;
+    let kinds = skeleton_kind_codes(&result.skeleton);
+    let sk = SkeletonData {
+        positions: &result.skeleton.positions,
+        edges: &result.skeleton.edges,
+        kinds: Some(&kinds),
+        radii: Some(&result.skeleton.radii),
+    };
+    let mut w = write::create(&dir.join(format!("{stem}.skeleton.ply")))?;
+    write::write_skeleton_ply(&mut w, &sk)?;
+    flush(w)?;
+    let json = summary::analysis_json(
+        path,
+        &report,
+        &opts,
+        &result,
+        (!a.no_timing).then_some(read_seconds),
+    );
+    let mut w = write::create(&dir.join(format!("{stem}.json")))?;
+    write::write_json_summary(&mut w, &json)?;
+    flush(w)?;
+    Ok(())
+}
+
+fn flush(mut w: std::io::BufWriter<std::fs::File>) -> Result<()> {
+    use std::io::Write;
+    w.flush()?;
+    Ok(())
+}
+
+/// Node kinds as the skeleton writers' codes: 0 lone, 1 cap, 2 pipe, 3 junction.
+fn skeleton_kind_codes(s: &bfg::Skeleton) -> Vec<u8> {
+    s.kinds.iter().map(|&k| k as u8).collect()
+}
+
+fn skeleton(a: SkeletonArgs) -> Result<ExitCode> {
+    let mesh = a.analysis.read(&a.mesh)?;
+    let result = analyse(&mesh, &a.analysis.options());
+    let kinds = skeleton_kind_codes(&result.skeleton);
+    let sk = SkeletonData {
+        positions: &result.skeleton.positions,
+        edges: &result.skeleton.edges,
+        kinds: Some(&kinds),
+        radii: Some(&result.skeleton.radii),
+    };
+    let ext = a
+        .output
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase())
+        .unwrap_or_default();
+    let mut w = write::create(&a.output)?;
+    match ext.as_str() {
+        "ply" => write::write_skeleton_ply(&mut w, &sk)?,
+        "obj" => write::write_skeleton_obj(&mut w, &sk)?,
+        "swc" => write::write_swc(&mut w, &sk)?,
+        _ => bail!(
+            "{}: unknown skeleton format {ext:?} (expected .ply, .obj or .swc)",
+            a.output.display()
+        ),
+    }
+    flush(w)?;
+    eprintln!(
+        "{}: {} nodes, {} edges, {} loops -> {}",
+        a.mesh.display(),
+        result.skeleton.node_count(),
+        result.skeleton.edges.len(),
+        result.skeleton.loops(),
+        a.output.display()
+    );
+    Ok(ExitCode::SUCCESS)
+}
