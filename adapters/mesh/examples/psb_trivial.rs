@@ -1,0 +1,248 @@
+//! Scores the benchmark's trivial segmentations, None (one segment) and Every
+//! (a segment per face), on the Princeton segmentation benchmark and compares
+//! the `ALL` figures with the benchmark's own (SPEC §7.2).
+//!
+//! ```text
+//! BFG_PSB=/path/to/psb cargo run --release -p bfg-mesh --example psb_trivial
+//! ```
+//!
+//! The data folder is `$BFG_PSB`, else `../shared/data/psb`, else
+//! `target/psb`; without one the example says so and exits. Meshes are
+//! scored in parallel (rayon); the timings printed are summed over meshes
+//! (CPU time of the phase) and the wall time of the whole run.
+
+use bfg_mesh::eval::{aggregate, relabel, MeshEvaluator, Scores};
+use bfg_mesh::TriMesh;
+use rayon::prelude::*;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+/// The next token of `tokens`, parsed, or an error naming `what` was expected.
+fn next<'a, T: std::str::FromStr>(
+    tokens: &mut impl Iterator<Item = &'a str>,
+    path: &Path,
+    what: &str,
+) -> Result<T, String> {
+    tokens
+        .next()
+        .and_then(|t| t.parse().ok())
+        .ok_or_else(|| format!("{}: expected {what}", path.display()))
+}
+
+/// A minimal OFF reader for the benchmark's files: `OFF`, `V F E`, V lines of
+/// three coordinates, F lines `3 a b c`. `#` starts a comment.
+fn read_off(path: &Path) -> Result<TriMesh, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut tokens = text
+        .lines()
+        .map(|l| l.split('#').next().unwrap_or(""))
+        .flat_map(str::split_whitespace);
+    if tokens.next() != Some("OFF") {
+        return Err(format!("{}: expected OFF", path.display()));
+    }
+    let nv: usize = next(&mut tokens, path, "the vertex count")?;
+    let nf: usize = next(&mut tokens, path, "the face count")?;
+    let _edges: usize = next(&mut tokens, path, "the edge count")?;
+    let mut positions = Vec::with_capacity(nv.min(1 << 16));
+    for _ in 0..nv {
+        let mut p = [0.0; 3];
+        for c in &mut p {
+            *c = next(&mut tokens, path, "a coordinate")?;
+        }
+        positions.push(p);
+    }
+    let mut triangles = Vec::with_capacity(nf.min(1 << 16));
+    for _ in 0..nf {
+        if next::<u32>(&mut tokens, path, "a corner count")? != 3 {
+            return Err(format!("{}: expected a triangle", path.display()));
+        }
+        let mut t = [0u32; 3];
+        for c in &mut t {
+            *c = next(&mut tokens, path, "a corner index")?;
+        }
+        triangles.push(t);
+    }
+    TriMesh::new(positions, triangles).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// The human segmentations `seg/N/N_k.seg` of mesh `id`, in order of `k`.
+fn read_humans(root: &Path, id: u32, faces: usize) -> Result<Vec<Vec<u32>>, String> {
+    let dir = root.join("seg").join(id.to_string());
+    let mut files: Vec<(u32, PathBuf)> = std::fs::read_dir(&dir)
+        .map_err(|e| format!("{}: {e}", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter_map(|p| {
+            let stem = p.file_stem()?.to_str()?;
+            let k = stem.strip_prefix(&format!("{id}_"))?.parse().ok()?;
+            (p.extension()? == "seg").then_some((k, p))
+        })
+        .collect();
+    files.sort();
+    files
+        .iter()
+        .map(|(_, p)| {
+            let text = std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?;
+            let ids: Vec<i64> = text
+                .split_whitespace()
+                .map(|t| {
+                    t.parse()
+                        .map_err(|_| format!("{}: bad id {t:?}", p.display()))
+                })
+                .collect::<Result<_, _>>()?;
+            if ids.len() != faces {
+                return Err(format!(
+                    "{}: {} ids for {faces} faces",
+                    p.display(),
+                    ids.len()
+                ));
+            }
+            Ok(relabel(&ids).0)
+        })
+        .collect()
+}
+
+struct MeshResult {
+    class: String,
+    none: Scores,
+    every: Scores,
+    humans: usize,
+    t_read: Duration,
+    t_prepare: Duration,
+    t_none: Duration,
+    t_every: Duration,
+}
+
+fn main() {
+    let root = std::env::var_os("BFG_PSB")
+        .map(PathBuf::from)
+        .into_iter()
+        .chain([
+            PathBuf::from("../shared/data/psb"),
+            PathBuf::from("target/psb"),
+        ])
+        .find(|p| p.join("classes.csv").is_file());
+    let Some(root) = root else {
+        eprintln!("psb_trivial: no benchmark data (set BFG_PSB); skipping");
+        return;
+    };
+    let classes = std::fs::read_to_string(root.join("classes.csv")).expect("classes.csv");
+    let meshes: Vec<(u32, String)> = classes
+        .lines()
+        .skip(1)
+        .filter_map(|l| {
+            let (id, class) = l.split_once(',')?;
+            Some((id.trim().parse().ok()?, class.trim().to_string()))
+        })
+        .collect();
+    println!("{} meshes in {}", meshes.len(), root.display());
+    let wall = Instant::now();
+    let results: Vec<MeshResult> = meshes
+        .par_iter()
+        .map(|(id, class)| {
+            let t = Instant::now();
+            let mesh = read_off(&root.join("off").join(format!("{id}.off"))).unwrap();
+            let humans = read_humans(&root, *id, mesh.face_count()).unwrap();
+            let t_read = t.elapsed();
+            let t = Instant::now();
+            let ev = MeshEvaluator::with_humans(&mesh, &humans);
+            let t_prepare = t.elapsed();
+            let n = mesh.face_count();
+            let t = Instant::now();
+            let none = ev.evaluate(&vec![0; n], &humans);
+            let t_none = t.elapsed();
+            let t = Instant::now();
+            let every = ev.evaluate(&(0..n as u32).collect::<Vec<_>>(), &humans);
+            let t_every = t.elapsed();
+            MeshResult {
+                class: class.clone(),
+                none,
+                every,
+                humans: humans.len(),
+                t_read,
+                t_prepare,
+                t_none,
+                t_every,
+            }
+        })
+        .collect();
+    let wall = wall.elapsed();
+    let sum = |f: fn(&MeshResult) -> Duration| results.iter().map(f).sum::<Duration>();
+    println!(
+        "{} human segmentations; CPU time summed over meshes: read {:.2?}, prepare {:.2?}, \
+         evaluate None {:.2?}, evaluate Every {:.2?}; wall {:.2?} on {} threads",
+        results.iter().map(|r| r.humans).sum::<usize>(),
+        sum(|r| r.t_read),
+        sum(|r| r.t_prepare),
+        sum(|r| r.t_none),
+        sum(|r| r.t_every),
+        wall,
+        rayon::current_num_threads(),
+    );
+    let reference = [
+        ("None", [f64::NAN, 0.255, 0.000, 0.511, 0.655, 0.0, 0.0]),
+        ("Every", [0.557, 0.499, 0.998, 0.000, 0.345, 0.0, 0.0]),
+    ];
+    let mut ok = true;
+    println!(
+        "{:<10} {:>7} {:>7} {:>7} {:>7} {:>7} {:>7} {:>7}",
+        "", "CD", "HD", "Rm", "Rf", "1-RI", "GCE", "LCE"
+    );
+    for (name, refs) in reference {
+        let per_mesh: Vec<(&str, Scores)> = results
+            .iter()
+            .map(|r| {
+                let s = if name == "None" { r.none } else { r.every };
+                (r.class.as_str(), s)
+            })
+            .collect();
+        let agg = aggregate(&per_mesh);
+        let row = |s: &Scores| {
+            let cd = s.cd.map_or("undef".to_string(), |c| format!("{c:.4}"));
+            format!(
+                "{cd:>7} {:>7.4} {:>7.4} {:>7.4} {:>7.4} {:>7.4} {:>7.4}",
+                s.hd, s.rm, s.rf, s.ri, s.gce, s.lce
+            )
+        };
+        println!("{name}:");
+        for c in &agg.classes {
+            println!("  {:<10} {}", c.class, row(&c.scores));
+        }
+        println!("  {:<10} {}", "ALL", row(&agg.all));
+        let a = agg.all;
+        let got = [
+            a.cd.unwrap_or(f64::NAN),
+            a.hd,
+            a.rm,
+            a.rf,
+            a.ri,
+            a.gce,
+            a.lce,
+        ];
+        let names = ["CD", "HD", "Rm", "Rf", "1-RI", "GCE", "LCE"];
+        for k in 0..7 {
+            let fine = if refs[k].is_nan() {
+                got[k].is_nan()
+            } else {
+                (got[k] - refs[k]).abs() <= 0.002
+            };
+            if !fine {
+                ok = false;
+                println!(
+                    "  MISMATCH {name} {}: got {:.4}, benchmark {:.3}",
+                    names[k], got[k], refs[k]
+                );
+            }
+        }
+    }
+    println!(
+        "{}",
+        if ok {
+            "all ALL figures within 0.002 of the benchmark"
+        } else {
+            "MISMATCH"
+        }
+    );
+    if !ok {
+        std::process::exit(1);
+    }
+}

@@ -1,0 +1,488 @@
+//! Segmentation metrics of the Princeton benchmark (Chen, Golovinskiy &
+//! Funkhouser, *A Benchmark for 3D Mesh Segmentation*, SIGGRAPH 2009) and the
+//! inside test used to score curve-skeletons (SPEC §7.2, §7.3).
+//!
+//! A *face segmentation* is one label per face of a [`TriMesh`]: a `&[u32]`
+//! whose `i`-th entry is the segment of triangle `i`. Labels are arbitrary
+//! (they need not be `0..k`, nor contiguous); every metric first relabels them
+//! to `0..k−1` ([`relabel`]), so only the partition matters.
+//!
+//! | metric | function | weights | range |
+//! |---|---|---|---|
+//! | Cut Discrepancy | [`cut_discrepancy`] | Euclidean edge lengths, normalised by [`mean_radius`] | `≥ 0`, `None` when undefined |
+//! | Hamming distance `Rm`, `Rf`, `HD` | [`hamming`] | face areas | `[0, 1]` |
+//! | Rand index, as `1 − RI` | [`one_minus_rand_index`] | face counts | `[0, 1]` |
+//! | GCE and LCE | [`consistency_error`] | face counts | `[0, 1]` |
+//!
+//! All are *distances*: 0 for identical segmentations. The first argument is
+//! the computed segmentation `S1` and the second the reference (human) one
+//! `S2`; only `Rm`/`Rf` depend on the order (`Rm(S1, S2) = Rf(S2, S1)`).
+//!
+//! To score one method against the ~11 human segmentations of a benchmark
+//! mesh, build a [`MeshEvaluator`] once (it precomputes the edge graph, face
+//! areas, the radius and, with [`MeshEvaluator::with_humans`], each human
+//! side's cut vertices and cut-distance field) and call
+//! [`MeshEvaluator::evaluate`]; [`score`] is the one-shot form for one pair.
+//! [`aggregate`] then forms the benchmark's per-class means and `ALL`.
+//!
+//! Cost of one pair: O(F + E) for the count- and area-based metrics (a sparse
+//! contingency table built with a counting sort, never a `k1 × k2` matrix nor
+//! a hash map) plus one multi-source Dijkstra, O(E log V), for the Cut
+//! Discrepancy.
+
+mod consistency_error;
+mod cut_discrepancy;
+mod hamming;
+mod inside;
+mod rand_index;
+
+pub use consistency_error::{consistency_error, ConsistencyError};
+pub use cut_discrepancy::{cut_discrepancy, mean_radius};
+pub use hamming::{hamming, Hamming};
+pub use inside::{sample_segment, winding_number, InsideTester};
+pub use rand_index::one_minus_rand_index;
+
+use crate::TriMesh;
+use cut_discrepancy::{cut_vertices, distances_to, EdgeGraph};
+
+/// Relabels arbitrary segment ids to `0..k−1`, keeping their order: the
+/// smallest id becomes 0, the next smallest 1, and so on. Returns the new
+/// labels and `k`, the number of distinct ids.
+///
+/// Works for any ordered id type (`u32` labels of a computed segmentation,
+/// `i64` ids read from a `.seg` file…). Cost: O(n log n) time, O(n) memory.
+/// An empty slice gives `(vec![], 0)`.
+///
+/// # Panics
+/// If there are more than `u32::MAX` distinct ids.
+///
+/// ```
+/// let (labels, k) = bfg_mesh::eval::relabel(&[7i64, -1, 7, 40]);
+/// assert_eq!(labels, vec![1, 0, 1, 2]);
+/// assert_eq!(k, 3);
+/// ```
+pub fn relabel<L: Ord + Copy>(labels: &[L]) -> (Vec<u32>, usize) {
+    let mut ids = labels.to_vec();
+    ids.sort_unstable();
+    ids.dedup();
+    assert!(
+        ids.len() <= u32::MAX as usize,
+        "relabel: more than u32::MAX distinct segment ids"
+    );
+    let dense = labels
+        .iter()
+        .map(|l| ids.binary_search(l).expect("id is in the sorted list") as u32)
+        .collect();
+    (dense, ids.len())
+}
+
+/// A segmentation relabelled to `0..k−1` (see [`relabel`]).
+#[derive(Clone, Debug)]
+pub(crate) struct Dense {
+    pub(crate) labels: Vec<u32>,
+    pub(crate) k: usize,
+}
+
+impl Dense {
+    pub(crate) fn new(labels: &[u32]) -> Dense {
+        let (labels, k) = relabel(labels);
+        Dense { labels, k }
+    }
+}
+
+/// The sparse contingency table of two dense segmentations of the same `n`
+/// faces: one entry per non-empty intersection `(i, j)` of segment `i` of the
+/// first and `j` of the second, with its face count and (optional) area.
+///
+/// Built in O(n + k1 + k2) with a counting sort on the first labels and a
+/// dense scratch row over the second labels that is reset after each group.
+pub(crate) struct Contingency {
+    /// Number of faces.
+    pub(crate) n: usize,
+    /// Segment sizes of the first segmentation (`s_i`).
+    pub(crate) size1: Vec<u64>,
+    /// Segment sizes of the second segmentation (`t_j`).
+    pub(crate) size2: Vec<u64>,
+    /// Entries `(i, j, n_ij, I_ij)`, grouped by `i`.
+    pub(crate) entries: Vec<Entry>,
+}
+
+/// One non-empty cell of a [`Contingency`] table.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Entry {
+    pub(crate) i: u32,
+    pub(crate) j: u32,
+    pub(crate) count: u64,
+    pub(crate) area: f64,
+}
+
+impl Contingency {
+    /// The table of `a` against `b`; `areas` (one per face) fills
+    /// [`Entry::area`], else it is 0.
+    pub(crate) fn new(a: &Dense, b: &Dense, areas: Option<&[f64]>) -> Contingency {
+        let n = a.labels.len();
+        assert_eq!(n, b.labels.len(), "the two segmentations differ in length");
+        // Counting sort of the faces by their first label.
+        let mut size1 = vec![0u64; a.k];
+        for &i in &a.labels {
+            size1[i as usize] += 1;
+        }
+        let mut size2 = vec![0u64; b.k];
+        for &j in &b.labels {
+            size2[j as usize] += 1;
+        }
+        let mut start = Vec::with_capacity(a.k + 1);
+        let mut acc = 0usize;
+        start.push(0);
+        for &s in &size1 {
+            acc += s as usize;
+            start.push(acc);
+        }
+        let mut fill = start.clone();
+        let mut order = vec![0u32; n];
+        for (f, &i) in a.labels.iter().enumerate() {
+            order[fill[i as usize]] = f as u32;
+            fill[i as usize] += 1;
+        }
+        // One scratch row over the second labels, reset after each group.
+        let mut count = vec![0u64; b.k];
+        let mut area = vec![0f64; b.k];
+        let mut touched: Vec<u32> = Vec::new();
+        let mut entries = Vec::new();
+        for i in 0..a.k {
+            for &f in &order[start[i]..start[i + 1]] {
+                let j = b.labels[f as usize];
+                if count[j as usize] == 0 {
+                    touched.push(j);
+                }
+                count[j as usize] += 1;
+                if let Some(w) = areas {
+                    area[j as usize] += w[f as usize];
+                }
+            }
+            touched.sort_unstable();
+            for &j in &touched {
+                entries.push(Entry {
+                    i: i as u32,
+                    j,
+                    count: count[j as usize],
+                    area: area[j as usize],
+                });
+                count[j as usize] = 0;
+                area[j as usize] = 0.0;
+            }
+            touched.clear();
+        }
+        Contingency {
+            n,
+            size1,
+            size2,
+            entries,
+        }
+    }
+}
+
+/// The scores of one computed segmentation against one reference (or, from
+/// [`MeshEvaluator::evaluate`] and [`Scores::mean`], their means).
+///
+/// Every field is a distance: 0 means the two segmentations agree.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Scores {
+    /// Cut Discrepancy; `None` when undefined (one side has no cut, see
+    /// [`cut_discrepancy`]).
+    pub cd: Option<f64>,
+    /// Hamming distance `(Rm + Rf) / 2`.
+    pub hd: f64,
+    /// Missing rate `Rm = D12 / A` (see [`hamming`]).
+    pub rm: f64,
+    /// False-alarm rate `Rf = D21 / A`.
+    pub rf: f64,
+    /// `1 − RI`, the Rand index stored as a distance.
+    pub ri: f64,
+    /// Global Consistency Error.
+    pub gce: f64,
+    /// Local Consistency Error.
+    pub lce: f64,
+}
+
+impl Scores {
+    /// The field-wise mean of `scores`; `cd` is the mean over the entries
+    /// where it is defined and `None` when it is defined in none. An empty
+    /// slice gives NaN in every other field.
+    ///
+    /// ```
+    /// use bfg_mesh::eval::Scores;
+    /// let a = Scores { cd: Some(1.0), hd: 0.2, rm: 0.1, rf: 0.3, ri: 0.4, gce: 0.1, lce: 0.0 };
+    /// let b = Scores { cd: None, hd: 0.4, ..a };
+    /// let m = Scores::mean(&[a, b]);
+    /// assert_eq!(m.cd, Some(1.0));
+    /// assert!((m.hd - 0.3).abs() < 1e-12);
+    /// ```
+    pub fn mean(scores: &[Scores]) -> Scores {
+        let n = scores.len() as f64;
+        let avg = |f: fn(&Scores) -> f64| scores.iter().map(f).sum::<f64>() / n;
+        let cds: Vec<f64> = scores.iter().filter_map(|s| s.cd).collect();
+        Scores {
+            cd: (!cds.is_empty()).then(|| cds.iter().sum::<f64>() / cds.len() as f64),
+            hd: avg(|s| s.hd),
+            rm: avg(|s| s.rm),
+            rf: avg(|s| s.rf),
+            ri: avg(|s| s.ri),
+            gce: avg(|s| s.gce),
+            lce: avg(|s| s.lce),
+        }
+    }
+}
+
+/// All metrics of SPEC §7.2 for a computed face segmentation against a
+/// reference (human) one of `mesh`.
+///
+/// One-shot form of [`MeshEvaluator::score`]: it builds the per-mesh data
+/// (edge graph, areas, radius) each call, O(F log F); prefer a
+/// [`MeshEvaluator`] to score many segmentations of the same mesh.
+///
+/// # Panics
+/// If `computed` or `human` does not have one label per face.
+///
+/// ```
+/// use bfg_mesh::eval::score;
+/// let mesh = bfg_mesh::shapes::tetrahedron();
+/// let s = score(&mesh, &[0, 0, 1, 1], &[0, 0, 1, 1]);
+/// assert_eq!(s.cd, Some(0.0));
+/// assert_eq!((s.hd, s.ri, s.gce, s.lce), (0.0, 0.0, 0.0, 0.0));
+/// // One segment: no cut, so the Cut Discrepancy is undefined.
+/// assert_eq!(score(&mesh, &[5; 4], &[0, 0, 1, 1]).cd, None);
+/// ```
+pub fn score(mesh: &TriMesh, computed: &[u32], human: &[u32]) -> Scores {
+    MeshEvaluator::new(mesh).score(computed, human)
+}
+
+/// A segmentation prepared for scoring: relabelled, with its cut vertices and
+/// (when it has a cut) the graph distance of every vertex to that cut.
+#[derive(Clone, Debug)]
+struct Prepared {
+    raw: Vec<u32>,
+    dense: Dense,
+    cut: Vec<u32>,
+    dist: Option<Vec<f64>>,
+}
+
+/// Scores segmentations of one mesh, computing the per-mesh data once.
+///
+/// [`MeshEvaluator::new`] builds the mesh-edge graph with Euclidean edge
+/// lengths, the edge → faces adjacency, the face areas and the radius `R`
+/// (O(F log F)). [`MeshEvaluator::with_humans`] also prepares reference
+/// segmentations: relabelling, cut vertices and the multi-source Dijkstra
+/// field from their cut (one O(E log V) search each), so that
+/// [`MeshEvaluator::evaluate`] costs one search for the computed side plus
+/// O(F + E) per reference.
+///
+/// Memory: about `60 F + 8 V` bytes for the mesh data, plus `4 F + 8 V` per
+/// prepared reference.
+///
+/// ```
+/// use bfg_mesh::eval::MeshEvaluator;
+/// let mesh = bfg_mesh::shapes::tetrahedron();
+/// let humans = vec![vec![0, 0, 1, 1], vec![0, 1, 1, 1]];
+/// let ev = MeshEvaluator::with_humans(&mesh, &humans);
+/// let s = ev.evaluate(&[3, 3, 9, 9], &humans);
+/// // The mean of a perfect match and a partial one.
+/// assert!(s.hd > 0.0 && s.hd < 0.5);
+/// assert_eq!(ev.evaluate(&[0, 1, 2, 3], &humans).rf, 0.0); // "Every" never over-segments
+/// ```
+#[derive(Clone, Debug)]
+pub struct MeshEvaluator {
+    faces: usize,
+    areas: Vec<f64>,
+    radius: f64,
+    graph: EdgeGraph,
+    humans: Vec<Prepared>,
+}
+
+impl MeshEvaluator {
+    /// The per-mesh data of `mesh`, without references. Cost O(F log F).
+    pub fn new(mesh: &TriMesh) -> MeshEvaluator {
+        MeshEvaluator {
+            faces: mesh.face_count(),
+            areas: mesh.face_areas(),
+            radius: mean_radius(mesh),
+            graph: EdgeGraph::new(mesh),
+            humans: Vec::new(),
+        }
+    }
+
+    /// The per-mesh data of `mesh` and the prepared reference segmentations
+    /// `humans` (cut vertices and cut-distance field of each): O(F log F)
+    /// plus one Dijkstra, O(E log V), per reference.
+    ///
+    /// # Panics
+    /// If a reference does not have one label per face.
+    pub fn with_humans(mesh: &TriMesh, humans: &[Vec<u32>]) -> MeshEvaluator {
+        let mut ev = MeshEvaluator::new(mesh);
+        ev.humans = humans.iter().map(|h| ev.prepare(h, true)).collect();
+        ev
+    }
+
+    /// Number of faces of the mesh.
+    pub fn face_count(&self) -> usize {
+        self.faces
+    }
+
+    /// The radius `R` of the mesh that normalises the Cut Discrepancy (see
+    /// [`mean_radius`]).
+    pub fn radius(&self) -> f64 {
+        self.radius
+    }
+
+    fn prepare(&self, labels: &[u32], with_distances: bool) -> Prepared {
+        assert_eq!(
+            labels.len(),
+            self.faces,
+            "a segmentation needs one label per face ({} faces, {} labels)",
+            self.faces,
+            labels.len()
+        );
+        let dense = Dense::new(labels);
+        let cut = cut_vertices(&self.graph, &dense.labels);
+        let dist = (with_distances && !cut.is_empty()).then(|| distances_to(&self.graph, &cut));
+        Prepared {
+            raw: labels.to_vec(),
+            dense,
+            cut,
+            dist,
+        }
+    }
+
+    /// All metrics of `computed` against one reference `human`.
+    /// Cost: two Dijkstra searches plus O(F + E).
+    ///
+    /// # Panics
+    /// If either slice does not have one label per face.
+    ///
+    /// ```
+    /// let mesh = bfg_mesh::shapes::tetrahedron();
+    /// let ev = bfg_mesh::eval::MeshEvaluator::new(&mesh);
+    /// let s = ev.score(&[0, 0, 0, 0], &[0, 0, 1, 1]);
+    /// assert_eq!((s.cd, s.rm), (None, 0.0)); // one segment: nothing is missed, no cut
+    /// ```
+    pub fn score(&self, computed: &[u32], human: &[u32]) -> Scores {
+        let c = self.prepare(computed, true);
+        let h = self.prepare(human, true);
+        self.score_prepared(&c, &h)
+    }
+
+    /// The mean scores of `computed` over the references `humans` (SPEC §7.2:
+    /// the per-mesh figure of the benchmark). The Cut Discrepancy is the mean
+    /// over the pairs where it is defined, `None` if it is defined for none.
+    ///
+    /// A reference equal (label for label) to the one at the same position
+    /// given to [`MeshEvaluator::with_humans`] reuses its prepared data;
+    /// any other is prepared on the fly (one more Dijkstra search).
+    /// With no reference every field is NaN and `cd` is `None`.
+    ///
+    /// # Panics
+    /// If a slice does not have one label per face.
+    ///
+    /// ```
+    /// use bfg_mesh::eval::MeshEvaluator;
+    /// let mesh = bfg_mesh::shapes::tetrahedron();
+    /// let humans = vec![vec![0, 0, 1, 1]];
+    /// let ev = MeshEvaluator::with_humans(&mesh, &humans);
+    /// assert_eq!(ev.evaluate(&[1, 1, 0, 0], &humans).ri, 0.0);
+    /// ```
+    pub fn evaluate(&self, computed: &[u32], humans: &[Vec<u32>]) -> Scores {
+        let c = self.prepare(computed, true);
+        let scores: Vec<Scores> = humans
+            .iter()
+            .enumerate()
+            .map(|(k, h)| match self.humans.get(k) {
+                Some(p) if p.raw == *h => self.score_prepared(&c, p),
+                _ => self.score_prepared(&c, &self.prepare(h, true)),
+            })
+            .collect();
+        Scores::mean(&scores)
+    }
+
+    fn score_prepared(&self, c: &Prepared, h: &Prepared) -> Scores {
+        let table = Contingency::new(&c.dense, &h.dense, Some(&self.areas));
+        let hm = hamming::from_table(&table);
+        let ce = consistency_error::from_table(&table);
+        let cd = match (&c.dist, &h.dist) {
+            (Some(dc), Some(dh)) => {
+                cut_discrepancy::from_fields(&c.cut, dh, &h.cut, dc, self.radius)
+            }
+            _ => None,
+        };
+        Scores {
+            cd,
+            hd: hm.hd,
+            rm: hm.rm,
+            rf: hm.rf,
+            ri: rand_index::from_table(&table),
+            gce: ce.gce,
+            lce: ce.lce,
+        }
+    }
+}
+
+/// The mean scores of one class of meshes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ClassScores {
+    /// The class name.
+    pub class: String,
+    /// Number of meshes in the class.
+    pub meshes: usize,
+    /// The mean of the per-mesh scores (see [`Scores::mean`]).
+    pub scores: Scores,
+}
+
+/// The benchmark's aggregation (SPEC §7.2): per-class means and `ALL`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Aggregate {
+    /// One entry per class, sorted by class name (byte order).
+    pub classes: Vec<ClassScores>,
+    /// The mean of the class means (`cd`: over the classes where it is
+    /// defined).
+    pub all: Scores,
+}
+
+/// Aggregates per-mesh scores `(class, scores)` as the benchmark does: the
+/// mean over each class's meshes, then `ALL` = the mean of the class means
+/// (so every class weighs the same whatever its size). Cut Discrepancy means
+/// are over defined values only. Cost O(m log m) for `m` meshes.
+///
+/// ```
+/// use bfg_mesh::eval::{aggregate, Scores};
+/// let s = |hd| Scores { cd: None, hd, rm: 0.0, rf: 0.0, ri: 0.0, gce: 0.0, lce: 0.0 };
+/// let agg = aggregate(&[("Cup", s(0.2)), ("Ant", s(0.4)), ("Ant", s(0.6))]);
+/// assert_eq!(agg.classes[0].class, "Ant");
+/// assert!((agg.all.hd - 0.35).abs() < 1e-12); // (0.5 + 0.2) / 2
+/// assert_eq!(agg.all.cd, None);
+/// ```
+pub fn aggregate<S: AsRef<str>>(per_mesh: &[(S, Scores)]) -> Aggregate {
+    let mut order: Vec<usize> = (0..per_mesh.len()).collect();
+    order.sort_by(|&a, &b| per_mesh[a].0.as_ref().cmp(per_mesh[b].0.as_ref()));
+    let mut classes = Vec::new();
+    let mut k = 0;
+    while k < order.len() {
+        let name = per_mesh[order[k]].0.as_ref();
+        let mut group = Vec::new();
+        while k < order.len() && per_mesh[order[k]].0.as_ref() == name {
+            group.push(per_mesh[order[k]].1);
+            k += 1;
+        }
+        classes.push(ClassScores {
+            class: name.to_string(),
+            meshes: group.len(),
+            scores: Scores::mean(&group),
+        });
+    }
+    let means: Vec<Scores> = classes.iter().map(|c| c.scores).collect();
+    Aggregate {
+        all: Scores::mean(&means),
+        classes,
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,532 @@
+//! Hand-computed values, conventions and invariances of the metrics.
+
+use super::*;
+use crate::shapes;
+use proptest::prelude::*;
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() < 1e-12
+}
+
+/// The unit square as a fan of four triangles around `c`:
+///
+/// ```text
+///  3 ─────── 2
+///  │ ╲  f2 ╱ │
+///  │f3  4  f1│     f0 = [0,1,4] (bottom), f1 = [1,2,4] (right),
+///  │ ╱  f0 ╲ │     f2 = [2,3,4] (top),    f3 = [3,0,4] (left)
+///  0 ─────── 1
+/// ```
+fn square_fan(c: [f64; 2]) -> TriMesh {
+    TriMesh::new(
+        vec![
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [1.0, 1.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [c[0], c[1], 0.0],
+        ],
+        vec![[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]],
+    )
+    .unwrap()
+}
+
+/// The cube `[0,1]³` with outward (counter-clockwise from outside)
+/// triangles; vertex `x + 2y + 4z` is at `(x, y, z)`.
+fn cube() -> TriMesh {
+    let positions = (0..8)
+        .map(|i| [(i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64])
+        .collect();
+    let triangles = vec![
+        [0, 2, 3],
+        [0, 3, 1], // z = 0
+        [4, 5, 7],
+        [4, 7, 6], // z = 1
+        [0, 1, 5],
+        [0, 5, 4], // y = 0
+        [2, 6, 7],
+        [2, 7, 3], // y = 1
+        [0, 4, 6],
+        [0, 6, 2], // x = 0
+        [1, 3, 7],
+        [1, 7, 5], // x = 1
+    ];
+    TriMesh::new(positions, triangles).unwrap()
+}
+
+/// An `m × m` grid of the unit square, two triangles per cell (2m² faces).
+fn grid(m: u32) -> TriMesh {
+    let mut positions = Vec::new();
+    for y in 0..=m {
+        for x in 0..=m {
+            positions.push([x as f64 / m as f64, y as f64 / m as f64, 0.0]);
+        }
+    }
+    let id = |x: u32, y: u32| y * (m + 1) + x;
+    let mut triangles = Vec::new();
+    for y in 0..m {
+        for x in 0..m {
+            triangles.push([id(x, y), id(x + 1, y), id(x + 1, y + 1)]);
+            triangles.push([id(x, y), id(x + 1, y + 1), id(x, y + 1)]);
+        }
+    }
+    TriMesh::new(positions, triangles).unwrap()
+}
+
+#[test]
+fn relabel_keeps_order_and_counts() {
+    assert_eq!(relabel(&[9u32, 3, 9, u32::MAX]), (vec![1, 0, 1, 2], 3));
+    assert_eq!(relabel::<u32>(&[]), (vec![], 0));
+    assert_eq!(relabel(&[-5i64, -5]), (vec![0, 0], 1));
+}
+
+/// Off-centre fan, c = (1/4, 1/2): areas f0 = 1/4, f1 = 3/8, f2 = 1/4,
+/// f3 = 1/8 (A = 1). S1 = [0,0,1,1], S2 = [0,0,0,1].
+#[test]
+fn hand_computed_off_centre_fan() {
+    let mesh = square_fan([0.25, 0.5]);
+    let areas = mesh.face_areas();
+    assert!(close(areas[0], 0.25) && close(areas[1], 0.375) && close(areas[3], 0.125));
+    let (s1, s2) = ([0, 0, 1, 1], [0, 0, 0, 1]);
+    let s = score(&mesh, &s1, &s2);
+
+    // Hamming: I00 = f0 + f1 = 5/8, I10 = f2 = 1/4, I11 = f3 = 1/8.
+    // D12 = 1 − (max(5/8, 1/4) + 1/8) = 1/4; D21 = 1 − (5/8 + max(1/4, 1/8)) = 1/8.
+    assert!(close(s.rm, 0.25));
+    assert!(close(s.rf, 0.125));
+    assert!(close(s.hd, 0.1875));
+
+    // Rand: s = (2, 2), t = (3, 1), n_ij = (2, 1, 1):
+    // (C(2) + C(2) + C(3) + C(1) − 2 C(2)) / C(4) = (1 + 1 + 3 − 2) / 6 = 1/2.
+    assert!(close(s.ri, 0.5));
+
+    // Consistency: E12 = (0, 0, 1/2, 1/2), E21 = (1/3, 1/3, 2/3, 0).
+    // GCE = min(1, 4/3) / 4 = 1/4; LCE = (0 + 0 + 1/2 + 0) / 4 = 1/8.
+    assert!(close(s.gce, 0.25));
+    assert!(close(s.lce, 0.125));
+
+    // Cuts: S1 cuts edges 2–4 and 0–4, C1 = {0, 2, 4}; S2 cuts 3–4 and 0–4,
+    // C2 = {0, 3, 4}. d(2, C2) = |v2 − v4| = √(0.75² + 0.5²) = √0.8125 (via
+    // v3 would be 1); d(3, C1) = |v3 − v4| = √(0.25² + 0.5²) = √0.3125.
+    // Centroids: f0 (5/12, 1/6), f1 (3/4, 1/2), f2 (5/12, 5/6), f3 (1/12, 1/2);
+    // area centroid (1/2, 1/2); R = 2·(1/4)·√(1/144 + 1/9) + (3/8)(1/4) + (1/8)(5/12).
+    let r = 0.5 * (1.0f64 / 144.0 + 1.0 / 9.0).sqrt() + 0.375 * 0.25 + 0.125 * 5.0 / 12.0;
+    assert!(close(mean_radius(&mesh), r));
+    let cd = (0.8125f64.sqrt() + 0.3125f64.sqrt()) / 6.0 / r;
+    assert!(close(s.cd.unwrap(), cd), "{:?} vs {cd}", s.cd);
+
+    // The free functions agree with `score`.
+    let h = hamming(&areas, &s1, &s2);
+    assert_eq!((h.rm, h.rf, h.hd), (s.rm, s.rf, s.hd));
+    assert_eq!(one_minus_rand_index(&s1, &s2), s.ri);
+    let e = consistency_error(&s1, &s2);
+    assert_eq!((e.gce, e.lce), (s.gce, s.lce));
+    assert_eq!(cut_discrepancy(&mesh, &s1, &s2), s.cd);
+}
+
+/// Centred fan, c = (1/2, 1/2): four faces of area 1/4, crossing halves
+/// S1 = [0,0,1,1] (cuts 2–4, 0–4) and S2 = [0,1,1,0] (cuts 1–4, 3–4).
+#[test]
+fn hand_computed_centred_fan() {
+    let mesh = square_fan([0.5, 0.5]);
+    let s = score(&mesh, &[0, 0, 1, 1], &[0, 1, 1, 0]);
+    // C1 = {0, 2, 4}, C2 = {1, 3, 4}: each corner is √2/2 from the centre,
+    // the centre is on both: CD = (4 · √2/2) / 6 / R, R = 1/3 (every
+    // centroid is 1/3 from the centre) → CD = √2.
+    assert!(close(mean_radius(&mesh), 1.0 / 3.0));
+    assert!(close(s.cd.unwrap(), 2f64.sqrt()));
+    // Each segment of S1 meets each of S2 in one face of area 1/4:
+    // D12 = D21 = 1 − 1/2, RI: (2 + 2 − 0) / 6, E12 = E21 = 1/2 everywhere.
+    assert!(close(s.rm, 0.5) && close(s.rf, 0.5) && close(s.hd, 0.5));
+    assert!(close(s.ri, 2.0 / 3.0));
+    assert!(close(s.gce, 0.5) && close(s.lce, 0.5));
+}
+
+/// Every against one face on the regular tetrahedron (edge 2√2).
+#[test]
+fn hand_computed_tetrahedron_every() {
+    let mesh = shapes::tetrahedron();
+    let s = score(&mesh, &[0, 1, 2, 3], &[0, 1, 1, 1]);
+    // C1 = all 4 vertices (every edge is cut), C2 = {0, 1, 2} (face 0's
+    // edges). Only vertex 3 is off C2, at 2√2; R = 1/√3 (each face centroid
+    // is 1/√3 from the origin): CD = 2√2 / 7 · √3 = 2√6 / 7.
+    assert!(close(mean_radius(&mesh), 1.0 / 3f64.sqrt()));
+    assert!(close(s.cd.unwrap(), 2.0 * 6f64.sqrt() / 7.0));
+    // Every: Rf = 0; Rm = 1 − (a + a)/4a = 1/2; HD = 1/4.
+    assert!(close(s.rf, 0.0) && close(s.rm, 0.5) && close(s.hd, 0.25));
+    // 1 − RI = C(3) / C(4) = 3/6.
+    assert!(close(s.ri, 0.5));
+    assert_eq!((s.gce, s.lce), (0.0, 0.0));
+}
+
+#[test]
+fn cut_discrepancy_undefined_without_a_cut() {
+    let mesh = square_fan([0.5, 0.5]);
+    let one = [7u32; 4];
+    let cut = [0, 0, 1, 1];
+    assert_eq!(cut_discrepancy(&mesh, &one, &cut), None);
+    assert_eq!(cut_discrepancy(&mesh, &cut, &one), None);
+    assert_eq!(cut_discrepancy(&mesh, &one, &one), None);
+    assert_eq!(score(&mesh, &one, &cut).cd, None);
+    // A lone triangle has only boundary edges: Every has no cut either.
+    let tri = TriMesh::new(
+        vec![[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+        vec![[0, 1, 2]],
+    );
+    let tri = tri.unwrap();
+    assert_eq!(cut_discrepancy(&tri, &[0], &[1]), None);
+    // Zero area: R is NaN, CD undefined.
+    let flat = TriMesh::new(vec![[0.0; 3]; 3], vec![[0, 1, 2], [0, 2, 1]]).unwrap();
+    assert!(mean_radius(&flat).is_nan());
+    assert_eq!(cut_discrepancy(&flat, &[0, 1], &[1, 0]), None);
+}
+
+#[test]
+fn non_manifold_edge_is_cut_when_its_faces_differ() {
+    // Three triangles on the edge 0–1.
+    let mesh = TriMesh::new(
+        vec![
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, -1.0, 0.0],
+            [0.0, 0.0, 1.0],
+        ],
+        vec![[0, 1, 2], [1, 0, 3], [0, 1, 4]],
+    )
+    .unwrap();
+    let g = cut_discrepancy::EdgeGraph::new(&mesh);
+    assert_eq!(cut_vertices(&g, &[5, 5, 5]), Vec::<u32>::new());
+    assert_eq!(cut_vertices(&g, &[5, 5, 6]), vec![0, 1]);
+    // Both sides cut the same edge: CD = 0.
+    assert_eq!(cut_discrepancy(&mesh, &[0, 0, 1], &[2, 3, 3]), Some(0.0));
+}
+
+#[test]
+fn multi_source_dijkstra_on_a_grid() {
+    // 2×2 grid: vertex 4 is the centre, distances to corner 0 along edges.
+    let mesh = grid(2);
+    let g = cut_discrepancy::EdgeGraph::new(&mesh);
+    let d = distances_to(&g, &[0]);
+    assert!(close(d[1], 0.5) && close(d[2], 1.0));
+    assert!(close(d[4], 0.5 * 2f64.sqrt())); // the cell diagonal 0–4
+    assert!(close(d[8], 2f64.sqrt()));
+    let d = distances_to(&g, &[0, 8]);
+    assert!(close(d[2], 1.0) && close(d[5], 0.5) && close(d[4], 0.5 * 2f64.sqrt()));
+}
+
+#[test]
+fn consistency_errors_vanish_for_the_trivial_methods() {
+    let mesh = grid(3);
+    let n = mesh.face_count();
+    let human: Vec<u32> = (0..n as u32).map(|f| (f * 7 + 3) % 5).collect();
+    let none = vec![0u32; n];
+    let every: Vec<u32> = (0..n as u32).collect();
+    for s in [&none, &every] {
+        for (a, b) in [(s, &human), (&human, s)] {
+            let e = consistency_error(a, b);
+            assert_eq!((e.gce, e.lce), (0.0, 0.0));
+        }
+    }
+    // While a genuine disagreement is not 0.
+    assert!(consistency_error(&human, &every.iter().map(|f| f % 3).collect::<Vec<_>>()).gce > 0.0);
+}
+
+#[test]
+fn trivial_methods_have_the_expected_extremes() {
+    let mesh = grid(3);
+    let n = mesh.face_count();
+    let human: Vec<u32> = (0..n as u32).map(|f| u32::from(f >= 6)).collect();
+    let none = score(&mesh, &vec![0; n], &human);
+    assert_eq!((none.cd, none.rm), (None, 0.0));
+    // Rf = 1 − (largest human segment's area) = 1 − 12/18 (all faces equal).
+    assert!(close(none.rf, 6.0 / 18.0));
+    let every = score(&mesh, &(0..n as u32).collect::<Vec<_>>(), &human);
+    assert_eq!(every.rf, 0.0);
+    // Rm = 1 − 2 faces' area of 18.
+    assert!(close(every.rm, 1.0 - 2.0 / 18.0));
+    // None against Every: every pair disagrees.
+    assert_eq!(
+        one_minus_rand_index(&vec![0; n], &(0..n as u32).collect::<Vec<_>>()),
+        1.0
+    );
+}
+
+#[test]
+fn rand_index_of_a_large_every_is_exact_and_sparse() {
+    // k1 = n = 200 000: a dense k1 × k2 table would be 40 G cells.
+    let n = 200_000u32;
+    let every: Vec<u32> = (0..n).collect();
+    let halves: Vec<u32> = (0..n).map(|f| u32::from(f >= n / 2)).collect();
+    // (0 + 2 C(n/2) − 0) / C(n) = (n/2 − 1) / (n − 1).
+    let want = (f64::from(n) / 2.0 - 1.0) / (f64::from(n) - 1.0);
+    assert!(close(one_minus_rand_index(&every, &halves), want));
+    assert!(close(one_minus_rand_index(&halves, &every), want));
+}
+
+#[test]
+fn empty_and_tiny_inputs() {
+    assert_eq!(one_minus_rand_index(&[], &[]), 0.0);
+    assert_eq!(one_minus_rand_index(&[3], &[4]), 0.0);
+    let e = consistency_error(&[], &[]);
+    assert_eq!((e.gce, e.lce), (0.0, 0.0));
+    let h = hamming(&[0.0, 0.0], &[0, 1], &[0, 0]);
+    assert_eq!((h.rm, h.rf, h.hd), (0.0, 0.0, 0.0));
+    let s = score(&TriMesh::default(), &[], &[]);
+    assert_eq!((s.cd, s.hd, s.ri, s.gce), (None, 0.0, 0.0, 0.0));
+}
+
+#[test]
+#[should_panic(expected = "one label per face")]
+fn wrong_length_panics() {
+    score(&shapes::tetrahedron(), &[0, 0, 0], &[0, 0, 0, 0]);
+}
+
+#[test]
+fn evaluator_averages_and_reuses_prepared_references() {
+    let mesh = square_fan([0.25, 0.5]);
+    let humans = vec![vec![0, 0, 0, 1], vec![4, 4, 4, 4], vec![0, 1, 1, 0]];
+    let computed = [0, 0, 1, 1];
+    let pairs: Vec<Scores> = humans.iter().map(|h| score(&mesh, &computed, h)).collect();
+    assert_eq!(pairs[1].cd, None);
+    let want = Scores::mean(&pairs);
+    // CD: the mean over the two defined pairs only.
+    assert!(close(
+        want.cd.unwrap(),
+        (pairs[0].cd.unwrap() + pairs[2].cd.unwrap()) / 2.0
+    ));
+    assert!(close(
+        want.hd,
+        (pairs[0].hd + pairs[1].hd + pairs[2].hd) / 3.0
+    ));
+    let cached = MeshEvaluator::with_humans(&mesh, &humans).evaluate(&computed, &humans);
+    let fresh = MeshEvaluator::new(&mesh).evaluate(&computed, &humans);
+    assert_eq!(cached, want);
+    assert_eq!(fresh, want);
+    // A reference that differs from the prepared one at its position is
+    // prepared afresh, not confused with it.
+    let other = vec![humans[2].clone(), humans[0].clone()];
+    let ev = MeshEvaluator::with_humans(&mesh, &humans);
+    assert_eq!(
+        ev.evaluate(&computed, &other),
+        Scores::mean(&[pairs[2], pairs[0]])
+    );
+    // No references: NaN, undefined CD.
+    let none = ev.evaluate(&computed, &[]);
+    assert!(none.cd.is_none() && none.hd.is_nan());
+    // Nothing defined anywhere: None.
+    assert_eq!(ev.evaluate(&[1; 4], &humans).cd, None);
+}
+
+#[test]
+fn aggregate_is_the_mean_of_class_means() {
+    let s = |cd: Option<f64>, hd: f64| Scores {
+        cd,
+        hd,
+        rm: hd,
+        rf: 0.0,
+        ri: 0.0,
+        gce: 0.0,
+        lce: 0.0,
+    };
+    let per_mesh = [
+        ("B", s(Some(1.0), 0.1)),
+        ("A", s(None, 0.2)),
+        ("B", s(None, 0.3)),
+        ("A", s(Some(3.0), 0.4)),
+        ("B", s(Some(2.0), 0.5)),
+        ("C", s(None, 0.9)),
+    ];
+    let agg = aggregate(&per_mesh);
+    let names: Vec<&str> = agg.classes.iter().map(|c| c.class.as_str()).collect();
+    assert_eq!(names, ["A", "B", "C"]);
+    assert_eq!(agg.classes[1].meshes, 3);
+    // Class CD: A 3 (one defined), B 1.5, C undefined; ALL = (3 + 1.5) / 2.
+    assert_eq!(agg.classes[0].scores.cd, Some(3.0));
+    assert_eq!(agg.classes[1].scores.cd, Some(1.5));
+    assert_eq!(agg.classes[2].scores.cd, None);
+    assert_eq!(agg.all.cd, Some(2.25));
+    // HD: A 0.3, B 0.3, C 0.9 → 0.5 (not the mesh mean 0.4).
+    assert!(close(agg.all.hd, 0.5));
+}
+
+// ---- winding numbers -------------------------------------------------------
+
+fn wn(mesh: &TriMesh, p: [f64; 3]) -> f64 {
+    let w = winding_number(mesh, p);
+    let t = InsideTester::new(mesh).winding_number(p);
+    assert!((w - t).abs() < 1e-12, "{w} vs {t} at {p:?}");
+    w
+}
+
+#[test]
+fn winding_number_of_closed_meshes() {
+    let tet = shapes::tetrahedron();
+    assert!(close(wn(&tet, [0.0; 3]), 1.0));
+    assert!(close(wn(&tet, [0.3, 0.3, 0.3]), 1.0));
+    assert!(wn(&tet, [2.0, 0.0, 0.0]).abs() < 1e-12);
+    assert!(wn(&tet, [-0.9, -0.9, -0.9]).abs() < 1e-12); // in the box, outside the solid
+    let cube = cube();
+    assert!(close(wn(&cube, [0.5; 3]), 1.0));
+    assert!(close(wn(&cube, [0.01, 0.99, 0.5]), 1.0));
+    assert!(wn(&cube, [1.5, 0.5, 0.5]).abs() < 1e-12);
+    assert!(wn(&cube, [-3.0, 7.0, 0.2]).abs() < 1e-12);
+    // Reversed orientation: −1 inside.
+    let mut inv = cube.clone();
+    for t in &mut inv.triangles {
+        t.swap(1, 2);
+    }
+    assert!(close(wn(&inv, [0.5; 3]), -1.0));
+    assert!(!InsideTester::new(&inv).is_inside([0.5; 3]));
+}
+
+#[test]
+fn winding_number_on_the_surface_is_the_principal_value() {
+    let cube = cube();
+    // Centre of a face (on the diagonal of its two triangles): 1/2.
+    assert!(close(wn(&cube, [0.5, 0.5, 0.0]), 0.5));
+    assert!(close(wn(&cube, [0.25, 0.5, 1.0]), 0.5));
+    // Middle of an edge: interior dihedral angle π/2 over 2π = 1/4.
+    assert!(close(wn(&cube, [0.5, 0.0, 0.0]), 0.25));
+    // A corner: an octant, 1/8.
+    assert!(close(wn(&cube, [0.0, 0.0, 0.0]), 0.125));
+    let t = InsideTester::new(&cube);
+    assert!(t.is_inside([0.5, 0.5, 0.0]));
+    assert!(!t.is_inside([0.5, 0.0, 0.0]));
+}
+
+#[test]
+fn winding_number_of_an_open_cube() {
+    // Without its top: from the centre the five faces subtend 5 · 4π/6.
+    let mut open = cube();
+    open.triangles.drain(2..4);
+    let t = InsideTester::new(&open);
+    assert!(!t.is_closed());
+    assert!(close(wn(&open, [0.5; 3]), 5.0 / 6.0));
+    // Far above the opening it tends to 0 (no bounding-box shortcut here).
+    let w = wn(&open, [0.5, 0.5, 1000.0]);
+    assert!(w > 0.0 && w < 1e-5);
+    assert!(InsideTester::new(&cube()).is_closed());
+    assert!(InsideTester::new(&TriMesh::default()).is_closed());
+    assert_eq!(
+        InsideTester::new(&TriMesh::default()).winding_number([0.0; 3]),
+        0.0
+    );
+}
+
+#[test]
+fn sample_segment_spacing_and_ends() {
+    let a = [1.0, 2.0, 3.0];
+    // Length 1, step 0.25: an exact multiple, 5 points 0.25 apart.
+    let pts: Vec<_> = sample_segment(a, [1.0, 2.0, 4.0], 0.25).collect();
+    assert_eq!(
+        pts,
+        vec![
+            [1.0, 2.0, 3.0],
+            [1.0, 2.0, 3.25],
+            [1.0, 2.0, 3.5],
+            [1.0, 2.0, 3.75],
+            [1.0, 2.0, 4.0]
+        ]
+    );
+    // Length 1, step 0.3: ⌈3.33⌉ = 4 segments, 5 points 0.25 apart.
+    assert_eq!(sample_segment(a, [2.0, 2.0, 3.0], 0.3).len(), 5);
+    // Shorter than a step: just the two ends.
+    let pts: Vec<_> = sample_segment(a, [1.0, 2.1, 3.0], 1.0).collect();
+    assert_eq!(pts, vec![a, [1.0, 2.1, 3.0]]);
+    // A point: itself, once.
+    assert_eq!(sample_segment(a, a, 0.1).collect::<Vec<_>>(), vec![a]);
+}
+
+#[test]
+#[should_panic(expected = "step must be positive")]
+fn sample_segment_rejects_a_zero_step() {
+    let _ = sample_segment([0.0; 3], [1.0; 3], 0.0);
+}
+
+// ---- properties ------------------------------------------------------------
+
+/// A random segmentation of `grid(4)` (32 faces) into at most `k` labels.
+fn labels(k: u32) -> impl Strategy<Value = Vec<u32>> {
+    proptest::collection::vec(0..k, 32)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn metrics_are_invariant_under_relabelling(
+        s1 in labels(5), s2 in labels(7), mult in 1u32..1000, add in any::<u32>()
+    ) {
+        let mesh = grid(4);
+        // An injective map of the labels (mult odd keeps it injective mod 2³²).
+        let map = |s: &[u32]| -> Vec<u32> {
+            s.iter().map(|&l| l.wrapping_mul(2 * mult + 1).wrapping_add(add)).collect()
+        };
+        let a = score(&mesh, &s1, &s2);
+        let b = score(&mesh, &map(&s1), &map(&s2));
+        prop_assert_eq!(a, b);
+    }
+
+    #[test]
+    fn metrics_are_symmetric_where_the_spec_says(s1 in labels(4), s2 in labels(6)) {
+        let mesh = grid(4);
+        let a = score(&mesh, &s1, &s2);
+        let b = score(&mesh, &s2, &s1);
+        prop_assert!((a.hd - b.hd).abs() < 1e-12);
+        prop_assert!((a.rm - b.rf).abs() < 1e-12 && (a.rf - b.rm).abs() < 1e-12);
+        prop_assert_eq!(a.ri, b.ri);
+        prop_assert!((a.gce - b.gce).abs() < 1e-12 && (a.lce - b.lce).abs() < 1e-12);
+        match (a.cd, b.cd) {
+            (Some(x), Some(y)) => prop_assert!((x - y).abs() < 1e-12),
+            (x, y) => prop_assert_eq!(x, y),
+        }
+    }
+
+    #[test]
+    fn metrics_are_bounded_and_zero_on_identity(s1 in labels(4), s2 in labels(6)) {
+        let mesh = grid(4);
+        let s = score(&mesh, &s1, &s2);
+        for x in [s.hd, s.rm, s.rf, s.ri, s.gce, s.lce] {
+            prop_assert!((0.0..=1.0).contains(&x));
+        }
+        prop_assert!(s.lce <= s.gce + 1e-12);
+        prop_assert!(s.cd.map_or(true, |c| c >= 0.0));
+        let same = score(&mesh, &s1, &s1);
+        prop_assert_eq!((same.hd, same.ri, same.gce, same.lce), (0.0, 0.0, 0.0, 0.0));
+        prop_assert!(same.cd.map_or(true, |c| c == 0.0));
+    }
+
+    #[test]
+    fn tester_matches_the_plain_sum(x in -1.0f64..2.0, y in -1.0f64..2.0, z in -1.0f64..2.0) {
+        let cube = cube();
+        let t = InsideTester::new(&cube);
+        let w = winding_number(&cube, [x, y, z]);
+        prop_assert!((t.winding_number([x, y, z]) - w).abs() < 1e-12);
+        // Off the surface of a closed mesh the value is an integer.
+        let inside = (0.0..=1.0).contains(&x) && (0.0..=1.0).contains(&y) && (0.0..=1.0).contains(&z);
+        let boundary = [x, y, z].iter().any(|&c| c.abs() < 1e-9 || (c - 1.0).abs() < 1e-9);
+        if !boundary {
+            let want = if inside { 1.0 } else { 0.0 };
+            prop_assert!((w - want).abs() < 1e-9, "{} at {:?}", w, [x, y, z]);
+        }
+    }
+
+    #[test]
+    fn samples_are_evenly_spaced(
+        a in proptest::array::uniform3(-10.0f64..10.0),
+        b in proptest::array::uniform3(-10.0f64..10.0),
+        step in 0.05f64..5.0,
+    ) {
+        let pts: Vec<_> = sample_segment(a, b, step).collect();
+        prop_assert_eq!(pts[0], a);
+        prop_assert_eq!(*pts.last().unwrap(), b);
+        let len = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2) + (b[2] - a[2]).powi(2)).sqrt();
+        prop_assert_eq!(pts.len(), (len / step).ceil().max(1.0) as usize + 1);
+        for w in pts.windows(2) {
+            let d = ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)
+                + (w[1][2] - w[0][2]).powi(2)).sqrt();
+            prop_assert!(d <= step * (1.0 + 1e-9));
+        }
+    }
+}
