@@ -8,8 +8,8 @@
 //!
 //! The data folder is `$BFG_PSB`, else `../shared/data/psb`, else
 //! `target/psb`; without one the example says so and exits. Meshes are
-//! scored in parallel (rayon); the timings printed are summed over meshes
-//! (CPU time of the phase) and the wall time of the whole run.
+//! scored in parallel (rayon); the timings printed are the thread CPU time of
+//! each phase summed over meshes, and the wall time of the whole run.
 
 use bfg_mesh::eval::{aggregate, relabel, MeshEvaluator, Scores};
 use bfg_mesh::TriMesh;
@@ -101,6 +101,35 @@ fn read_humans(root: &Path, id: u32, faces: usize) -> Result<Vec<Vec<u32>>, Stri
         .collect()
 }
 
+/// A stopwatch of the calling thread's CPU time (Linux
+/// `/proc/thread-self/schedstat`, nanoseconds on the CPU), so that other
+/// processes on a shared machine do not inflate the figures; wall time where
+/// that file is missing.
+struct Clock {
+    cpu: Option<u64>,
+    wall: Instant,
+}
+
+fn thread_cpu_ns() -> Option<u64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    s.split_whitespace().next()?.parse().ok()
+}
+
+impl Clock {
+    fn start() -> Clock {
+        Clock {
+            cpu: thread_cpu_ns(),
+            wall: Instant::now(),
+        }
+    }
+    fn elapsed(&self) -> Duration {
+        match (self.cpu, thread_cpu_ns()) {
+            (Some(a), Some(b)) => Duration::from_nanos(b.saturating_sub(a)),
+            _ => self.wall.elapsed(),
+        }
+    }
+}
+
 struct MeshResult {
     class: String,
     none: Scores,
@@ -139,18 +168,18 @@ fn main() {
     let results: Vec<MeshResult> = meshes
         .par_iter()
         .map(|(id, class)| {
-            let t = Instant::now();
+            let t = Clock::start();
             let mesh = read_off(&root.join("off").join(format!("{id}.off"))).unwrap();
             let humans = read_humans(&root, *id, mesh.face_count()).unwrap();
             let t_read = t.elapsed();
-            let t = Instant::now();
+            let t = Clock::start();
             let ev = MeshEvaluator::with_humans(&mesh, &humans);
             let t_prepare = t.elapsed();
             let n = mesh.face_count();
-            let t = Instant::now();
+            let t = Clock::start();
             let none = ev.evaluate(&vec![0; n], &humans);
             let t_none = t.elapsed();
-            let t = Instant::now();
+            let t = Clock::start();
             let every = ev.evaluate(&(0..n as u32).collect::<Vec<_>>(), &humans);
             let t_every = t.elapsed();
             MeshResult {
@@ -168,7 +197,7 @@ fn main() {
     let wall = wall.elapsed();
     let sum = |f: fn(&MeshResult) -> Duration| results.iter().map(f).sum::<Duration>();
     println!(
-        "{} human segmentations; CPU time summed over meshes: read {:.2?}, prepare {:.2?}, \
+        "{} human segmentations; thread CPU time summed over meshes: read {:.2?}, prepare {:.2?}, \
          evaluate None {:.2?}, evaluate Every {:.2?}; wall {:.2?} on {} threads",
         results.iter().map(|r| r.humans).sum::<usize>(),
         sum(|r| r.t_read),

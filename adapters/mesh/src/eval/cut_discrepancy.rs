@@ -2,7 +2,7 @@
 //! the other, along the mesh edges.
 
 use crate::TriMesh;
-use std::cmp::Ordering;
+use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
 /// The mesh edges with their faces, and the vertex adjacency weighted by
@@ -110,45 +110,31 @@ pub(crate) fn cut_vertices(g: &EdgeGraph, labels: &[u32]) -> Vec<u32> {
         .collect()
 }
 
-/// A heap entry ordered so that [`BinaryHeap`] pops the smallest distance.
-#[derive(Clone, Copy, PartialEq)]
-struct Item(f64, u32);
-
-impl Eq for Item {}
-
-impl Ord for Item {
-    fn cmp(&self, other: &Self) -> Ordering {
-        other.0.total_cmp(&self.0).then(other.1.cmp(&self.1))
-    }
-}
-
-impl PartialOrd for Item {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-
 /// Multi-source Dijkstra: the shortest-path length along mesh edges
 /// (Euclidean lengths) from every vertex to the nearest of `sources`;
 /// infinity where no source is reachable. O(E log V).
+///
+/// Distances are non-negative, so their IEEE bit patterns order like the
+/// numbers and the heap compares plain integers.
 pub(crate) fn distances_to(g: &EdgeGraph, sources: &[u32]) -> Vec<f64> {
     let mut dist = vec![f64::INFINITY; g.vertex_count()];
-    let mut heap = BinaryHeap::with_capacity(sources.len());
     for &s in sources {
         dist[s as usize] = 0.0;
-        heap.push(Item(0.0, s));
     }
-    while let Some(Item(d, v)) = heap.pop() {
-        if d > dist[v as usize] {
+    let mut heap: BinaryHeap<Reverse<(u64, u32)>> =
+        sources.iter().map(|&s| Reverse((0u64, s))).collect();
+    while let Some(Reverse((bits, v))) = heap.pop() {
+        let d = f64::from_bits(bits);
+        let v = v as usize;
+        if d > dist[v] {
             continue;
         }
-        let v = v as usize;
         for k in g.offsets[v]..g.offsets[v + 1] {
-            let w = g.targets[k];
+            let w = g.targets[k] as usize;
             let nd = d + g.lengths[k];
-            if nd < dist[w as usize] {
-                dist[w as usize] = nd;
-                heap.push(Item(nd, w));
+            if nd < dist[w] {
+                dist[w] = nd;
+                heap.push(Reverse((nd.to_bits(), w as u32)));
             }
         }
     }

@@ -84,9 +84,27 @@ pub(crate) struct Dense {
 }
 
 impl Dense {
+    /// The same result as [`relabel`]; in O(n + max) with a lookup table
+    /// when the largest label is below `4n + 64`, else by sorting.
     pub(crate) fn new(labels: &[u32]) -> Dense {
-        let (labels, k) = relabel(labels);
-        Dense { labels, k }
+        let max = labels.iter().copied().max().unwrap_or(0) as usize;
+        if max >= 4 * labels.len() + 64 {
+            let (labels, k) = relabel(labels);
+            return Dense { labels, k };
+        }
+        let mut id = vec![u32::MAX; max + 1];
+        for &l in labels {
+            id[l as usize] = 0;
+        }
+        let mut k = 0u32;
+        for slot in id.iter_mut().filter(|s| **s == 0) {
+            *slot = k;
+            k += 1;
+        }
+        Dense {
+            labels: labels.iter().map(|&l| id[l as usize]).collect(),
+            k: k as usize,
+        }
     }
 }
 
@@ -277,7 +295,8 @@ struct Prepared {
 /// [`MeshEvaluator::evaluate`] costs one search for the computed side plus
 /// O(F + E) per reference.
 ///
-/// Memory: about `60 F + 8 V` bytes for the mesh data, plus `4 F + 8 V` per
+/// Memory: about `80 F + 8 V` bytes for the mesh data (on a closed manifold,
+/// `E = 1.5 F`), plus at most `8 F + 12 V` per
 /// prepared reference.
 ///
 /// ```

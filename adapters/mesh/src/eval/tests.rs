@@ -469,6 +469,17 @@ proptest! {
     }
 
     #[test]
+    fn dense_relabelling_matches_the_sorting_one(
+        small in proptest::collection::vec(0u32..50, 0..40),
+        big in proptest::collection::vec(any::<u32>(), 0..40),
+    ) {
+        for s in [&small, &big] {
+            let d = Dense::new(s);
+            prop_assert_eq!((d.labels, d.k), relabel(s));
+        }
+    }
+
+    #[test]
     fn metrics_are_symmetric_where_the_spec_says(s1 in labels(4), s2 in labels(6)) {
         let mesh = grid(4);
         let a = score(&mesh, &s1, &s2);
