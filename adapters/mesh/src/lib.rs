@@ -13,5 +13,7 @@ pub mod report;
 pub mod shapes;
 pub mod write;
 
+pub use dual::{dual_graph, DualKind};
 pub use error::{Location, MeshError};
 pub use mesh::TriMesh;
+pub use report::{report, MeshReport};

@@ -1,1 +1,781 @@
-//! (in progress)
+//! The mesh report of SPEC §1.4: what a triangle soup actually is.
+//!
+//! [`report`] counts vertices, faces and edges, splits the mesh into connected
+//! components, finds boundary, non-manifold and inconsistently oriented edges,
+//! non-manifold vertices, isolated vertices, degenerate faces and duplicate
+//! positions, and gives the genus of every component that is a closed,
+//! manifold, orientable surface.
+
+use std::fmt;
+
+use crate::TriMesh;
+
+/// What a triangle mesh is: counts, defects and the genus of its components.
+///
+/// Built by [`report`]. All counts are exact; nothing is repaired.
+#[derive(Clone, Debug, PartialEq, Eq, Default)]
+pub struct MeshReport {
+    /// Number of vertices (`positions.len()`), isolated ones included.
+    pub vertices: usize,
+    /// Number of faces (`triangles.len()`), degenerate ones included.
+    pub faces: usize,
+    /// Number of distinct edges: unordered pairs `{a, b}`, `a != b`, that are
+    /// a side of at least one face.
+    pub edges: usize,
+    /// Number of connected components of the faces (two faces are connected
+    /// when they share a vertex, transitively). Isolated vertices are not
+    /// components; they are counted in [`MeshReport::isolated_vertices`].
+    pub components: usize,
+    /// Edges that are a side of exactly one face (the boundary).
+    pub boundary_edges: usize,
+    /// Edges that are a side of three or more faces.
+    pub non_manifold_edges: usize,
+    /// Edges with exactly two faces that both traverse it in the same
+    /// direction, so their windings disagree. Zero on a consistently oriented
+    /// mesh; a component can be orientable and still have such edges (some of
+    /// its faces are flipped).
+    pub misoriented_edges: usize,
+    /// Vertices used by at least one face whose faces do not form a single
+    /// fan: the faces around the vertex, joined across edges that have exactly
+    /// two faces, fall apart into more than one group (a "bow tie"), or the
+    /// vertex lies on a non-manifold edge. Corners of faces with a repeated
+    /// index are left out of this test.
+    pub non_manifold_vertices: usize,
+    /// Vertices not used by any face.
+    pub isolated_vertices: usize,
+    /// Faces with a repeated corner index or an area of exactly zero (the
+    /// cross product of two sides is the zero vector, e.g. three collinear
+    /// corners).
+    pub degenerate_faces: usize,
+    /// Faces with a repeated corner index (a subset of
+    /// [`MeshReport::degenerate_faces`]); they make a mesh non-manifold.
+    pub repeated_index_faces: usize,
+    /// Vertices whose position is bit-identical to that of a vertex with a
+    /// smaller id (so `0.0` and `-0.0` differ). Each group of `k` equal
+    /// positions counts `k - 1`.
+    pub duplicate_positions: usize,
+    /// Genus of each component, components ordered by their smallest vertex
+    /// id. `Some(g)` from `χ = V − E + F = 2 − 2g` when the component is
+    /// closed (no boundary edge), manifold (no non-manifold edge or vertex,
+    /// no face with a repeated index) and orientable (its faces can be given
+    /// consistent windings; they need not have them already); `None`
+    /// otherwise.
+    pub genus: Vec<Option<u32>>,
+}
+
+impl MeshReport {
+    /// The sum of the genera of all components when every one is known
+    /// (`Some(0)` for a mesh without faces), else `None`.
+    ///
+    /// ```
+    /// let r = bfg_mesh::report::report(&bfg_mesh::shapes::torus(12, 8, 2.0, 0.5));
+    /// assert_eq!(r.genus_total(), Some(1));
+    /// ```
+    pub fn genus_total(&self) -> Option<u32> {
+        self.genus.iter().copied().sum()
+    }
+
+    /// Whether the mesh is a closed 2-manifold: it has at least one face,
+    /// every edge has exactly two faces, every used vertex has a single fan
+    /// of faces, no face repeats an index, and no vertex is isolated.
+    /// Orientation is not required (see [`MeshReport::genus`] for that).
+    ///
+    /// ```
+    /// use bfg_mesh::{report::report, shapes, TriMesh};
+    /// assert!(report(&shapes::tetrahedron()).is_closed_manifold());
+    /// let one = TriMesh::new(
+    ///     vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+    ///     vec![[0, 1, 2]],
+    /// ).unwrap();
+    /// assert!(!report(&one).is_closed_manifold());
+    /// ```
+    pub fn is_closed_manifold(&self) -> bool {
+        self.faces > 0
+            && self.boundary_edges == 0
+            && self.non_manifold_edges == 0
+            && self.non_manifold_vertices == 0
+            && self.isolated_vertices == 0
+            && self.repeated_index_faces == 0
+    }
+}
+
+/// A short multi-line summary, as `bfg info` prints it.
+///
+/// ```
+/// let r = bfg_mesh::report::report(&bfg_mesh::shapes::tetrahedron());
+/// let s = r.to_string();
+/// assert!(s.contains("vertices   4"));
+/// assert!(s.contains("genus 0"));
+/// ```
+impl fmt::Display for MeshReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(
+            f,
+            "vertices   {} ({} isolated, {} non-manifold, {} duplicate positions)",
+            self.vertices,
+            self.isolated_vertices,
+            self.non_manifold_vertices,
+            self.duplicate_positions
+        )?;
+        writeln!(
+            f,
+            "faces      {} ({} degenerate)",
+            self.faces, self.degenerate_faces
+        )?;
+        writeln!(
+            f,
+            "edges      {} ({} boundary, {} non-manifold, {} misoriented)",
+            self.edges, self.boundary_edges, self.non_manifold_edges, self.misoriented_edges
+        )?;
+        write!(f, "components {}", self.components)?;
+        const SHOWN: usize = 8;
+        if !self.genus.is_empty() {
+            write!(f, ", genus ")?;
+            for (i, g) in self.genus.iter().take(SHOWN).enumerate() {
+                if i > 0 {
+                    write!(f, ", ")?;
+                }
+                match g {
+                    Some(g) => write!(f, "{g}")?,
+                    None => write!(f, "?")?,
+                }
+            }
+            if self.genus.len() > SHOWN {
+                write!(f, ", … ({} more)", self.genus.len() - SHOWN)?;
+            }
+            if self.genus.len() > 1 {
+                match self.genus_total() {
+                    Some(t) => write!(f, " (total {t})")?,
+                    None => write!(f, " (total unknown)")?,
+                }
+            }
+        }
+        writeln!(f)?;
+        write!(
+            f,
+            "closed manifold: {}",
+            if self.is_closed_manifold() {
+                "yes"
+            } else {
+                "no"
+            }
+        )
+    }
+}
+
+/// Reports what `mesh` is (SPEC §1.4).
+///
+/// Accepts any triangle soup, including indices out of range (such faces are
+/// counted as degenerate and otherwise ignored; [`TriMesh::new`] and the
+/// readers never produce them).
+///
+/// Cost: O(V log V) for the duplicate positions (a sort of the vertex ids
+/// by position) plus O(V + F) for the rest (edges are grouped by a counting
+/// sort on their smaller endpoint, then each vertex's short list is sorted),
+/// and O(V + F) memory (about 40 bytes per face). No hashing.
+///
+/// ```
+/// use bfg_mesh::{report::report, shapes};
+/// let r = report(&shapes::tetrahedron());
+/// assert_eq!((r.vertices, r.edges, r.faces), (4, 6, 4));
+/// assert_eq!(r.genus, vec![Some(0)]);
+/// assert!(r.is_closed_manifold());
+/// ```
+pub fn report(mesh: &TriMesh) -> MeshReport {
+    let n = mesh.positions.len();
+    let nf = mesh.triangles.len();
+    // Faces whose indices are all in range and distinct take part in topology.
+    let mut degenerate_faces = 0;
+    let mut repeated_index_faces = 0;
+    let proper: Vec<bool> = mesh
+        .triangles
+        .iter()
+        .map(|t| {
+            let in_range = t.iter().all(|&i| (i as usize) < n);
+            let distinct = t[0] != t[1] && t[1] != t[2] && t[0] != t[2];
+            if !in_range || !distinct {
+                degenerate_faces += 1;
+                repeated_index_faces += 1;
+                return false;
+            }
+            if zero_area(t.map(|i| mesh.positions[i as usize])) {
+                degenerate_faces += 1;
+            }
+            true
+        })
+        .collect();
+
+    // Used vertices and vertex components (union-find over face corners).
+    let mut used = vec![false; n];
+    let mut uf = UnionFind::new(n);
+    for t in mesh.triangles.iter() {
+        if t.iter().any(|&i| i as usize >= n) {
+            continue;
+        }
+        let [a, b, c] = t.map(|i| i as usize);
+        used[a] = true;
+        used[b] = true;
+        used[c] = true;
+        uf.union(a, b);
+        uf.union(b, c);
+    }
+    let isolated_vertices = used.iter().filter(|&&u| !u).count();
+    // Component id per used vertex, numbered by smallest vertex id.
+    let mut comp_of_root = vec![u32::MAX; n];
+    let mut comp = vec![u32::MAX; n];
+    let mut components = 0usize;
+    for v in 0..n {
+        if !used[v] {
+            continue;
+        }
+        let r = uf.find(v);
+        if comp_of_root[r] == u32::MAX {
+            comp_of_root[r] = components as u32;
+            components += 1;
+        }
+        comp[v] = comp_of_root[r];
+    }
+    drop(comp_of_root);
+    drop(uf);
+
+    let mut per = vec![ComponentCounts::default(); components];
+    for v in 0..n {
+        if used[v] {
+            per[comp[v] as usize].vertices += 1;
+        }
+    }
+    for (f, t) in mesh.triangles.iter().enumerate() {
+        if t.iter().any(|&i| i as usize >= n) {
+            continue;
+        }
+        let c = &mut per[comp[t[0] as usize] as usize];
+        c.faces += 1;
+        if !proper[f] {
+            c.broken = true;
+        }
+    }
+
+    // Edges, with corner and orientation unions across manifold edges.
+    let sides = EdgeSides::new(mesh);
+    let mut corners = UnionFind::new(3 * nf);
+    let mut orient = ParityUnionFind::new(nf);
+    let mut boundary_edges = 0;
+    let mut non_manifold_edges = 0;
+    let mut misoriented_edges = 0;
+    for e in 0..sides.edge_count() {
+        let (lo, hi) = sides.endpoints(e);
+        let group = sides.sides(e);
+        let c = &mut per[comp[lo as usize] as usize];
+        c.edges += 1;
+        match group.len() {
+            1 => {
+                boundary_edges += 1;
+                c.broken = true;
+            }
+            2 => {
+                let (s, t) = (group[0], group[1]);
+                if s.forward == t.forward {
+                    misoriented_edges += 1;
+                }
+                let (f, g) = (s.face as usize, t.face as usize);
+                if f != g && proper[f] && proper[g] {
+                    let corner = |face: usize, v: u32| {
+                        let tri = mesh.triangles[face];
+                        3 * face + tri.iter().position(|&x| x == v).unwrap_or(0)
+                    };
+                    corners.union(corner(f, lo), corner(g, lo));
+                    corners.union(corner(f, hi), corner(g, hi));
+                    if !orient.relate(f, g, s.forward == t.forward) {
+                        c.broken = true;
+                    }
+                }
+            }
+            _ => {
+                non_manifold_edges += 1;
+                c.broken = true;
+            }
+        }
+    }
+    drop(sides);
+
+    // A used vertex is manifold when all its proper corners share one class.
+    let mut class = vec![u32::MAX; n];
+    let mut bad_vertex = vec![false; n];
+    for (f, t) in mesh.triangles.iter().enumerate() {
+        if !proper[f] {
+            continue;
+        }
+        for (k, &v) in t.iter().enumerate() {
+            let r = corners.find(3 * f + k) as u32;
+            let slot = &mut class[v as usize];
+            if *slot == u32::MAX {
+                *slot = r;
+            } else if *slot != r {
+                bad_vertex[v as usize] = true;
+            }
+        }
+    }
+    let mut non_manifold_vertices = 0;
+    for v in 0..n {
+        if bad_vertex[v] {
+            non_manifold_vertices += 1;
+            per[comp[v] as usize].broken = true;
+        }
+    }
+
+    let genus = per
+        .iter()
+        .map(|c| {
+            if c.broken {
+                return None;
+            }
+            let chi = c.vertices as i64 - c.edges as i64 + c.faces as i64;
+            if chi > 2 || chi % 2 != 0 {
+                return None;
+            }
+            u32::try_from((2 - chi) / 2).ok()
+        })
+        .collect();
+
+    MeshReport {
+        vertices: n,
+        faces: nf,
+        edges: per.iter().map(|c| c.edges).sum(),
+        components,
+        boundary_edges,
+        non_manifold_edges,
+        misoriented_edges,
+        non_manifold_vertices,
+        isolated_vertices,
+        degenerate_faces,
+        duplicate_positions: duplicate_positions(&mesh.positions),
+        genus,
+        repeated_index_faces,
+    }
+}
+
+/// Per-component tallies; `broken` when the component is not a closed,
+/// manifold, orientable surface.
+#[derive(Clone, Copy, Default)]
+struct ComponentCounts {
+    vertices: usize,
+    edges: usize,
+    faces: usize,
+    broken: bool,
+}
+
+/// Whether the cross product of two sides is exactly zero.
+fn zero_area([a, b, c]: [[f64; 3]; 3]) -> bool {
+    let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+    let v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+    u[1] * v[2] - u[2] * v[1] == 0.0
+        && u[2] * v[0] - u[0] * v[2] == 0.0
+        && u[0] * v[1] - u[1] * v[0] == 0.0
+}
+
+/// Vertices whose position bits equal those of a smaller id.
+fn duplicate_positions(positions: &[[f64; 3]]) -> usize {
+    let mut keys: Vec<[u64; 3]> = positions.iter().map(|p| p.map(f64::to_bits)).collect();
+    keys.sort_unstable();
+    keys.windows(2).filter(|w| w[0] == w[1]).count()
+}
+
+/// One side of a face, as stored in [`EdgeSides`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Side {
+    /// The face.
+    pub face: u32,
+    /// Whether the face traverses the edge from its smaller endpoint to its
+    /// larger one.
+    pub forward: bool,
+}
+
+/// The sides of all faces grouped by edge: edges sorted by `(lo, hi)`, and
+/// within an edge its sides sorted by face. Sides `(a, a)` of faces with a
+/// repeated index and faces with an index out of range are left out.
+///
+/// Built in O(V + F) plus the sort of each vertex's list of higher
+/// neighbours (counting sort on the smaller endpoint).
+pub(crate) struct EdgeSides {
+    /// `starts[e]..starts[e + 1]` are the sides of edge `e`.
+    starts: Vec<usize>,
+    /// Endpoints `(lo, hi)` of each edge.
+    ends: Vec<(u32, u32)>,
+    sides: Vec<Side>,
+}
+
+impl EdgeSides {
+    pub(crate) fn new(mesh: &TriMesh) -> EdgeSides {
+        let n = mesh.positions.len();
+        let valid = |t: &[u32; 3]| t.iter().all(|&i| (i as usize) < n);
+        // Counting sort of the sides by their smaller endpoint.
+        let mut offsets = vec![0usize; n + 1];
+        for t in mesh.triangles.iter().filter(|t| valid(t)) {
+            for k in 0..3 {
+                let (a, b) = (t[k], t[(k + 1) % 3]);
+                if a != b {
+                    offsets[a.min(b) as usize + 1] += 1;
+                }
+            }
+        }
+        for v in 0..n {
+            offsets[v + 1] += offsets[v];
+        }
+        let total = offsets[n];
+        let mut cursor = offsets.clone();
+        // (hi, face, forward) per side.
+        let mut raw = vec![(0u32, 0u32, false); total];
+        for (f, t) in mesh.triangles.iter().enumerate() {
+            if !valid(t) {
+                continue;
+            }
+            for k in 0..3 {
+                let (a, b) = (t[k], t[(k + 1) % 3]);
+                if a != b {
+                    let lo = a.min(b) as usize;
+                    raw[cursor[lo]] = (a.max(b), f as u32, a < b);
+                    cursor[lo] += 1;
+                }
+            }
+        }
+        drop(cursor);
+        let mut starts = Vec::with_capacity(total / 2 + 1);
+        let mut ends = Vec::with_capacity(total / 2);
+        for lo in 0..n {
+            let list = &mut raw[offsets[lo]..offsets[lo + 1]];
+            list.sort_unstable();
+            let base = offsets[lo];
+            for (i, s) in list.iter().enumerate() {
+                if i == 0 || list[i - 1].0 != s.0 {
+                    starts.push(base + i);
+                    ends.push((lo as u32, s.0));
+                }
+            }
+        }
+        starts.push(total);
+        let sides = raw
+            .into_iter()
+            .map(|(_, face, forward)| Side { face, forward })
+            .collect();
+        EdgeSides {
+            starts,
+            ends,
+            sides,
+        }
+    }
+
+    pub(crate) fn edge_count(&self) -> usize {
+        self.ends.len()
+    }
+
+    pub(crate) fn endpoints(&self, e: usize) -> (u32, u32) {
+        self.ends[e]
+    }
+
+    pub(crate) fn sides(&self, e: usize) -> &[Side] {
+        &self.sides[self.starts[e]..self.starts[e + 1]]
+    }
+}
+
+/// Union-find with path halving and union by size.
+struct UnionFind {
+    parent: Vec<u32>,
+    size: Vec<u32>,
+}
+
+impl UnionFind {
+    fn new(n: usize) -> Self {
+        UnionFind {
+            parent: (0..n as u32).collect(),
+            size: vec![1; n],
+        }
+    }
+
+    fn find(&mut self, mut x: usize) -> usize {
+        while self.parent[x] as usize != x {
+            let p = self.parent[x] as usize;
+            self.parent[x] = self.parent[p];
+            x = p;
+        }
+        x
+    }
+
+    fn union(&mut self, a: usize, b: usize) {
+        let (mut a, mut b) = (self.find(a), self.find(b));
+        if a == b {
+            return;
+        }
+        if self.size[a] < self.size[b] {
+            std::mem::swap(&mut a, &mut b);
+        }
+        self.parent[b] = a as u32;
+        self.size[a] += self.size[b];
+    }
+}
+
+/// Union-find that also tracks, for each element, whether it is flipped
+/// relative to its root; used to decide orientability.
+struct ParityUnionFind {
+    parent: Vec<u32>,
+    /// Parity of the element relative to its parent.
+    parity: Vec<bool>,
+    size: Vec<u32>,
+}
+
+impl ParityUnionFind {
+    fn new(n: usize) -> Self {
+        ParityUnionFind {
+            parent: (0..n as u32).collect(),
+            parity: vec![false; n],
+            size: vec![1; n],
+        }
+    }
+
+    /// Root of `x` and the parity of `x` relative to it (with full path
+    /// compression, done in two passes to stay iterative).
+    fn find(&mut self, x: usize) -> (usize, bool) {
+        let mut root = x;
+        let mut acc = false;
+        while self.parent[root] as usize != root {
+            acc ^= self.parity[root];
+            root = self.parent[root] as usize;
+        }
+        // Second pass: point every node on the path at the root.
+        let mut cur = x;
+        let mut par = acc;
+        while self.parent[cur] as usize != root && cur != root {
+            let next = self.parent[cur] as usize;
+            let next_par = par ^ self.parity[cur];
+            self.parent[cur] = root as u32;
+            self.parity[cur] = par;
+            cur = next;
+            par = next_par;
+        }
+        (root, acc)
+    }
+
+    /// Records that `a` and `b` differ in flip by `differ`; returns `false`
+    /// when that contradicts what is already known.
+    fn relate(&mut self, a: usize, b: usize, differ: bool) -> bool {
+        let (ra, pa) = self.find(a);
+        let (rb, pb) = self.find(b);
+        if ra == rb {
+            return (pa ^ pb) == differ;
+        }
+        let (big, small) = if self.size[ra] >= self.size[rb] {
+            (ra, rb)
+        } else {
+            (rb, ra)
+        };
+        self.parent[small] = big as u32;
+        self.parity[small] = pa ^ pb ^ differ;
+        self.size[big] += self.size[small];
+        true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shapes;
+
+    fn mesh(positions: Vec<[f64; 3]>, triangles: Vec<[u32; 3]>) -> TriMesh {
+        TriMesh::new(positions, triangles).unwrap()
+    }
+
+    /// Distinct positions on the moment curve (no three collinear).
+    fn points(n: usize) -> Vec<[f64; 3]> {
+        (0..n)
+            .map(|i| {
+                let t = i as f64 + 1.0;
+                [t, t * t, t * t * t]
+            })
+            .collect()
+    }
+
+    #[test]
+    fn tetrahedron_is_a_sphere() {
+        let r = report(&shapes::tetrahedron());
+        assert_eq!((r.vertices, r.edges, r.faces, r.components), (4, 6, 4, 1));
+        assert_eq!(
+            r.boundary_edges + r.non_manifold_edges + r.misoriented_edges,
+            0
+        );
+        assert_eq!(r.non_manifold_vertices + r.isolated_vertices, 0);
+        assert_eq!(r.degenerate_faces + r.duplicate_positions, 0);
+        assert_eq!(r.genus, vec![Some(0)]);
+        assert_eq!(r.genus_total(), Some(0));
+        assert!(r.is_closed_manifold());
+    }
+
+    #[test]
+    fn flipped_face_is_misoriented_but_orientable() {
+        let mut m = shapes::tetrahedron();
+        m.triangles[0].swap(1, 2);
+        let r = report(&m);
+        assert_eq!(r.misoriented_edges, 3);
+        assert_eq!(r.genus, vec![Some(0)]);
+        assert!(r.is_closed_manifold());
+    }
+
+    #[test]
+    fn single_triangle_has_boundary() {
+        let r = report(&mesh(points(3), vec![[0, 1, 2]]));
+        assert_eq!((r.edges, r.boundary_edges, r.components), (3, 3, 1));
+        assert_eq!(r.genus, vec![None]);
+        assert_eq!(r.genus_total(), None);
+        assert!(!r.is_closed_manifold());
+    }
+
+    #[test]
+    fn pillow_of_two_faces_is_a_sphere() {
+        let r = report(&mesh(points(3), vec![[0, 1, 2], [0, 2, 1]]));
+        assert_eq!((r.edges, r.boundary_edges, r.misoriented_edges), (3, 0, 0));
+        assert_eq!(r.genus, vec![Some(0)]);
+    }
+
+    #[test]
+    fn components_and_isolated_vertices() {
+        // Tetrahedron on 0..4, vertex 4 isolated, tetrahedron on 5..9.
+        let t = shapes::tetrahedron().triangles;
+        let mut tris = t.clone();
+        tris.extend(t.iter().map(|f| f.map(|i| i + 5)));
+        let r = report(&mesh(points(9), tris));
+        assert_eq!(r.components, 2);
+        assert_eq!(r.isolated_vertices, 1);
+        assert_eq!(r.edges, 12);
+        assert_eq!(r.genus, vec![Some(0), Some(0)]);
+        assert_eq!(r.genus_total(), Some(0));
+        assert!(
+            !r.is_closed_manifold(),
+            "an isolated vertex is not a surface"
+        );
+    }
+
+    #[test]
+    fn bow_tie_vertex_is_non_manifold() {
+        // Two tetrahedra sharing vertex 0 only.
+        let t = shapes::tetrahedron().triangles;
+        let mut tris = t.clone();
+        tris.extend(t.iter().map(|f| f.map(|i| if i == 0 { 0 } else { i + 3 })));
+        let r = report(&mesh(points(7), tris));
+        assert_eq!(r.components, 1);
+        assert_eq!(r.non_manifold_vertices, 1);
+        assert_eq!(r.boundary_edges + r.non_manifold_edges, 0);
+        assert_eq!(r.genus, vec![None]);
+        assert!(!r.is_closed_manifold());
+    }
+
+    #[test]
+    fn three_faces_on_one_edge() {
+        let r = report(&mesh(points(5), vec![[0, 1, 2], [1, 0, 3], [0, 1, 4]]));
+        assert_eq!(r.edges, 7);
+        assert_eq!(r.non_manifold_edges, 1);
+        assert_eq!(r.boundary_edges, 6);
+        // Both ends of the shared edge lie on a non-manifold edge.
+        assert_eq!(r.non_manifold_vertices, 2);
+        assert_eq!(r.genus, vec![None]);
+    }
+
+    #[test]
+    fn degenerate_faces_and_duplicate_positions() {
+        let positions = vec![
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [2.0, 0.0, 0.0], // collinear with 0 and 1
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 0.0],  // duplicate of 0
+            [0.0, 0.0, 0.0],  // duplicate of 0
+            [-0.0, 0.0, 0.0], // not bit-identical
+        ];
+        let tris = vec![[0, 1, 2], [0, 0, 3], [0, 1, 3]];
+        let r = report(&mesh(positions, tris));
+        assert_eq!(r.degenerate_faces, 2);
+        assert_eq!(r.repeated_index_faces, 1);
+        assert_eq!(r.duplicate_positions, 2);
+        assert_eq!(r.isolated_vertices, 3);
+        // {0,0} is not an edge: 01 12 20 03 13.
+        assert_eq!(r.edges, 5);
+        assert_eq!(r.genus, vec![None]);
+    }
+
+    #[test]
+    fn projective_plane_has_no_genus() {
+        // The 6-vertex RP^2: closed, manifold, chi = 1, non-orientable.
+        let tris = [
+            [1, 2, 3],
+            [1, 3, 4],
+            [1, 4, 5],
+            [1, 5, 6],
+            [1, 6, 2],
+            [2, 3, 5],
+            [3, 4, 6],
+            [4, 5, 2],
+            [5, 6, 3],
+            [6, 2, 4],
+        ]
+        .map(|t: [u32; 3]| t.map(|i| i - 1));
+        let r = report(&mesh(points(6), tris.to_vec()));
+        assert_eq!((r.vertices, r.edges, r.faces), (6, 15, 10));
+        assert!(r.is_closed_manifold());
+        assert_eq!(r.genus, vec![None]);
+    }
+
+    #[test]
+    fn klein_bottle_is_caught_by_orientation() {
+        // A 6 x 6 grid glued as a torus in j and with a flip in i: chi = 0,
+        // so only the orientation test can tell it from a torus.
+        let (m, n) = (6u32, 6u32);
+        let vid = |i: u32, j: u32| {
+            if i == m {
+                (n - j % n) % n
+            } else {
+                i * n + j % n
+            }
+        };
+        let mut tris = Vec::new();
+        for i in 0..m {
+            for j in 0..n {
+                let a = vid(i, j);
+                let b = vid(i + 1, j);
+                let c = vid(i + 1, j + 1);
+                let d = vid(i, j + 1);
+                tris.push([a, b, c]);
+                tris.push([a, c, d]);
+            }
+        }
+        let r = report(&mesh(points((m * n) as usize), tris));
+        assert_eq!(r.vertices as i64 - r.edges as i64 + r.faces as i64, 0);
+        assert!(r.is_closed_manifold(), "{r}");
+        assert_eq!(r.genus, vec![None]);
+    }
+
+    #[test]
+    fn torus_has_genus_one() {
+        let r = report(&shapes::torus(10, 6, 3.0, 1.0));
+        assert!(r.is_closed_manifold());
+        assert_eq!(r.genus, vec![Some(1)]);
+        assert_eq!(r.misoriented_edges, 0);
+    }
+
+    #[test]
+    fn empty_mesh() {
+        let r = report(&TriMesh::default());
+        assert_eq!(r.components, 0);
+        assert_eq!(r.genus_total(), Some(0));
+        assert!(!r.is_closed_manifold());
+    }
+
+    #[test]
+    fn display_lists_the_counts() {
+        let s = report(&shapes::tetrahedron()).to_string();
+        assert_eq!(
+            s,
+            "vertices   4 (0 isolated, 0 non-manifold, 0 duplicate positions)\n\
+             faces      4 (0 degenerate)\n\
+             edges      6 (0 boundary, 0 non-manifold, 0 misoriented)\n\
+             components 1, genus 0\n\
+             closed manifold: yes"
+        );
+    }
+}
