@@ -10,7 +10,6 @@ use std::str::FromStr;
 
 use bfg::Csr;
 
-use crate::report::EdgeSides;
 use crate::TriMesh;
 
 /// Which faces a dual graph joins (SPEC §1.3).
@@ -100,11 +99,13 @@ impl FromStr for DualKind {
 /// corners and sides (a side `(a, a)` is no edge); faces with an index out of
 /// range are isolated vertices of the dual.
 ///
-/// Cost: O(V + F) to group faces by vertex (counting sort) and edges by
-/// endpoint, plus, for the fan and vertex rules, O(Σ d²) over the vertices
-/// where every pair of the `d` faces around them is joined (a vertex with a
-/// huge non-manifold fan is quadratic in its degree, as the rule demands).
-/// Memory O(F + output).
+/// Cost: O(V + F) to group the faces by vertex (a counting sort), a sort of
+/// the `2d` other corners of the `d` faces around each vertex (O(F log d)
+/// in all), and, for the fan and vertex rules, O(d²) at every vertex where
+/// every pair of its faces is joined (a vertex with a huge non-manifold fan
+/// is quadratic in its degree, as the rule demands). Memory O(F + output);
+/// no hashing. The edge rule takes each edge at its smaller endpoint, so
+/// all three kinds share one pass.
 ///
 /// # Panics
 /// When the mesh has `u32::MAX` faces or more (dual vertex ids are `u32`).
@@ -119,22 +120,39 @@ impl FromStr for DualKind {
 /// ```
 pub fn dual_graph(mesh: &TriMesh, kind: DualKind) -> Csr {
     let nf = mesh.triangles.len();
-    let mut pairs: Vec<(u32, u32)> = Vec::new();
-    if kind != DualKind::Vertex {
-        edge_pairs(mesh, &mut pairs);
-    }
-    if kind != DualKind::Edge {
-        let around = FacesAroundVertices::new(mesh);
-        let mut scratch = FanScratch::default();
-        for v in 0..mesh.positions.len() {
-            let faces = around.faces(v);
-            if faces.len() < 2 {
-                continue;
+    let around = FacesAroundVertices::new(mesh);
+    let mut pairs: Vec<(u32, u32)> = Vec::with_capacity(match kind {
+        DualKind::Edge => 3 * nf / 2,
+        DualKind::Fan | DualKind::Vertex => 3 * nf,
+    });
+    let mut scratch = FanScratch::default();
+    for v in 0..mesh.positions.len() {
+        let faces = around.faces(v);
+        if faces.len() < 2 {
+            continue;
+        }
+        let proper = scratch.load(mesh, v as u32, faces);
+        if kind != DualKind::Vertex {
+            // Faces sharing the edge (v, w), each edge taken at its smaller end.
+            for group in scratch.by_corner.chunk_by(|a, b| a.0 == b.0) {
+                if group[0].0 as usize > v {
+                    for (i, &(_, a)) in group.iter().enumerate() {
+                        pairs.extend(
+                            group[i + 1..]
+                                .iter()
+                                .map(|&(_, b)| (faces[a as usize], faces[b as usize])),
+                        );
+                    }
+                }
             }
-            if kind == DualKind::Fan && scratch.is_closed_cycle(mesh, v as u32, faces) {
+        }
+        match kind {
+            DualKind::Edge => {}
+            DualKind::Fan if proper && scratch.is_closed_cycle() => {
                 let f0 = faces[0];
                 pairs.extend(faces[1..].iter().map(|&g| (f0, g)));
-            } else {
+            }
+            DualKind::Fan | DualKind::Vertex => {
                 for (i, &f) in faces.iter().enumerate() {
                     pairs.extend(faces[i + 1..].iter().map(|&g| (f, g)));
                 }
@@ -143,23 +161,6 @@ pub fn dual_graph(mesh: &TriMesh, kind: DualKind) -> Csr {
     }
     Csr::from_edges(nf, pairs.iter().map(|&(f, g)| (f as usize, g as usize)))
         .expect("dual graph: face ids fit in u32")
-}
-
-/// Appends every pair of distinct faces sharing an edge.
-fn edge_pairs(mesh: &TriMesh, pairs: &mut Vec<(u32, u32)>) {
-    let sides = EdgeSides::new(mesh);
-    pairs.reserve(sides.edge_count());
-    for e in 0..sides.edge_count() {
-        let group = sides.sides(e);
-        for (i, s) in group.iter().enumerate() {
-            pairs.extend(
-                group[i + 1..]
-                    .iter()
-                    .filter(|t| t.face != s.face)
-                    .map(|t| (s.face, t.face)),
-            );
-        }
-    }
 }
 
 /// For each vertex, the faces that use it, ascending and without repeats:
@@ -223,25 +224,34 @@ struct FanScratch {
 }
 
 impl FanScratch {
-    /// Whether the faces around `v` (all use `v`) form one closed cycle in
-    /// the sense of SPEC §1.3.
-    fn is_closed_cycle(&mut self, mesh: &TriMesh, v: u32, faces: &[u32]) -> bool {
-        let d = faces.len();
+    /// Fills the buffers for the faces around `v` (all use `v`); returns
+    /// `false` when one of them repeats a corner index.
+    fn load(&mut self, mesh: &TriMesh, v: u32, faces: &[u32]) -> bool {
         self.others.clear();
-        for &f in faces {
-            let t = mesh.triangles[f as usize];
-            if t[0] == t[1] || t[1] == t[2] || t[0] == t[2] {
-                return false;
-            }
-            let k = t.iter().position(|&x| x == v).expect("face uses v");
-            self.others.push([t[(k + 1) % 3], t[(k + 2) % 3]]);
-        }
         self.by_corner.clear();
-        for (i, o) in self.others.iter().enumerate() {
-            self.by_corner.push((o[0], i as u32));
-            self.by_corner.push((o[1], i as u32));
+        let mut proper = true;
+        for (i, &f) in faces.iter().enumerate() {
+            let t = mesh.triangles[f as usize];
+            let k = t.iter().position(|&x| x == v).expect("face uses v");
+            let o = [t[(k + 1) % 3], t[(k + 2) % 3]];
+            self.others.push(o);
+            // The distinct corners other than v: each makes an edge (v, w).
+            if o[0] != v {
+                self.by_corner.push((o[0], i as u32));
+            }
+            if o[1] != v && o[1] != o[0] {
+                self.by_corner.push((o[1], i as u32));
+            }
+            proper &= o[0] != v && o[1] != v && o[0] != o[1];
         }
         self.by_corner.sort_unstable();
+        proper
+    }
+
+    /// Whether the faces loaded by [`FanScratch::load`] (none repeating a
+    /// corner) form one closed cycle in the sense of SPEC §1.3.
+    fn is_closed_cycle(&mut self) -> bool {
+        let d = self.others.len();
         // Every corner must appear exactly twice: pairs match, and no pair
         // continues into the next.
         if self

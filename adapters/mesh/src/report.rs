@@ -47,8 +47,9 @@ pub struct MeshReport {
     /// cross product of two sides is the zero vector, e.g. three collinear
     /// corners).
     pub degenerate_faces: usize,
-    /// Faces with a repeated corner index (a subset of
-    /// [`MeshReport::degenerate_faces`]); they make a mesh non-manifold.
+    /// Faces with a repeated corner index, or (only in a hand-built mesh) an
+    /// index out of range: a subset of [`MeshReport::degenerate_faces`]. They
+    /// make a mesh non-manifold; faces out of range are otherwise ignored.
     pub repeated_index_faces: usize,
     /// Vertices whose position is bit-identical to that of a vertex with a
     /// smaller id (so `0.0` and `-0.0` differ). Each group of `k` equal
@@ -172,7 +173,7 @@ impl fmt::Display for MeshReport {
 /// Cost: O(V log V) for the duplicate positions (a sort of the vertex ids
 /// by position) plus O(V + F) for the rest (edges are grouped by a counting
 /// sort on their smaller endpoint, then each vertex's short list is sorted),
-/// and O(V + F) memory (about 40 bytes per face). No hashing.
+/// and O(V + F) memory (about 100 bytes per face at peak). No hashing.
 ///
 /// ```
 /// use bfg_mesh::{report::report, shapes};
@@ -756,6 +757,18 @@ mod tests {
         assert!(r.is_closed_manifold());
         assert_eq!(r.genus, vec![Some(1)]);
         assert_eq!(r.misoriented_edges, 0);
+    }
+
+    #[test]
+    fn index_out_of_range_is_ignored() {
+        let m = TriMesh {
+            positions: points(3),
+            triangles: vec![[0, 1, 2], [0, 1, 7]],
+        };
+        let r = report(&m);
+        assert_eq!((r.faces, r.edges, r.degenerate_faces), (2, 3, 1));
+        assert_eq!(r.repeated_index_faces, 1);
+        assert_eq!(r.boundary_edges, 3);
     }
 
     #[test]

@@ -181,7 +181,7 @@ pub fn torus(major: usize, minor: usize, r_major: f64, r_minor: f64) -> TriMesh 
 /// for `size >= 10_000`), and never below 1 402 (the smoothed base shape).
 /// `figure(10_000)`, `figure(100_000)` and `figure(1_000_000)` have 10 034,
 /// 99 906 and 1 003 506 vertices. Cost O(size) time and memory; the 1M
-/// figure builds in about 0.25 s in release mode.
+/// figure builds in 0.1–0.2 s in release mode (on a busy 2-core machine).
 ///
 /// # Panics
 /// When `size` is so large that vertex ids overflow `u32` (about 4·10⁹).
