@@ -1,0 +1,298 @@
+//! Per-face segment files (`.seg`): one segment id per face per line, the
+//! format of the Princeton segmentation benchmark (`seg/N/N_k.seg`).
+
+use std::io::{self, BufRead, Read, Write};
+use std::path::Path;
+
+use super::buffered;
+use crate::{Location, MeshError};
+
+/// Longest accepted line, newline included (a segment id needs at most 10
+/// digits; this bounds memory on a file that is not a `.seg` file at all).
+const MAX_LINE: usize = 4096;
+
+/// Writes one label per line, in face order, as decimal integers (`u32::MAX`,
+/// unlabelled, is written as `4294967295`, which [`read_seg`] reads back).
+/// Cost O(F).
+///
+/// # Errors
+/// Any I/O error of `w`.
+///
+/// ```
+/// let mut out = Vec::new();
+/// bfg_mesh::write::write_seg(&mut out, &[0, 0, 3]).unwrap();
+/// assert_eq!(out, b"0\n0\n3\n");
+/// ```
+pub fn write_seg(w: impl Write, face_labels: &[u32]) -> io::Result<()> {
+    let mut w = buffered(w);
+    for l in face_labels {
+        writeln!(w, "{l}")?;
+    }
+    w.flush()
+}
+
+/// Reads a `.seg` file: one non-negative integer segment id per line, face
+/// by face. Surrounding spaces, tabs and `\r` are allowed, and blank lines
+/// are skipped. `path` is only used in error messages (pass `Path::new("")`
+/// for data in memory). With `expected_faces`, the file must hold exactly
+/// that many ids; reading stops at the first id too many.
+///
+/// Cost O(file size); memory O(F), never more than the ids actually read.
+///
+/// # Errors
+/// A [`MeshError`] naming `path` and the 1-based line for: a line that is not
+/// a single integer (`1.5`, `a`, `1 2`, non-UTF-8 bytes), a negative id, an
+/// id above `u32::MAX`, a line longer than 4096 bytes, more ids than
+/// `expected_faces`, and read errors. Too few ids is reported with
+/// [`Location::File`].
+///
+/// ```
+/// use std::path::Path;
+/// use bfg_mesh::write::read_seg;
+/// let labels = read_seg(&b"0\n2\r\n1\n"[..], Path::new("a.seg"), Some(3)).unwrap();
+/// assert_eq!(labels, vec![0, 2, 1]);
+/// let err = read_seg(&b"0\n-2\n"[..], Path::new("a.seg"), None).unwrap_err();
+/// assert_eq!(err.to_string(), "a.seg:line 2: expected a non-negative segment id, found `-2`");
+/// ```
+pub fn read_seg(
+    mut r: impl BufRead,
+    path: &Path,
+    expected_faces: Option<usize>,
+) -> Result<Vec<u32>, MeshError> {
+    let mut labels = Vec::with_capacity(expected_faces.unwrap_or(0).min(1 << 16));
+    let mut buf = Vec::new();
+    let mut line = 0usize;
+    loop {
+        buf.clear();
+        line += 1;
+        let n = (&mut r)
+            .take(MAX_LINE as u64 + 1)
+            .read_until(b'\n', &mut buf)
+            .map_err(|e| MeshError {
+                path: path.to_path_buf(),
+                location: Location::Line(line),
+                message: format!("read error: {e}"),
+                source: Some(e),
+            })?;
+        if n == 0 {
+            break;
+        }
+        let err = |message: String| MeshError::new(path, Location::Line(line), message);
+        if buf.len() > MAX_LINE {
+            return Err(err(format!(
+                "line longer than {MAX_LINE} bytes; expected one segment id per line"
+            )));
+        }
+        let Ok(text) = std::str::from_utf8(&buf) else {
+            return Err(err(
+                "expected an integer segment id, found non-UTF-8 bytes".into()
+            ));
+        };
+        let text = text.trim_matches([' ', '\t', '\r', '\n']);
+        if text.is_empty() {
+            continue;
+        }
+        let id = parse_id(text).map_err(err)?;
+        if let Some(n) = expected_faces {
+            if labels.len() == n {
+                return Err(err(format!(
+                    "expected {n} segment ids (one per face of the mesh), found more"
+                )));
+            }
+        }
+        labels.push(id);
+    }
+    if let Some(n) = expected_faces {
+        if labels.len() != n {
+            return Err(MeshError::new(
+                path,
+                Location::File,
+                format!(
+                    "expected {n} segment ids (one per face of the mesh), found {} in {} lines",
+                    labels.len(),
+                    line - 1
+                ),
+            ));
+        }
+    }
+    Ok(labels)
+}
+
+/// One trimmed, non-empty token as a segment id.
+fn parse_id(text: &str) -> Result<u32, String> {
+    if let Ok(id) = text.parse::<u32>() {
+        return Ok(id);
+    }
+    let digits = text.strip_prefix(['-', '+']).unwrap_or(text);
+    let all_digits = !digits.is_empty() && digits.bytes().all(|b| b.is_ascii_digit());
+    Err(if all_digits && text.starts_with('-') {
+        if digits.bytes().all(|b| b == b'0') {
+            // "-0" is zero
+            return Ok(0);
+        }
+        format!("expected a non-negative segment id, found `{text}`")
+    } else if all_digits {
+        format!("segment id `{text}` is too large (at most {})", u32::MAX)
+    } else if text.split_whitespace().nth(1).is_some() {
+        format!(
+            "expected one segment id per line, found `{}`",
+            shorten(text)
+        )
+    } else {
+        format!("expected an integer segment id, found `{}`", shorten(text))
+    })
+}
+
+/// At most 40 characters of `s`, for messages.
+fn shorten(s: &str) -> String {
+    match s.char_indices().nth(40) {
+        Some((i, _)) => format!("{}…", &s[..i]),
+        None => s.to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn read(text: &[u8], expected: Option<usize>) -> Result<Vec<u32>, MeshError> {
+        read_seg(text, Path::new("m.seg"), expected)
+    }
+
+    fn err(text: &[u8], expected: Option<usize>) -> (Location, String) {
+        let e = read(text, expected).unwrap_err();
+        assert_eq!(e.path, Path::new("m.seg"));
+        (e.location, e.message)
+    }
+
+    #[test]
+    fn round_trip() {
+        let labels = vec![0, 5, 5, 1, u32::MAX, 17];
+        let mut out = Vec::new();
+        write_seg(&mut out, &labels).unwrap();
+        assert_eq!(out, b"0\n5\n5\n1\n4294967295\n17\n");
+        assert_eq!(read(&out, Some(6)).unwrap(), labels);
+        assert_eq!(read(&out, None).unwrap(), labels);
+    }
+
+    #[test]
+    fn lenient_whitespace() {
+        let text = b"  3\t\r\n\n4\r\n   \n5";
+        assert_eq!(read(text, Some(3)).unwrap(), vec![3, 4, 5]);
+        assert_eq!(read(b"", None).unwrap(), Vec::<u32>::new());
+        assert_eq!(read(b"-0\n+2\n", None).unwrap(), vec![0, 2]);
+    }
+
+    #[test]
+    fn bad_tokens() {
+        assert_eq!(
+            err(b"1\n2\n1.5\n", None),
+            (
+                Location::Line(3),
+                "expected an integer segment id, found `1.5`".into()
+            )
+        );
+        assert_eq!(
+            err(b"1\n\n-4\n", None),
+            (
+                Location::Line(3),
+                "expected a non-negative segment id, found `-4`".into()
+            )
+        );
+        assert_eq!(
+            err(b"1 2\n", None),
+            (
+                Location::Line(1),
+                "expected one segment id per line, found `1 2`".into()
+            )
+        );
+        assert_eq!(
+            err(b"4294967296\n", None),
+            (
+                Location::Line(1),
+                "segment id `4294967296` is too large (at most 4294967295)".into()
+            )
+        );
+        assert_eq!(
+            err(b"0\n\xff\xfe\n", None),
+            (
+                Location::Line(2),
+                "expected an integer segment id, found non-UTF-8 bytes".into()
+            )
+        );
+        let long = vec![b'7'; 5000];
+        assert_eq!(err(&long, None).0, Location::Line(1));
+        let (_, m) = err(&[b'x'; 100], None);
+        let x40 = "x".repeat(40);
+        assert_eq!(m, format!("expected an integer segment id, found `{x40}…`"));
+    }
+
+    #[test]
+    fn count_mismatch() {
+        assert_eq!(
+            err(b"0\n1\n2\n", Some(2)),
+            (
+                Location::Line(3),
+                "expected 2 segment ids (one per face of the mesh), found more".into()
+            )
+        );
+        assert_eq!(
+            err(b"0\n1\n\n", Some(4)),
+            (
+                Location::File,
+                "expected 4 segment ids (one per face of the mesh), found 2 in 3 lines".into()
+            )
+        );
+        let e = read(b"0\n", Some(2)).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "m.seg: expected 2 segment ids (one per face of the mesh), found 1 in 1 lines"
+        );
+    }
+
+    #[test]
+    fn huge_expected_count_does_not_allocate_up_front() {
+        // Would abort with capacity overflow / OOM if trusted.
+        assert!(read(b"1\n", Some(usize::MAX)).is_err());
+    }
+
+    /// A reader that fails after the first line.
+    struct Failing(bool);
+    impl Read for Failing {
+        fn read(&mut self, buf: &mut [u8]) -> io::Result<usize> {
+            if self.0 {
+                Err(io::Error::other("disk on fire"))
+            } else {
+                self.0 = true;
+                buf[..2].copy_from_slice(b"1\n");
+                Ok(2)
+            }
+        }
+    }
+
+    #[test]
+    fn read_error_has_line_and_source() {
+        let r = io::BufReader::new(Failing(false));
+        let e = read_seg(r, Path::new("x.seg"), None).unwrap_err();
+        assert_eq!(e.location, Location::Line(2));
+        assert!(e.source.is_some());
+        assert_eq!(e.to_string(), "x.seg:line 2: read error: disk on fire");
+    }
+
+    #[test]
+    fn psb_file_if_present() {
+        let Ok(root) = std::env::var("BFG_PSB") else {
+            return;
+        };
+        let path = Path::new(&root).join("seg/1/1_0.seg");
+        let Ok(f) = std::fs::File::open(&path) else {
+            return;
+        };
+        let labels = read_seg(io::BufReader::new(f), &path, None).unwrap();
+        assert!(!labels.is_empty());
+        let mut out = Vec::new();
+        write_seg(&mut out, &labels).unwrap();
+        let again = read_seg(&out[..], &path, Some(labels.len())).unwrap();
+        assert_eq!(again, labels);
+    }
+}
