@@ -1,13 +1,13 @@
 //! Per-face segment files (`.seg`): one segment id per face per line, the
 //! format of the Princeton segmentation benchmark (`seg/N/N_k.seg`).
 
-use std::io::{self, BufRead, Read, Write};
+use std::io::{self, BufRead, Write};
 use std::path::Path;
 
 use super::buffered;
 use crate::{Location, MeshError};
 
-/// Longest accepted line, newline included (a segment id needs at most 10
+/// Longest accepted line, newline excluded (a segment id needs at most 10
 /// digits; this bounds memory on a file that is not a `.seg` file at all).
 const MAX_LINE: usize = 4096;
 
@@ -59,63 +59,118 @@ pub fn read_seg(
     path: &Path,
     expected_faces: Option<usize>,
 ) -> Result<Vec<u32>, MeshError> {
-    let mut labels = Vec::with_capacity(expected_faces.unwrap_or(0).min(1 << 16));
-    let mut buf = Vec::new();
-    let mut line = 0usize;
+    let mut st = SegReader {
+        labels: Vec::with_capacity(expected_faces.unwrap_or(0).min(1 << 16)),
+        expected: expected_faces,
+        path,
+        line: 0,
+    };
+    // Lines are parsed in place in the reader's buffer; only a line split
+    // across two buffer fills is copied into `carry`.
+    let mut carry = Vec::new();
     loop {
-        buf.clear();
-        line += 1;
-        let n = (&mut r)
-            .take(MAX_LINE as u64 + 1)
-            .read_until(b'\n', &mut buf)
-            .map_err(|e| MeshError {
-                path: path.to_path_buf(),
-                location: Location::Line(line),
-                message: format!("read error: {e}"),
-                source: Some(e),
-            })?;
-        if n == 0 {
+        let chunk = match r.fill_buf() {
+            Ok(c) => c,
+            Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
+            Err(e) => {
+                return Err(MeshError {
+                    path: path.to_path_buf(),
+                    location: Location::Line(st.line + 1),
+                    message: format!("read error: {e}"),
+                    source: Some(e),
+                })
+            }
+        };
+        if chunk.is_empty() {
             break;
         }
-        let err = |message: String| MeshError::new(path, Location::Line(line), message);
-        if buf.len() > MAX_LINE {
-            return Err(err(format!(
-                "line longer than {MAX_LINE} bytes; expected one segment id per line"
-            )));
-        }
-        let Ok(text) = std::str::from_utf8(&buf) else {
-            return Err(err(
-                "expected an integer segment id, found non-UTF-8 bytes".into()
-            ));
-        };
-        let text = text.trim_matches([' ', '\t', '\r', '\n']);
-        if text.is_empty() {
-            continue;
-        }
-        let id = parse_id(text).map_err(err)?;
-        if let Some(n) = expected_faces {
-            if labels.len() == n {
-                return Err(err(format!(
-                    "expected {n} segment ids (one per face of the mesh), found more"
-                )));
+        let mut rest = chunk;
+        while let Some(pos) = rest.iter().position(|&b| b == b'\n') {
+            if carry.is_empty() {
+                st.line(&rest[..pos])?;
+            } else {
+                carry.extend_from_slice(&rest[..pos]);
+                st.line(&carry)?;
+                carry.clear();
             }
+            rest = &rest[pos + 1..];
         }
-        labels.push(id);
+        carry.extend_from_slice(rest);
+        if carry.len() > MAX_LINE {
+            st.line += 1;
+            return Err(st.error(too_long()));
+        }
+        let n = chunk.len();
+        r.consume(n);
+    }
+    if !carry.is_empty() {
+        st.line(&carry)?;
     }
     if let Some(n) = expected_faces {
-        if labels.len() != n {
+        if st.labels.len() != n {
             return Err(MeshError::new(
                 path,
                 Location::File,
                 format!(
                     "expected {n} segment ids (one per face of the mesh), found {} in {} lines",
-                    labels.len(),
-                    line - 1
+                    st.labels.len(),
+                    st.line
                 ),
             ));
         }
     }
-    Ok(labels)
+    Ok(st.labels)
+}
+
+/// The state of [`read_seg`].
+struct SegReader<'p> {
+    labels: Vec<u32>,
+    expected: Option<usize>,
+    path: &'p Path,
+    /// Lines read so far (the 1-based number of the last one).
+    line: usize,
+}
+
+impl SegReader<'_> {
+    fn error(&self, message: String) -> MeshError {
+        MeshError::new(self.path, Location::Line(self.line), message)
+    }
+
+    /// One line, without its `\n`.
+    fn line(&mut self, bytes: &[u8]) -> Result<(), MeshError> {
+        self.line += 1;
+        if bytes.len() > MAX_LINE {
+            return Err(self.error(too_long()));
+        }
+        let t = bytes.trim_ascii();
+        if t.is_empty() {
+            return Ok(());
+        }
+        // Fast path: up to 9 digits cannot overflow a u32.
+        let id = if t.len() <= 9 && t.iter().all(u8::is_ascii_digit) {
+            t.iter().fold(0u32, |a, &b| a * 10 + u32::from(b - b'0'))
+        } else {
+            let Ok(text) = std::str::from_utf8(t) else {
+                return Err(
+                    self.error("expected an integer segment id, found non-UTF-8 bytes".into())
+                );
+            };
+            parse_id(text).map_err(|m| self.error(m))?
+        };
+        if let Some(n) = self.expected {
+            if self.labels.len() == n {
+                return Err(self.error(format!(
+                    "expected {n} segment ids (one per face of the mesh), found more"
+                )));
+            }
+        }
+        self.labels.push(id);
+        Ok(())
+    }
+}
+
+fn too_long() -> String {
+    format!("line longer than {MAX_LINE} bytes; expected one segment id per line")
 }
 
 /// One trimmed, non-empty token as a segment id.
@@ -256,6 +311,8 @@ mod tests {
         assert!(read(b"1\n", Some(usize::MAX)).is_err());
     }
 
+    use std::io::Read;
+
     /// A reader that fails after the first line.
     struct Failing(bool);
     impl Read for Failing {
@@ -279,20 +336,41 @@ mod tests {
         assert_eq!(e.to_string(), "x.seg:line 2: read error: disk on fire");
     }
 
+    /// With `BFG_PSB` set: the human segmentations of meshes 1–10 (all 380
+    /// meshes with `BFG_PSB_ALL=1`) read with the face count from the OFF
+    /// header, and round-trip.
     #[test]
-    fn psb_file_if_present() {
+    fn psb_files_if_present() {
         let Ok(root) = std::env::var("BFG_PSB") else {
             return;
         };
-        let path = Path::new(&root).join("seg/1/1_0.seg");
-        let Ok(f) = std::fs::File::open(&path) else {
+        let root = Path::new(&root);
+        let Ok(dirs) = std::fs::read_dir(root.join("seg")) else {
             return;
         };
-        let labels = read_seg(io::BufReader::new(f), &path, None).unwrap();
-        assert!(!labels.is_empty());
-        let mut out = Vec::new();
-        write_seg(&mut out, &labels).unwrap();
-        let again = read_seg(&out[..], &path, Some(labels.len())).unwrap();
-        assert_eq!(again, labels);
+        let mut files = 0;
+        for dir in dirs {
+            let dir = dir.unwrap().path();
+            let id = dir.file_name().unwrap().to_str().unwrap().to_string();
+            let small = id.parse::<u32>().is_ok_and(|i| i <= 10);
+            if !small && std::env::var_os("BFG_PSB_ALL").is_none() {
+                continue;
+            }
+            let off = std::fs::read_to_string(root.join("off").join(format!("{id}.off"))).unwrap();
+            let counts = off.lines().nth(1).unwrap();
+            let faces: usize = counts.split_whitespace().nth(1).unwrap().parse().unwrap();
+            for seg in std::fs::read_dir(&dir).unwrap() {
+                let path = seg.unwrap().path();
+                let f = std::fs::File::open(&path).unwrap();
+                let labels = read_seg(io::BufReader::new(f), &path, Some(faces))
+                    .unwrap_or_else(|e| panic!("{e}"));
+                let mut out = Vec::new();
+                write_seg(&mut out, &labels).unwrap();
+                assert_eq!(read_seg(&out[..], &path, Some(faces)).unwrap(), labels);
+                files += 1;
+            }
+        }
+        eprintln!("read {files} PSB .seg files");
+        assert!(files > 0);
     }
 }
