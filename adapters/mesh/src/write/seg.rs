@@ -4,7 +4,6 @@
 use std::io::{self, BufRead, Write};
 use std::path::Path;
 
-use super::buffered;
 use crate::{Location, MeshError};
 
 /// Longest accepted line, newline excluded (a segment id needs at most 10
@@ -23,11 +22,31 @@ const MAX_LINE: usize = 4096;
 /// bfg_mesh::write::write_seg(&mut out, &[0, 0, 3]).unwrap();
 /// assert_eq!(out, b"0\n0\n3\n");
 /// ```
-pub fn write_seg(w: impl Write, face_labels: &[u32]) -> io::Result<()> {
-    let mut w = buffered(w);
-    for l in face_labels {
-        writeln!(w, "{l}")?;
+pub fn write_seg(mut w: impl Write, face_labels: &[u32]) -> io::Result<()> {
+    // Hand-rolled decimal formatting into 64 KiB chunks: about 4x faster
+    // than `writeln!` per label.
+    const CHUNK: usize = 1 << 16;
+    let mut buf = Vec::with_capacity(CHUNK + 11);
+    for &l in face_labels {
+        let mut digits = [0u8; 11];
+        let mut i = 10;
+        digits[10] = b'\n';
+        let mut v = l;
+        loop {
+            i -= 1;
+            digits[i] = b'0' + (v % 10) as u8;
+            v /= 10;
+            if v == 0 {
+                break;
+            }
+        }
+        buf.extend_from_slice(&digits[i..]);
+        if buf.len() >= CHUNK {
+            w.write_all(&buf)?;
+            buf.clear();
+        }
     }
+    w.write_all(&buf)?;
     w.flush()
 }
 
@@ -228,6 +247,32 @@ mod tests {
         assert_eq!(out, b"0\n5\n5\n1\n4294967295\n17\n");
         assert_eq!(read(&out, Some(6)).unwrap(), labels);
         assert_eq!(read(&out, None).unwrap(), labels);
+    }
+
+    #[test]
+    fn write_matches_display_across_chunks() {
+        // > 64 KiB of output, with every digit count from 1 to 10.
+        let labels: Vec<u32> = (0..30_000u32)
+            .map(|i| i.wrapping_mul(2_654_435_761) >> (i % 32))
+            .chain([0, 9, 10, 999_999_999, 1_000_000_000, u32::MAX])
+            .collect();
+        let mut out = Vec::new();
+        write_seg(&mut out, &labels).unwrap();
+        let expected: String = labels.iter().map(|l| format!("{l}\n")).collect();
+        assert!(expected.len() > 1 << 16);
+        assert_eq!(String::from_utf8(out).unwrap(), expected);
+    }
+
+    #[test]
+    fn lines_split_across_buffer_fills() {
+        // A 4-byte BufReader splits most ids across two fills.
+        let text = b"12345\n678\n\n  90\r\n4294967295";
+        let r = io::BufReader::with_capacity(4, &text[..]);
+        let got = read_seg(r, Path::new("m.seg"), Some(4)).unwrap();
+        assert_eq!(got, vec![12345, 678, 90, u32::MAX]);
+        let r = io::BufReader::with_capacity(3, &b"1\n2\nx7\n"[..]);
+        let e = read_seg(r, Path::new("m.seg"), None).unwrap_err();
+        assert_eq!(e.location, Location::Line(3));
     }
 
     #[test]
