@@ -1,0 +1,407 @@
+//! The OFF (Object File Format) reader.
+
+use std::io::BufRead;
+use std::path::Path;
+
+use super::{cap, fan, io_error, parse_f64, parse_int, show, tokens, Int, Lines};
+use crate::{Location, MeshError, TriMesh};
+
+/// Reads an OFF mesh.
+///
+/// Accepted: a header keyword `[ST][C][N]OFF` (`OFF`, `COFF`, `NOFF`,
+/// `CNOFF`, `STOFF`, `STCNOFF`, …; also `nOFF` with dimension 3), then the
+/// counts `V F [E]` (on the keyword's line or the next one; `E` is ignored),
+/// then `V` vertex lines whose first three numbers are the position (any
+/// further values — texture coordinates, colour, normal — are ignored), then
+/// `F` face lines `n i0 … i(n-1)` with `n >= 3` (values after the indices,
+/// e.g. a face colour, are ignored). `#` starts a comment anywhere; blank
+/// lines are skipped. Polygons are fan-triangulated, so the triangle count
+/// can exceed `F`. Anything after the last face is ignored. Binary OFF and
+/// 4-dimensional OFF are rejected.
+///
+/// Cost: one pass, O(size of the file), one reused line buffer.
+///
+/// # Errors
+/// A [`MeshError`] at [`Location::Line`] for: a missing or unknown header
+/// keyword, missing/negative/non-numeric counts, a vertex with fewer than
+/// three numbers or a non-finite coordinate, a face with fewer than three
+/// vertices, a non-numeric, negative or out-of-range index, or a file that
+/// ends early ("file ends after N of M vertices/faces"). I/O errors are
+/// passed on with their line.
+///
+/// ```
+/// use std::path::Path;
+/// let text = "COFF # coloured\n4 1 0\n0 0 0 255 0 0\n1 0 0 255 0 0\n1 1 0 0 255 0\n0 1 0 0 0 255\n4 0 1 2 3\n";
+/// let m = bfg_mesh::read::read_off(text.as_bytes(), Path::new("quad.off")).unwrap();
+/// assert_eq!(m.positions[2], [1.0, 1.0, 0.0]);
+/// assert_eq!(m.triangles, vec![[0, 1, 2], [0, 2, 3]]);
+/// let err = bfg_mesh::read::read_off("OFF\n3 1 0\n0 0 0\n".as_bytes(), Path::new("t.off")).unwrap_err();
+/// assert_eq!(err.to_string(), "t.off:line 3: file ends after 1 of 3 vertices");
+/// ```
+pub fn read_off(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError> {
+    let mut lines = Lines::new(reader);
+    let err = |line: usize, msg: String| MeshError::new(path, Location::Line(line), msg);
+    macro_rules! next {
+        () => {{
+            let line = lines.line;
+            lines
+                .next_content(b'#')
+                .map_err(|e| io_error(path, Location::Line(line + 1), e))?
+        }};
+    }
+
+    // Header keyword, maybe followed by the counts.
+    let Some((ln, first)) = next!() else {
+        return Err(err(
+            0,
+            "empty file: expected an OFF header ('OFF', 'COFF', 'NOFF', …)".into(),
+        ));
+    };
+    let mut toks = tokens(first);
+    let keyword = toks.next().unwrap_or_default();
+    let dims_follow = parse_keyword(keyword).map_err(|m| err(ln, m))?;
+    let mut counts: Vec<Vec<u8>> = toks.map(<[u8]>::to_vec).collect();
+    if counts
+        .first()
+        .is_some_and(|t| t.eq_ignore_ascii_case(b"BINARY"))
+    {
+        return Err(err(
+            ln,
+            "binary OFF is not supported: expected an ASCII OFF file".into(),
+        ));
+    }
+    // `nOFF`: the dimension comes first and must be 3.
+    let mut need_dim = dims_follow;
+    let mut count_line = ln;
+    loop {
+        if need_dim && !counts.is_empty() {
+            let d = counts.remove(0);
+            if !matches!(parse_int(&d), Int::Ok(3)) {
+                return Err(err(
+                    count_line,
+                    format!("nOFF dimension must be 3, found '{}'", show(&d)),
+                ));
+            }
+            need_dim = false;
+        }
+        if !counts.is_empty() {
+            break;
+        }
+        let Some((ln, l)) = next!() else {
+            return Err(err(
+                lines.line,
+                "file ends in the header: expected the counts 'V F E'".into(),
+            ));
+        };
+        counts = tokens(l).map(<[u8]>::to_vec).collect();
+        count_line = ln;
+    }
+    if counts.len() < 2 {
+        return Err(err(
+            count_line,
+            format!(
+                "expected the counts 'V F E' (vertices, faces, edges), found {} value(s)",
+                counts.len()
+            ),
+        ));
+    }
+    let count = |k: usize, what: &str| match parse_int(&counts[k]) {
+        Int::Ok(n) => Ok(n),
+        _ => Err(err(
+            count_line,
+            format!(
+                "the {what} count must be a non-negative integer, found '{}'",
+                show(&counts[k])
+            ),
+        )),
+    };
+    let nv = count(0, "vertex")?;
+    let nf = count(1, "face")?;
+    if counts.len() > 2 {
+        count(2, "edge")?;
+    }
+
+    let mut positions: Vec<[f64; 3]> = Vec::with_capacity(cap(nv));
+    for i in 0..nv {
+        let Some((ln, l)) = next!() else {
+            return Err(err(
+                lines.line,
+                format!("file ends after {i} of {nv} vertices"),
+            ));
+        };
+        let mut p = [0.0; 3];
+        let mut t = tokens(l);
+        for (k, c) in p.iter_mut().enumerate() {
+            let Some(tok) = t.next() else {
+                return Err(err(
+                    ln,
+                    format!("vertex {i}: expected 3 coordinates, found {k}"),
+                ));
+            };
+            let Some(x) = parse_f64(tok) else {
+                return Err(err(
+                    ln,
+                    format!("vertex {i}: expected a number, found '{}'", show(tok)),
+                ));
+            };
+            if !x.is_finite() {
+                return Err(err(
+                    ln,
+                    format!(
+                        "vertex {i}: coordinate '{}' is not finite (expected a finite number)",
+                        show(tok)
+                    ),
+                ));
+            }
+            *c = x;
+        }
+        if positions.len() == u32::MAX as usize {
+            return Err(err(
+                ln,
+                format!("more than {} vertices are not supported", u32::MAX),
+            ));
+        }
+        positions.push(p);
+    }
+
+    let mut triangles: Vec<[u32; 3]> = Vec::with_capacity(cap(nf));
+    let mut poly: Vec<u32> = Vec::with_capacity(16);
+    for j in 0..nf {
+        let Some((ln, l)) = next!() else {
+            return Err(err(
+                lines.line,
+                format!("file ends after {j} of {nf} faces"),
+            ));
+        };
+        let mut t = tokens(l);
+        let first = t.next().unwrap_or_default();
+        let n = match parse_int(first) {
+            Int::Ok(n) if n >= 3 => n,
+            Int::Ok(n) => {
+                return Err(err(
+                    ln,
+                    format!("face {j} has {n} vertices: expected at least 3"),
+                ))
+            }
+            _ => {
+                return Err(err(
+                    ln,
+                    format!(
+                        "face {j}: expected the number of its vertices, found '{}'",
+                        show(first)
+                    ),
+                ))
+            }
+        };
+        poly.clear();
+        for k in 0..n {
+            let Some(tok) = t.next() else {
+                return Err(err(
+                    ln,
+                    format!("face {j}: expected {n} vertex indices, found {k}"),
+                ));
+            };
+            let idx = match parse_int(tok) {
+                Int::Ok(v) if v < nv => v as u32,
+                Int::Ok(_) | Int::Negative => {
+                    return Err(err(
+                        ln,
+                        format!(
+                            "face {j}: vertex index {} is out of range (expected 0..{nv})",
+                            show(tok)
+                        ),
+                    ))
+                }
+                Int::Bad => {
+                    return Err(err(
+                        ln,
+                        format!("face {j}: expected a vertex index, found '{}'", show(tok)),
+                    ))
+                }
+            };
+            poly.push(idx);
+        }
+        fan(&poly, &mut triangles);
+    }
+    Ok(TriMesh {
+        positions,
+        triangles,
+    })
+}
+
+/// Checks an OFF header keyword `[ST][C][N][4][n]OFF`; returns whether a
+/// dimension value follows (`nOFF`).
+fn parse_keyword(kw: &[u8]) -> Result<bool, String> {
+    let bad = || {
+        format!(
+            "expected an OFF header keyword ('OFF', 'COFF', 'NOFF', 'CNOFF', 'STOFF', …), found '{}'",
+            show(kw)
+        )
+    };
+    let Some(mut rest) = kw.strip_suffix(b"OFF") else {
+        return Err(bad());
+    };
+    for prefix in [&b"ST"[..], b"C", b"N"] {
+        rest = rest.strip_prefix(prefix).unwrap_or(rest);
+    }
+    match rest {
+        b"" => Ok(false),
+        b"n" => Ok(true),
+        b"4" | b"4n" => {
+            Err("4-dimensional OFF (4OFF) is not supported: expected 3D vertices".into())
+        }
+        _ => Err(bad()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn off(text: &str) -> Result<TriMesh, MeshError> {
+        read_off(text.as_bytes(), Path::new("m.off"))
+    }
+
+    fn off_err(text: &str) -> (Location, String) {
+        let e = off(text).expect_err("should fail");
+        (e.location, e.message)
+    }
+
+    #[test]
+    fn coff_colours_and_comments() {
+        let m = off(
+            "# leading comment\nCOFF\n\n3 1 3 # counts\n0.5 0 0 255 0 0 255\n0 1.5 0 0 255 0 255\n0 0 -2e1 0 0 255 255\n3 2 1 0 0.1 0.2 0.3\n",
+        )
+        .unwrap();
+        assert_eq!(
+            m.positions,
+            vec![[0.5, 0.0, 0.0], [0.0, 1.5, 0.0], [0.0, 0.0, -20.0]]
+        );
+        assert_eq!(m.triangles, vec![[2, 1, 0]]);
+    }
+
+    #[test]
+    fn quad_becomes_two_triangles_and_counts_on_header_line() {
+        let m = off("OFF 5 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n9 9 9\n4 0 1 2 3\n3 4 0 1\n").unwrap();
+        assert_eq!(m.vertex_count(), 5);
+        assert_eq!(m.triangles, vec![[0, 1, 2], [0, 2, 3], [4, 0, 1]]);
+    }
+
+    #[test]
+    fn other_header_keywords() {
+        let body = "3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n";
+        for kw in ["NOFF", "CNOFF", "STOFF", "STCNOFF"] {
+            let m = off(&format!("{kw}\n{body}")).unwrap();
+            assert_eq!(m.triangles, vec![[0, 1, 2]], "{kw}");
+            assert_eq!(m.positions[1], [1.0, 0.0, 0.0], "{kw}");
+        }
+        let m = off(&format!("nOFF\n3\n{body}")).unwrap();
+        assert_eq!(m.face_count(), 1);
+        let m = off("OFF\r\n3 1 0\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n").unwrap();
+        assert_eq!(m.triangles, vec![[0, 1, 2]]);
+    }
+
+    #[test]
+    fn malformed_headers() {
+        assert_eq!(off_err("").0, Location::Line(0));
+        assert!(off_err("").1.contains("empty file"));
+        let (l, m) = off_err("PLY\n3 1 0\n");
+        assert_eq!(l, Location::Line(1));
+        assert!(
+            m.contains("expected an OFF header keyword") && m.contains("'PLY'"),
+            "{m}"
+        );
+        assert!(off_err("4OFF\n").1.contains("4-dimensional"));
+        assert!(off_err("OFF BINARY\n").1.contains("binary OFF"));
+        assert!(off_err("nOFF 4 3 1 0\n").1.contains("dimension must be 3"));
+        let (l, m) = off_err("OFF\n# c\n-3 1 0\n");
+        assert_eq!(l, Location::Line(3));
+        assert!(
+            m.contains("vertex count must be a non-negative integer, found '-3'"),
+            "{m}"
+        );
+        let (l, m) = off_err("OFF\n3 x 0\n");
+        assert_eq!(l, Location::Line(2));
+        assert!(m.contains("face count") && m.contains("'x'"), "{m}");
+        assert!(off_err("OFF\n3\n").1.contains("found 1 value"));
+        assert!(off_err("OFF\n").1.contains("file ends in the header"));
+    }
+
+    #[test]
+    fn truncated_files() {
+        let (l, m) = off_err("OFF\n3 1 0\n0 0 0\n1 0 0\n");
+        assert_eq!(
+            (l, m.as_str()),
+            (Location::Line(4), "file ends after 2 of 3 vertices")
+        );
+        let (l, m) = off_err("OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+        assert_eq!(
+            (l, m.as_str()),
+            (Location::Line(6), "file ends after 1 of 2 faces")
+        );
+    }
+
+    #[test]
+    fn huge_header_count_fails_fast_without_allocating() {
+        let (l, m) = off_err("OFF\n1000000000000 1 0\n0 0 0\n1 0 0\n");
+        assert_eq!(l, Location::Line(4));
+        assert_eq!(m, "file ends after 2 of 1000000000000 vertices");
+        let (_, m) = off_err("OFF\n3 1000000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+        assert_eq!(m, "file ends after 1 of 1000000000000 faces");
+        // A face claiming a huge vertex count.
+        let (_, m) = off_err("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n1000000000000 0 1 2\n");
+        assert_eq!(m, "face 0: expected 1000000000000 vertex indices, found 3");
+    }
+
+    #[test]
+    fn bad_vertices() {
+        let (l, m) = off_err("OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n");
+        assert_eq!(l, Location::Line(4));
+        assert!(
+            m.contains("vertex 1") && m.contains("'nan' is not finite"),
+            "{m}"
+        );
+        let (_, m) = off_err("OFF\n3 1 0\n0 0 0\n1 inf 0\n0 1 0\n3 0 1 2\n");
+        assert!(m.contains("'inf' is not finite"), "{m}");
+        let (l, m) = off_err("OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n");
+        assert_eq!(
+            (l, m.as_str()),
+            (
+                Location::Line(4),
+                "vertex 1: expected 3 coordinates, found 2"
+            )
+        );
+        let (_, m) = off_err("OFF\n3 1 0\n0 0 0\n1 0 zz\n0 1 0\n3 0 1 2\n");
+        assert!(m.contains("expected a number, found 'zz'"), "{m}");
+    }
+
+    #[test]
+    fn bad_faces() {
+        let head = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n";
+        let (l, m) = off_err(&format!("{head}3 0 1 3\n"));
+        assert_eq!(l, Location::Line(6));
+        assert_eq!(m, "face 0: vertex index 3 is out of range (expected 0..3)");
+        let (_, m) = off_err(&format!("{head}3 0 -1 2\n"));
+        assert!(m.contains("vertex index -1 is out of range"), "{m}");
+        let (_, m) = off_err(&format!("{head}2 0 1\n"));
+        assert_eq!(m, "face 0 has 2 vertices: expected at least 3");
+        let (_, m) = off_err(&format!("{head}3 0 1\n"));
+        assert_eq!(m, "face 0: expected 3 vertex indices, found 2");
+        let (_, m) = off_err(&format!("{head}3 0 a 2\n"));
+        assert!(m.contains("expected a vertex index, found 'a'"), "{m}");
+        let (_, m) = off_err(&format!("{head}three 0 1 2\n"));
+        assert!(
+            m.contains("expected the number of its vertices, found 'three'"),
+            "{m}"
+        );
+    }
+
+    #[test]
+    fn garbage_bytes() {
+        let bytes: Vec<u8> = (0..=255u8).cycle().take(2000).collect();
+        let e = read_off(&bytes[..], Path::new("g.off")).unwrap_err();
+        assert!(e.message.contains("expected an OFF header keyword"), "{e}");
+        let e = read_off(&b"OFF\n3 1 0\n\xff\xfe 0 0\n"[..], Path::new("g.off")).unwrap_err();
+        assert_eq!(e.location, Location::Line(3));
+    }
+}
