@@ -1,1 +1,144 @@
-fn main() {}
+//! Reading benchmark: a ~1M-vertex closed mesh (a grid torus) as ASCII OFF
+//! and as binary little-endian PLY, read with `bfg_mesh::read`.
+//!
+//! `cargo bench --bench read`; throughput is reported in elements
+//! (vertices + faces) per second. Sample size 10 and short measurement times
+//! keep the whole run under a minute.
+
+use std::fmt::Write as _;
+use std::fs::File;
+use std::hint::black_box;
+use std::io::BufReader;
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+use bfg_mesh::read::{read_off, read_ply};
+use bfg_mesh::TriMesh;
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+
+/// A closed torus of `n × m` vertices and `2nm` triangles (genus 1).
+fn torus(n: u32, m: u32) -> TriMesh {
+    let (big, small) = (3.0f64, 1.0f64);
+    let mut positions = Vec::with_capacity((n * m) as usize);
+    for i in 0..n {
+        let u = std::f64::consts::TAU * f64::from(i) / f64::from(n);
+        for j in 0..m {
+            let v = std::f64::consts::TAU * f64::from(j) / f64::from(m);
+            let r = big + small * v.cos();
+            // Round to f32 so the OFF text and the float PLY hold the same values.
+            positions.push([
+                f64::from((r * u.cos()) as f32),
+                f64::from((r * u.sin()) as f32),
+                f64::from((small * v.sin()) as f32),
+            ]);
+        }
+    }
+    let id = |i: u32, j: u32| (i % n) * m + (j % m);
+    let mut triangles = Vec::with_capacity(2 * (n * m) as usize);
+    for i in 0..n {
+        for j in 0..m {
+            let (a, b, c, d) = (id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+            triangles.push([a, b, c]);
+            triangles.push([a, c, d]);
+        }
+    }
+    TriMesh {
+        positions,
+        triangles,
+    }
+}
+
+fn off_text(mesh: &TriMesh) -> String {
+    let mut s = format!("OFF\n{} {} 0\n", mesh.positions.len(), mesh.triangles.len());
+    for p in &mesh.positions {
+        writeln!(s, "{} {} {}", p[0], p[1], p[2]).unwrap();
+    }
+    for t in &mesh.triangles {
+        writeln!(s, "3 {} {} {}", t[0], t[1], t[2]).unwrap();
+    }
+    s
+}
+
+fn ply_bytes(mesh: &TriMesh) -> Vec<u8> {
+    let mut out = format!(
+        "ply\nformat binary_little_endian 1.0\nelement vertex {}\nproperty float x\nproperty float y\nproperty float z\nelement face {}\nproperty list uchar int vertex_indices\nend_header\n",
+        mesh.positions.len(),
+        mesh.triangles.len()
+    )
+    .into_bytes();
+    for p in &mesh.positions {
+        for c in p {
+            out.extend((*c as f32).to_le_bytes());
+        }
+    }
+    for t in &mesh.triangles {
+        out.push(3);
+        for &i in t {
+            out.extend((i as i32).to_le_bytes());
+        }
+    }
+    out
+}
+
+fn temp(name: &str) -> PathBuf {
+    std::env::temp_dir().join(format!("bfg-bench-read-{}-{name}", std::process::id()))
+}
+
+fn open(path: &Path) -> BufReader<File> {
+    BufReader::with_capacity(1 << 16, File::open(path).unwrap())
+}
+
+fn bench_read(c: &mut Criterion) {
+    let mesh = torus(1000, 1000);
+    let elements = (mesh.positions.len() + mesh.triangles.len()) as u64;
+    let off = temp("torus.off");
+    let ply = temp("torus.ply");
+    std::fs::write(&off, off_text(&mesh)).unwrap();
+    std::fs::write(&ply, ply_bytes(&mesh)).unwrap();
+    // The files must read back to the generated mesh.
+    assert!(read_off(open(&off), &off).unwrap() == mesh, "OFF round trip");
+    assert!(read_ply(open(&ply), &ply).unwrap() == mesh, "PLY round trip");
+
+    let mut g = c.benchmark_group("read_1M_vertex_torus");
+    g.sample_size(10)
+        .warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(6))
+        .throughput(Throughput::Elements(elements));
+    g.bench_function("off_ascii", |b| {
+        b.iter(|| black_box(read_off(open(&off), &off).unwrap()))
+    });
+    g.bench_function("ply_binary_le", |b| {
+        b.iter(|| black_box(read_ply(open(&ply), &ply).unwrap()))
+    });
+    g.finish();
+    // Criterion measures wall time, which on a loaded machine includes time
+    // spent waiting for a core; also print the CPU time of this thread.
+    for (name, read) in [
+        ("off_ascii", &(|| read_off(open(&off), &off).unwrap()) as &dyn Fn() -> TriMesh),
+        ("ply_binary_le", &|| read_ply(open(&ply), &ply).unwrap()),
+    ] {
+        let runs = 5;
+        if let Some(t0) = thread_cpu_ns() {
+            for _ in 0..runs {
+                black_box(read());
+            }
+            let ns = (thread_cpu_ns().unwrap_or(t0) - t0) as f64 / f64::from(runs);
+            println!(
+                "{name}: {:.1} ms CPU per read, {:.1} M elements/s of CPU time",
+                ns / 1e6,
+                elements as f64 / ns * 1e3
+            );
+        }
+    }
+    std::fs::remove_file(&off).ok();
+    std::fs::remove_file(&ply).ok();
+}
+
+/// CPU time of the current thread in nanoseconds (Linux schedstat).
+fn thread_cpu_ns() -> Option<u64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    s.split_whitespace().next()?.parse().ok()
+}
+
+criterion_group!(benches, bench_read);
+criterion_main!(benches);

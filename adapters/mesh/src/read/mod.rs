@@ -134,6 +134,7 @@ pub(crate) fn tokens(line: &[u8]) -> impl Iterator<Item = &[u8]> {
 
 /// A decimal floating-point number (as Rust's `f64` parser accepts it,
 /// including `inf` and `NaN`, which callers reject).
+#[inline]
 pub(crate) fn parse_f64(token: &[u8]) -> Option<f64> {
     std::str::from_utf8(token).ok()?.parse().ok()
 }
@@ -149,6 +150,7 @@ pub(crate) enum Int {
 }
 
 /// Parses a decimal integer token, telling negative numbers apart.
+#[inline]
 pub(crate) fn parse_int(token: &[u8]) -> Int {
     if let [b'-', rest @ ..] = token {
         return if !rest.is_empty() && rest.iter().all(u8::is_ascii_digit) {
@@ -158,13 +160,24 @@ pub(crate) fn parse_int(token: &[u8]) -> Int {
         };
     }
     let digits = token.strip_prefix(b"+").unwrap_or(token);
-    if digits.is_empty() || !digits.iter().all(u8::is_ascii_digit) {
-        return Int::Bad;
+    if digits.is_empty() || digits.len() > 19 {
+        // 19 digits always fit in a u64; longer tokens are rare: slow path.
+        return match std::str::from_utf8(digits).ok().map(str::parse::<u64>) {
+            Some(Ok(n)) if !digits.is_empty() && digits.iter().all(u8::is_ascii_digit) => {
+                Int::Ok(n)
+            }
+            _ => Int::Bad,
+        };
     }
-    std::str::from_utf8(digits)
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .map_or(Int::Bad, Int::Ok)
+    let mut n: u64 = 0;
+    for &d in digits {
+        let v = d.wrapping_sub(b'0');
+        if v > 9 {
+            return Int::Bad;
+        }
+        n = n * 10 + u64::from(v);
+    }
+    Int::Ok(n)
 }
 
 /// Line-by-line reading of a text file with one reusable buffer, counting
@@ -213,15 +226,20 @@ impl<R: BufRead> Lines<R> {
                 return Ok(None);
             }
             self.line += 1;
-            let mut end = self
-                .buf
-                .iter()
-                .position(|&b| b == comment)
-                .unwrap_or(self.buf.len());
-            while end > 0 && matches!(self.buf[end - 1], b'\n' | b'\r') {
-                end -= 1;
+            // One pass: find the comment and whether anything precedes it.
+            let mut end = self.buf.len();
+            let mut content = false;
+            for (k, &b) in self.buf.iter().enumerate() {
+                if b == comment {
+                    end = k;
+                    break;
+                }
+                content |= !b.is_ascii_whitespace();
             }
-            if self.buf[..end].iter().any(|b| !b.is_ascii_whitespace()) {
+            if content {
+                while matches!(self.buf[end - 1], b'\n' | b'\r') {
+                    end -= 1;
+                }
                 break end;
             }
         };
@@ -231,6 +249,7 @@ impl<R: BufRead> Lines<R> {
 
 /// Appends the fan triangulation `(a, b, c), (a, c, d), …` of a polygon given
 /// as an iterator of corner indices (at least three).
+#[inline]
 pub(crate) fn fan(poly: &[u32], out: &mut Vec<[u32; 3]>) {
     for w in 1..poly.len().saturating_sub(1) {
         out.push([poly[0], poly[w], poly[w + 1]]);

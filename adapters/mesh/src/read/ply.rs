@@ -18,6 +18,7 @@
 //! where parsing the text dominates anyway.
 
 use std::io::{self, BufRead, Read};
+
 use std::path::Path;
 
 use ply_rs_bw::parser::{Parser, Reader};
@@ -451,7 +452,7 @@ fn size(t: &ScalarType) -> usize {
 
 /// Decodes a scalar of type `t` from the start of `b` (which holds at least
 /// `size(t)` bytes).
-#[inline]
+#[inline(always)]
 fn decode(t: &ScalarType, b: &[u8], big: bool) -> f64 {
     macro_rules! num {
         ($ty:ty, $n:expr) => {{
@@ -476,7 +477,7 @@ fn decode(t: &ScalarType, b: &[u8], big: bool) -> f64 {
 }
 
 /// Decodes an integer scalar (list counts and indices; `t` is not a float).
-#[inline]
+#[inline(always)]
 fn decode_int(t: &ScalarType, b: &[u8], big: bool) -> i64 {
     macro_rules! int {
         ($ty:ty, $n:expr) => {{
@@ -499,22 +500,9 @@ fn decode_int(t: &ScalarType, b: &[u8], big: bool) -> i64 {
     }
 }
 
-/// Reads into `buf` until it is full or the input ends; the number of bytes
-/// read.
-fn read_full(r: &mut impl Read, buf: &mut [u8]) -> io::Result<usize> {
-    let mut got = 0;
-    while got < buf.len() {
-        match r.read(&mut buf[got..]) {
-            Ok(0) => break,
-            Ok(n) => got += n,
-            Err(e) if e.kind() == io::ErrorKind::Interrupted => {}
-            Err(e) => return Err(e),
-        }
-    }
-    Ok(got)
-}
-
-/// Binary payload, decoded directly.
+/// Binary payload, decoded directly from memory: the rest of the input is
+/// read at once (memory O(file size), never more than the file holds,
+/// whatever the header claims), then records are decoded from the slice.
 fn read_binary<R: BufRead>(
     reader: &mut Counting<R>,
     path: &Path,
@@ -524,8 +512,18 @@ fn read_binary<R: BufRead>(
     mesh: &mut TriMesh,
     faces_first: &mut bool,
 ) -> Result<(), MeshError> {
-    let err = |pos: u64, msg: String| MeshError::new(path, Location::Byte(pos), msg);
-    let mut buf: Vec<u8> = Vec::new();
+    let base = reader.pos;
+    let mut data = Vec::new();
+    // `inner`, not the counting wrapper: `BufRead`/`File` implement
+    // `read_to_end` without zeroing the buffer first.
+    reader
+        .inner
+        .read_to_end(&mut data)
+        .map_err(|e| io_error(path, Location::Byte(base + data.len() as u64), e))?;
+    let data = &data[..];
+    let len = data.len();
+    let err = |at: usize, msg: String| MeshError::new(path, Location::Byte(base + at as u64), msg);
+    let mut at = 0usize;
     let mut poly = Vec::new();
     let mut idx: Vec<i64> = Vec::new();
     let mut vertices_done = false;
@@ -534,6 +532,12 @@ fn read_binary<R: BufRead>(
         let is_vertex = ei == layout.vertex.0;
         let face_prop = layout.face.filter(|f| f.0 == ei).map(|f| f.1);
         let props: Vec<&PropertyType> = def.properties.values().map(|p| &p.data_type).collect();
+        let ends = |i: u64| {
+            err(
+                len,
+                format!("file ends after {i} of {total} {}", plural(def)),
+            )
+        };
         let fixed: Option<usize> = props
             .iter()
             .map(|t| match t {
@@ -541,157 +545,185 @@ fn read_binary<R: BufRead>(
                 PropertyType::List(..) => None,
             })
             .sum();
+        // Capacities: what the header claims, but no more than the rest of
+        // the file can hold (a vertex record has at least one byte, a face
+        // at least 1 + 3 bytes).
+        let rest = (len - at) as u64;
         if is_vertex {
-            mesh.positions.reserve(cap(total));
+            let min = fixed.unwrap_or(1).max(1) as u64;
+            mesh.positions.reserve(total.min(rest / min) as usize);
         } else if face_prop.is_some() {
-            mesh.triangles.reserve(cap(total));
+            mesh.triangles.reserve(total.min(rest / 4) as usize);
             *faces_first = !vertices_done;
         }
-        let ends = |i: u64, at: u64| {
-            err(
-                at,
-                format!("file ends after {i} of {total} {}", plural(def)),
-            )
-        };
-        let io = |at: u64, e: io::Error| io_error(path, Location::Byte(at), e);
-        match fixed {
-            // Only scalar properties: fixed-size records, read in blocks.
-            Some(stride) => {
-                // Offsets and types of x, y, z.
+        let nv = vertices_done.then_some(mesh.positions.len());
+        if let Some(stride) = fixed {
+            // Only scalar properties: fixed-size records.
+            let avail = (len - at)
+                .checked_div(stride)
+                .map_or(u64::MAX, |n| n as u64);
+            let whole = total.min(avail) as usize;
+            if is_vertex {
                 let mut offs = [
                     (0usize, ScalarType::Float),
                     (0, ScalarType::Float),
                     (0, ScalarType::Float),
                 ];
-                if is_vertex {
-                    for (k, &p) in layout.vertex.1.iter().enumerate() {
-                        let off: usize = props[..p]
-                            .iter()
-                            .map(|t| match t {
-                                PropertyType::Scalar(s) => size(s),
-                                PropertyType::List(..) => 0,
-                            })
-                            .sum();
-                        let PropertyType::Scalar(s) = props[p] else {
-                            unreachable!("checked by Layout::new")
-                        };
-                        offs[k] = (off, s.clone());
-                    }
+                for (k, &p) in layout.vertex.1.iter().enumerate() {
+                    let off: usize = props[..p]
+                        .iter()
+                        .map(|t| match t {
+                            PropertyType::Scalar(s) => size(s),
+                            PropertyType::List(..) => 0,
+                        })
+                        .sum();
+                    let PropertyType::Scalar(s) = props[p] else {
+                        unreachable!("checked by Layout::new")
+                    };
+                    offs[k] = (off, s.clone());
                 }
-                if stride == 0 {
-                    // Records of no bytes: nothing to read.
-                    if is_vertex {
-                        return Err(err(reader.pos, "the 'vertex' element has no data".into()));
+                let [(o0, t0), (o1, t1), (o2, t2)] = &offs;
+                let records = &data[at..at + whole * stride];
+                for (r, rec) in records.chunks_exact(stride).enumerate() {
+                    let p = [
+                        decode(t0, &rec[*o0..], big),
+                        decode(t1, &rec[*o1..], big),
+                        decode(t2, &rec[*o2..], big),
+                    ];
+                    if !(p[0].is_finite() && p[1].is_finite() && p[2].is_finite()) {
+                        return Err(err(
+                            at + r * stride,
+                            check_vertex(r as u64, &p).unwrap_err(),
+                        ));
                     }
-                    continue;
-                }
-                let block = (1usize << 16) / stride + 1;
-                let mut i = 0u64;
-                while i < total {
-                    let k = (total - i).min(block as u64) as usize;
-                    buf.resize(k * stride, 0);
-                    let start = reader.pos;
-                    let got = read_full(reader, &mut buf).map_err(|e| io(start, e))?;
-                    let whole = got / stride;
-                    if is_vertex {
-                        for (r, rec) in buf[..whole * stride].chunks_exact(stride).enumerate() {
-                            let p = offs.clone().map(|(o, t)| decode(&t, &rec[o..], big));
-                            check_vertex(i + r as u64, &p)
-                                .map_err(|m| err(start + (r * stride) as u64, m))?;
-                            if mesh.positions.len() == u32::MAX as usize {
-                                return Err(err(
-                                    start + (r * stride) as u64,
-                                    format!("more than {} vertices are not supported", u32::MAX),
-                                ));
-                            }
-                            mesh.positions.push(p);
-                        }
+                    if mesh.positions.len() == u32::MAX as usize {
+                        return Err(err(
+                            at + r * stride,
+                            format!("more than {} vertices are not supported", u32::MAX),
+                        ));
                     }
-                    if got < k * stride {
-                        return Err(ends(i + whole as u64, reader.pos));
-                    }
-                    i += k as u64;
+                    mesh.positions.push(p);
                 }
             }
+            if (whole as u64) < total {
+                return Err(ends(whole as u64));
+            }
+            at += whole * stride;
+        } else if let (
+            Some(_),
+            [PropertyType::List(ScalarType::UChar, it @ (ScalarType::Int | ScalarType::UInt))],
+        ) = (face_prop, &props[..])
+        {
+            // The common face layout: `list uchar int|uint vertex_indices`.
+            let signed = matches!(it, ScalarType::Int);
+            let limit = nv.map_or(u32::MAX as u64 + 1, |n| n as u64);
+            let word = |b: &[u8]| -> i64 {
+                let a: [u8; 4] = b[..4].try_into().unwrap();
+                let u = if big {
+                    u32::from_be_bytes(a)
+                } else {
+                    u32::from_le_bytes(a)
+                };
+                if signed {
+                    u as i32 as i64
+                } else {
+                    u as i64
+                }
+            };
+            for j in 0..total {
+                let Some(&n) = data.get(at) else {
+                    return Err(ends(j));
+                };
+                let n = n as usize;
+                let end = at + 1 + 4 * n;
+                if end > len {
+                    return Err(ends(j));
+                }
+                let rec = &data[at + 1..end];
+                if n == 3 {
+                    let t = [word(rec), word(&rec[4..]), word(&rec[8..])];
+                    if t.iter().all(|&c| (0..limit as i64).contains(&c)) {
+                        mesh.triangles.push(t.map(|c| c as u32));
+                        at = end;
+                        continue;
+                    }
+                }
+                add_face(
+                    j,
+                    rec.chunks_exact(4).map(word),
+                    nv,
+                    &mut poly,
+                    &mut mesh.triangles,
+                )
+                .map_err(|m| err(at, m))?;
+                at = end;
+            }
+        } else {
             // Some list property: walk each record.
-            None => {
-                let nv = vertices_done.then_some(mesh.positions.len());
-                let mut p3 = [0.0f64; 3];
-                for i in 0..total {
-                    let start = reader.pos;
-                    for (pi, t) in props.iter().enumerate() {
-                        match t {
-                            PropertyType::Scalar(s) => {
-                                let n = size(s);
-                                buf.resize(n, 0);
-                                if read_full(reader, &mut buf).map_err(|e| io(reader.pos, e))? < n {
-                                    return Err(ends(i, reader.pos));
-                                }
-                                if is_vertex {
-                                    if let Some(k) = layout.vertex.1.iter().position(|&q| q == pi) {
-                                        p3[k] = decode(s, &buf, big);
-                                    }
+            let mut p3 = [0.0f64; 3];
+            for i in 0..total {
+                let start = at;
+                for (pi, t) in props.iter().enumerate() {
+                    match t {
+                        PropertyType::Scalar(s) => {
+                            let n = size(s);
+                            if at + n > len {
+                                return Err(ends(i));
+                            }
+                            if is_vertex {
+                                if let Some(k) = layout.vertex.1.iter().position(|&q| q == pi) {
+                                    p3[k] = decode(s, &data[at..], big);
                                 }
                             }
-                            PropertyType::List(ct, it) => {
-                                let n = size(ct);
-                                let mut cb = [0u8; 4];
-                                if read_full(reader, &mut cb[..n]).map_err(|e| io(reader.pos, e))?
-                                    < n
-                                {
-                                    return Err(ends(i, reader.pos));
-                                }
-                                let count = decode_int(ct, &cb, big);
-                                if count < 0 {
-                                    return Err(err(
-                                        start,
-                                        format!(
-                                            "{} {i}: list length {count} is negative",
-                                            singular(def)
-                                        ),
-                                    ));
-                                }
-                                let item = size(it);
-                                let mut left = count as u64 * item as u64;
-                                let is_idx = face_prop == Some(pi);
-                                if is_idx {
-                                    idx.clear();
-                                }
-                                // Read in bounded chunks: a huge count cannot
-                                // allocate more than the file holds.
-                                while left > 0 {
-                                    let chunk = left.min(1 << 16) as usize;
-                                    let chunk = chunk - chunk % item;
-                                    buf.resize(chunk, 0);
-                                    let got = read_full(reader, &mut buf)
-                                        .map_err(|e| io(reader.pos, e))?;
-                                    if got < chunk {
-                                        return Err(ends(i, reader.pos));
-                                    }
-                                    if is_idx {
-                                        idx.extend(
-                                            buf.chunks_exact(item).map(|b| decode_int(it, b, big)),
-                                        );
-                                    }
-                                    left -= chunk as u64;
-                                }
-                                if is_idx {
-                                    add_face(
-                                        i,
-                                        idx.iter().copied(),
-                                        nv,
-                                        &mut poly,
-                                        &mut mesh.triangles,
-                                    )
-                                    .map_err(|m| err(start, m))?;
-                                }
+                            at += n;
+                        }
+                        PropertyType::List(ct, it) => {
+                            let n = size(ct);
+                            if at + n > len {
+                                return Err(ends(i));
+                            }
+                            let count = decode_int(ct, &data[at..], big);
+                            at += n;
+                            if count < 0 {
+                                return Err(err(
+                                    start,
+                                    format!(
+                                        "{} {i}: list length {count} is negative",
+                                        singular(def)
+                                    ),
+                                ));
+                            }
+                            let item = size(it);
+                            let bytes = count as u64 * item as u64;
+                            if bytes > (len - at) as u64 {
+                                return Err(ends(i));
+                            }
+                            let list = &data[at..at + bytes as usize];
+                            at += bytes as usize;
+                            if face_prop == Some(pi) {
+                                idx.clear();
+                                idx.extend(list.chunks_exact(item).map(|b| decode_int(it, b, big)));
+                                add_face(
+                                    i,
+                                    idx.iter().copied(),
+                                    nv,
+                                    &mut poly,
+                                    &mut mesh.triangles,
+                                )
+                                .map_err(|m| err(start, m))?;
                             }
                         }
                     }
-                    if is_vertex {
-                        check_vertex(i, &p3).map_err(|m| err(start, m))?;
-                        mesh.positions.push(p3);
+                }
+                if is_vertex {
+                    check_vertex(i, &p3).map_err(|m| err(start, m))?;
+                    if mesh.positions.len() == u32::MAX as usize {
+                        return Err(err(
+                            start,
+                            format!("more than {} vertices are not supported", u32::MAX),
+                        ));
                     }
+                    mesh.positions.push(p3);
                 }
             }
         }
