@@ -21,7 +21,8 @@ pub enum Labels<'a> {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct PlyOptions {
     /// `format ascii 1.0` instead of `format binary_little_endian 1.0`
-    /// (the default). ASCII is about three times larger and slower to read.
+    /// (the default). ASCII is about twice as large and five times slower
+    /// to write (measured on a 2M-face grid).
     pub ascii: bool,
 }
 
@@ -33,8 +34,10 @@ pub struct PlyOptions {
 /// ```
 /// let mut out = Vec::new();
 /// bfg_mesh::write::write_ply(&mut out, &bfg_mesh::shapes::tetrahedron()).unwrap();
-/// // header + 4 vertices of 12 bytes + 4 faces of 13 bytes
 /// assert!(out.starts_with(b"ply\nformat binary_little_endian 1.0\n"));
+/// // the header, then 4 vertices of 12 bytes and 4 faces of 13 bytes
+/// let header = out.windows(11).position(|w| w == b"end_header\n").unwrap() + 11;
+/// assert_eq!(out.len(), header + 4 * 12 + 4 * 13);
 /// ```
 pub fn write_ply(w: impl Write, mesh: &TriMesh) -> io::Result<()> {
     write_ply_with(w, mesh, Labels::None, PlyOptions::default())
