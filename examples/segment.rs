@@ -19,7 +19,9 @@ use bfg_mesh::write::{self, Labels, SkeletonData};
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
     let size: usize = match args.next() {
-        Some(s) => s.parse().map_err(|_| format!("SIZE must be a number, got {s:?}"))?,
+        Some(s) => s
+            .parse()
+            .map_err(|_| format!("SIZE must be a number, got {s:?}"))?,
         None => 24,
     };
     let dir = PathBuf::from(args.next().unwrap_or_else(|| "out".into()));
@@ -79,6 +81,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "skeleton_loops": a.skeleton.loops(),
     });
     write::write_json_summary(&mut write::create(&dir.join("figure.json"))?, &summary)?;
-    println!("wrote {}/figure.{{ply,skeleton.ply,obj,mtl,skeleton.obj,swc,json}}", dir.display());
+    println!(
+        "wrote {}/figure.{{ply,skeleton.ply,obj,mtl,skeleton.obj,swc,json}}",
+        dir.display()
+    );
     Ok(())
 }

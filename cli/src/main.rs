@@ -261,8 +261,10 @@ fn segment_all(a: SegmentArgs) -> Result<ExitCode> {
         .build()?;
     let bar = ProgressBar::new(a.meshes.len() as u64);
     bar.set_style(
-        ProgressStyle::with_template("{bar:40} {pos}/{len} meshes, {elapsed} elapsed, ETA {eta} {msg}")
-            .expect("valid template"),
+        ProgressStyle::with_template(
+            "{bar:40} {pos}/{len} meshes, {elapsed} elapsed, ETA {eta} {msg}",
+        )
+        .expect("valid template"),
     );
     let failed = AtomicUsize::new(0);
     pool.install(|| {
@@ -320,14 +322,14 @@ fn segment_one(a: &SegmentArgs, path: &Path) -> Result<()> {
     match opts.domain {
         Domain::Faces(_) => {
             let labels = &result.segmentation.labels;
-            write::write_ply_segmented_with(&mut w, &mesh, Labels::PerFace(labels), &ply_opts)?;
+            write::write_ply_with(&mut w, &mesh, Labels::PerFace(labels), ply_opts)?;
             let mut s = write::create(&dir.join(format!("{stem}.seg")))?;
             write::write_seg(&mut s, labels)?;
             flush(s)?;
         }
         Domain::Vertices => {
             let labels = &result.segmentation.labels;
-            write::write_ply_segmented_with(&mut w, &mesh, Labels::PerVertex(labels), &ply_opts)?;
+            write::write_ply_with(&mut w, &mesh, Labels::PerVertex(labels), ply_opts)?;
             let mut s = write::create(&dir.join(format!("{stem}.labels")))?;
             write::write_seg(&mut s, labels)?;
             flush(s)?;

@@ -4,6 +4,7 @@
 //! segmentation metrics of the Princeton benchmark.
 #![deny(missing_docs)]
 
+pub mod analyse;
 pub mod dual;
 mod error;
 pub mod eval;
