@@ -15,3 +15,4 @@ pub mod write;
 
 pub use error::{Location, MeshError};
 pub use mesh::TriMesh;
+pub use read::{read_mesh, ReadOptions};

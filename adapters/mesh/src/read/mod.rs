@@ -316,4 +316,104 @@ mod tests {
         assert!(e.source.is_some());
         std::fs::remove_dir_all(&dir).ok();
     }
+
+    /// The Princeton benchmark's first model, if unpacked: the counts of
+    /// its header.
+    #[test]
+    fn psb_model_1_if_present() {
+        let root = std::env::var("BFG_PSB").unwrap_or_else(|_| "/work/main/target/psb".into());
+        let path = Path::new(&root).join("off/1.off");
+        let Ok(text) = std::fs::read_to_string(&path) else {
+            eprintln!("skipped: {} not found", path.display());
+            return;
+        };
+        let counts: Vec<usize> = text
+            .lines()
+            .map(|l| l.split('#').next().unwrap_or_default().trim())
+            .filter(|l| !l.is_empty())
+            .flat_map(|l| {
+                l.trim_start_matches("OFF")
+                    .split_whitespace()
+                    .map(String::from)
+                    .collect::<Vec<_>>()
+            })
+            .take(2)
+            .map(|t| t.parse().unwrap())
+            .collect();
+        let m = read_mesh(&path, &ReadOptions::default()).unwrap();
+        assert_eq!(m.vertex_count(), counts[0]);
+        assert!(m.face_count() >= counts[1]);
+    }
+
+    mod fuzz {
+        use super::*;
+        use proptest::prelude::*;
+
+        fn all_readers(bytes: &[u8]) {
+            let p = Path::new("fuzz");
+            for r in [read_off, read_obj, read_ply, read_stl] {
+                if let Ok(m) = r(bytes, p) {
+                    // Whatever is accepted keeps the TriMesh invariants.
+                    let n = m.positions.len();
+                    assert!(m.triangles.iter().flatten().all(|&i| (i as usize) < n));
+                    assert!(m.positions.iter().flatten().all(|c| c.is_finite()));
+                }
+            }
+        }
+
+        fn valid_files() -> Vec<Vec<u8>> {
+            let off = b"OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n3 3 2 1\n".to_vec();
+            let ascii = b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n".to_vec();
+            let mut bin = b"ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n".to_vec();
+            for c in [0f32, 0., 0., 1., 0., 0., 0., 1., 0.] {
+                bin.extend(c.to_le_bytes());
+            }
+            bin.push(3);
+            for i in [0i32, 1, 2] {
+                bin.extend(i.to_le_bytes());
+            }
+            let obj = b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf -3 -2 -1\n".to_vec();
+            vec![off, ascii, bin, obj]
+        }
+
+        #[test]
+        fn valid_files_are_valid() {
+            let p = Path::new("v");
+            let f = valid_files();
+            assert_eq!(read_off(&f[0][..], p).unwrap().face_count(), 3);
+            assert_eq!(read_ply(&f[1][..], p).unwrap().face_count(), 1);
+            assert_eq!(read_ply(&f[2][..], p).unwrap().face_count(), 1);
+            assert_eq!(read_obj(&f[3][..], p).unwrap().face_count(), 2);
+        }
+
+        proptest! {
+            #![proptest_config(ProptestConfig::with_cases(400))]
+
+            #[test]
+            fn random_bytes_never_panic(bytes in proptest::collection::vec(any::<u8>(), 0..600)) {
+                all_readers(&bytes);
+            }
+
+            #[test]
+            fn mutated_files_never_panic(
+                which in 0usize..4,
+                edits in proptest::collection::vec((any::<usize>(), any::<u8>(), 0u8..3), 1..8),
+                cut in any::<usize>(),
+            ) {
+                let mut b = valid_files()[which].clone();
+                for (at, byte, kind) in edits {
+                    let at = at % (b.len() + 1);
+                    match kind {
+                        0 if at < b.len() => b[at] = byte,
+                        1 => b.insert(at, byte),
+                        _ if at < b.len() => { b.remove(at); }
+                        _ => {}
+                    }
+                }
+                all_readers(&b);
+                let cut = cut % (b.len() + 1);
+                all_readers(&b[..cut]);
+            }
+        }
+    }
 }
