@@ -6,19 +6,23 @@
 //! [`PropertyAccess`] trait: for every element it constructs a value, matches
 //! every property name as a string and, for list properties, allocates a
 //! `Vec` per face; its default `DefaultElement` is even a map per element.
-//! Measured on a 1M-vertex / 2M-face binary little-endian mesh (release
-//! build, this machine), the typed per-element path reached about 10 M
-//! elements/s, below the 20 M (vertices + faces)/s the project asks for. The
-//! direct decoder here reads fixed-size records in blocks and each face list
-//! into one reused buffer, with the property layout resolved once from the
-//! header; it handles any binary layout (scalar or list properties of any
-//! type, any extra elements, which are skipped), so there is nothing to fall
-//! back to for binary files. `ply-rs-bw` still parses the header (its
+//! Measured on a 1M-vertex / 2M-face binary little-endian mesh held in
+//! memory (release build, CPU time of the reading thread on this 2-core
+//! machine): `DefaultElement` 1.1 M elements/s, the typed per-element path
+//! (`Parser::<T>::read_payload_for_element` with small `PropertyAccess`
+//! structs) 7.1 M/s, this module's direct decoder 41 M/s. The project asks
+//! for at least 20 M (vertices + faces)/s. The direct decoder reads the rest
+//! of the input into memory once (its size is that of the file, whatever the
+//! header claims) and decodes records from the slice, with the property
+//! layout resolved once from the header and a special loop for the usual
+//! `list uchar int vertex_indices` triangle. It handles any binary layout
+//! (scalar or list properties of any type, extra elements, which are
+//! skipped), so binary files never need `ply-rs-bw`'s element decoding and
+//! there is no fallback. `ply-rs-bw` still parses the header (its
 //! grammar, with line numbers in its errors) and decodes ASCII payloads,
 //! where parsing the text dominates anyway.
 
 use std::io::{self, BufRead, Read};
-
 use std::path::Path;
 
 use ply_rs_bw::parser::{Parser, Reader};
