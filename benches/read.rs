@@ -96,8 +96,14 @@ fn bench_read(c: &mut Criterion) {
     std::fs::write(&off, off_text(&mesh)).unwrap();
     std::fs::write(&ply, ply_bytes(&mesh)).unwrap();
     // The files must read back to the generated mesh.
-    assert!(read_off(open(&off), &off).unwrap() == mesh, "OFF round trip");
-    assert!(read_ply(open(&ply), &ply).unwrap() == mesh, "PLY round trip");
+    assert!(
+        read_off(open(&off), &off).unwrap() == mesh,
+        "OFF round trip"
+    );
+    assert!(
+        read_ply(open(&ply), &ply).unwrap() == mesh,
+        "PLY round trip"
+    );
 
     let mut g = c.benchmark_group("read_1M_vertex_torus");
     g.sample_size(10)
@@ -114,7 +120,10 @@ fn bench_read(c: &mut Criterion) {
     // Criterion measures wall time, which on a loaded machine includes time
     // spent waiting for a core; also print the CPU time of this thread.
     for (name, read) in [
-        ("off_ascii", &(|| read_off(open(&off), &off).unwrap()) as &dyn Fn() -> TriMesh),
+        (
+            "off_ascii",
+            &(|| read_off(open(&off), &off).unwrap()) as &dyn Fn() -> TriMesh,
+        ),
         ("ply_binary_le", &|| read_ply(open(&ply), &ply).unwrap()),
     ] {
         let runs = 5;
