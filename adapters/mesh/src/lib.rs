@@ -17,4 +17,5 @@ pub mod write;
 pub use dual::{dual_graph, DualKind};
 pub use error::{Location, MeshError};
 pub use mesh::TriMesh;
+pub use read::{read_mesh, ReadOptions};
 pub use report::{report, MeshReport};
