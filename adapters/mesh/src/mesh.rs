@@ -4,7 +4,7 @@ use bfg::{Csr, Geometry, Graph};
 
 /// A triangle mesh: `f64` positions and `u32` corner indices.
 ///
-/// Any triangle soup is accepted; [`crate::MeshReport`] says what it is
+/// Any triangle soup is accepted; [`crate::report::MeshReport`] says what it is
 /// (components, boundary and non-manifold edges, genus…).
 /// Readers guarantee every index is `< positions.len()` and every coordinate
 /// is finite; code that builds a `TriMesh` by hand should keep to that too

@@ -174,13 +174,15 @@ pub fn torus(major: usize, minor: usize, r_major: f64, r_minor: f64) -> TriMesh 
 /// two arms stretched out along ±x and two legs along −z, all with rounded
 /// ends. Genus 0, one component, centred on the torso: the origin is the
 /// middle of the torso, which is an ellipsoid about 2 × 1.2 × 2.8 units;
-/// the arms reach x ≈ ±4.6, the top of the head z ≈ 3, the feet z ≈ −5.4.
+/// the arms reach x ≈ ±4.6, the top of the head z ≈ 3.8, the feet z ≈ −5.4.
+/// The neck is long enough that, from the torso, the head is an appendage
+/// about as long as the limbs: AutoBFG finds five caps at every size.
 /// Arms and legs are thin tubes (diameter about 0.4 and 0.55).
 ///
 /// `size` is the vertex budget: the vertex count is about `size` (within 3 %
-/// for `size >= 10_000`), and never below 1 402 (the smoothed base shape).
-/// `figure(10_000)`, `figure(100_000)` and `figure(1_000_000)` have 10 034,
-/// 99 906 and 1 003 506 vertices. Cost O(size) time and memory; the 1M
+/// for `size >= 10_000`), and never below 1 434 (the smoothed base shape).
+/// `figure(10_000)`, `figure(100_000)` and `figure(1_000_000)` have 10 042,
+/// 99 842 and 997 026 vertices. Cost O(size) time and memory; the 1M
 /// figure builds in 0.1–0.2 s in release mode (on a busy 2-core machine).
 ///
 /// # Panics
@@ -206,8 +208,8 @@ pub fn figure(size: usize) -> TriMesh {
         }
     };
     block([0, 0, 0], [5, 3, 7]); // torso
-    block([2, 1, 7], [3, 2, 8]); // neck
-    block([1, 0, 8], [4, 3, 11]); // head
+    block([2, 1, 7], [3, 2, 10]); // neck (long, so the head is an appendage as long as the limbs)
+    block([1, 0, 10], [4, 3, 13]); // head
     block([-9, 1, 5], [0, 2, 6]); // right arm (−x)
     block([5, 1, 5], [14, 2, 6]); // left arm (+x)
     block([1, 1, -10], [2, 2, 0]); // right leg
@@ -218,7 +220,7 @@ pub fn figure(size: usize) -> TriMesh {
         // the inscribed ellipsoid (including the rings where limbs attach).
         for (lo, hi) in [
             ([0.0, 0.0, 0.0], [5.0, 3.0, 7.0]),
-            ([1.0, 0.0, 8.0], [4.0, 3.0, 11.0]),
+            ([1.0, 0.0, 10.0], [4.0, 3.0, 13.0]),
         ] {
             if (0..3).all(|k| lo[k] <= p[k] && p[k] <= hi[k]) {
                 let c: [f64; 3] = std::array::from_fn(|k| 0.5 * (lo[k] + hi[k]));
@@ -911,24 +913,24 @@ mod tests {
     #[test]
     fn figure_is_a_sphere_with_good_triangles() {
         let small = figure(0);
-        assert_eq!(small.vertex_count(), 1402);
+        assert_eq!(small.vertex_count(), 1434);
         check(&small, 0);
         let m = figure(10_000);
         check(&m, 0);
         assert!(worst_aspect(&m) < 4.0, "{}", worst_aspect(&m));
         let (lo, hi) = m.bounding_box().unwrap();
         assert!((lo[0] + 4.6).abs() < 0.1 && (hi[0] - 4.6).abs() < 0.1);
-        assert!((lo[2] + 5.4).abs() < 0.1 && (hi[2] - 3.0).abs() < 0.1);
+        assert!((lo[2] + 5.4).abs() < 0.1 && (hi[2] - 3.76).abs() < 0.1);
     }
 
     #[test]
     fn figure_vertex_counts_at_documented_sizes() {
-        assert_eq!(figure(10_000).vertex_count(), 10_034);
+        assert_eq!(figure(10_000).vertex_count(), 10_042);
         let m = figure(100_000);
-        assert_eq!(m.vertex_count(), 99_906);
+        assert_eq!(m.vertex_count(), 99_842);
         check(&m, 0);
         assert!(worst_aspect(&m) < 4.0, "{}", worst_aspect(&m));
-        assert_eq!(figure(1_000_000).vertex_count(), 1_003_506);
+        assert_eq!(figure(1_000_000).vertex_count(), 997_026);
     }
 
     #[test]
