@@ -1,4 +1,6 @@
-//! Integration tests of the core (one test binary, as ripgrep does).
+//! Integration tests of the core and the mesh pipeline (one test binary, as
+//! ripgrep does).
 
+mod mesh;
 mod props;
 mod reference;

@@ -371,6 +371,17 @@ fn skeleton_kind_codes(s: &bfg::Skeleton) -> Vec<u8> {
 }
 
 fn skeleton(a: SkeletonArgs) -> Result<ExitCode> {
+    let ext = a
+        .output
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase())
+        .unwrap_or_default();
+    if !matches!(ext.as_str(), "ply" | "obj" | "swc") {
+        bail!(
+            "{}: unknown skeleton format {ext:?} (expected .ply, .obj or .swc)",
+            a.output.display()
+        );
+    }
     let mesh = a.analysis.read(&a.mesh)?;
     let result = analyse(&mesh, &a.analysis.options());
     let kinds = skeleton_kind_codes(&result.skeleton);
@@ -380,20 +391,11 @@ fn skeleton(a: SkeletonArgs) -> Result<ExitCode> {
         kinds: Some(&kinds),
         radii: Some(&result.skeleton.radii),
     };
-    let ext = a
-        .output
-        .extension()
-        .map(|e| e.to_string_lossy().to_ascii_lowercase())
-        .unwrap_or_default();
     let mut w = write::create(&a.output)?;
     match ext.as_str() {
         "ply" => write::write_skeleton_ply(&mut w, &sk)?,
         "obj" => write::write_skeleton_obj(&mut w, &sk)?,
-        "swc" => write::write_swc(&mut w, &sk)?,
-        _ => bail!(
-            "{}: unknown skeleton format {ext:?} (expected .ply, .obj or .swc)",
-            a.output.display()
-        ),
+        _ => write::write_swc(&mut w, &sk)?,
     }
     flush(w)?;
     eprintln!(

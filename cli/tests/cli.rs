@@ -1,0 +1,175 @@
+//! The `bfg` binary end to end: outputs, JSON keys, errors that name the
+//! file without stopping the batch, and byte-identical outputs whatever the
+//! thread count.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn bfg() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_bfg"))
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn write_off(path: &Path, mesh: &bfg_mesh::TriMesh) {
+    let mut s = format!("OFF\n{} {} 0\n", mesh.vertex_count(), mesh.face_count());
+    for p in &mesh.positions {
+        s += &format!("{} {} {}\n", p[0], p[1], p[2]);
+    }
+    for t in &mesh.triangles {
+        s += &format!("3 {} {} {}\n", t[0], t[1], t[2]);
+    }
+    std::fs::write(path, s).unwrap();
+}
+
+fn inputs(dir: &Path) -> (PathBuf, PathBuf, PathBuf) {
+    let off = dir.join("figure.off");
+    write_off(&off, &bfg_mesh::shapes::figure(4_000));
+    let ply = dir.join("torus.ply");
+    let mut f = std::fs::File::create(&ply).unwrap();
+    bfg_mesh::write::write_ply(&mut f, &bfg_mesh::shapes::torus(48, 16, 3.0, 1.0)).unwrap();
+    let bad = dir.join("broken.off");
+    std::fs::write(&bad, "OFF\n4 2 0\n0 0 0\n1 0 0\n").unwrap();
+    (off, ply, bad)
+}
+
+#[test]
+fn help_on_every_command() {
+    for args in [
+        vec!["--help"],
+        vec!["info", "--help"],
+        vec!["segment", "--help"],
+        vec!["skeleton", "--help"],
+    ] {
+        let out = bfg().args(&args).output().unwrap();
+        assert!(out.status.success(), "{args:?}");
+        let text = String::from_utf8(out.stdout).unwrap();
+        assert!(text.contains("Usage:"), "{args:?}: {text}");
+    }
+}
+
+#[test]
+fn segment_writes_every_output_and_reports_bad_files() {
+    let dir = scratch("segment");
+    let (off, ply, bad) = inputs(&dir);
+    let out_dir = dir.join("out");
+    let out = bfg()
+        .arg("segment")
+        .args([&off, &bad, &ply])
+        .arg("-o")
+        .arg(&out_dir)
+        .arg("--faces")
+        .output()
+        .unwrap();
+    // One bad input: non-zero exit, an error naming it, the others written.
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("broken.off"), "{err}");
+    assert!(err.contains("1 of 3 inputs failed"), "{err}");
+    for stem in ["figure", "torus"] {
+        for ext in ["ply", "skeleton.ply", "json", "seg"] {
+            let p = out_dir.join(format!("{stem}.{ext}"));
+            assert!(p.is_file(), "{} missing", p.display());
+        }
+    }
+    assert!(!out_dir.join("broken.json").exists());
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out_dir.join("torus.json")).unwrap())
+            .unwrap();
+    for key in [
+        "vertices",
+        "faces",
+        "components",
+        "genus",
+        "fronts",
+        "junctions",
+        "caps",
+        "pipes",
+        "segments",
+        "distill_rounds",
+        "seconds",
+    ] {
+        assert!(json.get(key).is_some(), "key {key} missing");
+    }
+    assert_eq!(json["genus"], 1);
+    assert_eq!(json["faces"], 48 * 16 * 2);
+    let seg = std::fs::read_to_string(out_dir.join("torus.seg")).unwrap();
+    assert_eq!(seg.lines().count(), 48 * 16 * 2);
+    // The segmented PLY reads back as the same mesh.
+    let back = bfg_mesh::read_mesh(&out_dir.join("figure.ply"), &Default::default()).unwrap();
+    assert_eq!(
+        back.face_count(),
+        bfg_mesh::shapes::figure(4_000).face_count()
+    );
+}
+
+#[test]
+fn outputs_do_not_depend_on_the_thread_count() {
+    let dir = scratch("threads");
+    let (off, ply, _) = inputs(&dir);
+    let mut runs = Vec::new();
+    for jobs in ["1", "2"] {
+        let o = dir.join(format!("out{jobs}"));
+        let st = bfg()
+            .args(["segment", "--no-timing", "-j", jobs, "-o"])
+            .arg(&o)
+            .args([&off, &ply])
+            .status()
+            .unwrap();
+        assert!(st.success());
+        runs.push(o);
+    }
+    for name in [
+        "figure.ply",
+        "figure.labels",
+        "figure.skeleton.ply",
+        "figure.json",
+        "torus.ply",
+        "torus.json",
+    ] {
+        let a = std::fs::read(runs[0].join(name)).unwrap();
+        let b = std::fs::read(runs[1].join(name)).unwrap();
+        assert!(a == b, "{name} differs between -j 1 and -j 2");
+    }
+}
+
+#[test]
+fn info_and_skeleton() {
+    let dir = scratch("info");
+    let (off, ply, bad) = inputs(&dir);
+    let out = bfg().args(["info", "--json"]).arg(&ply).output().unwrap();
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["genus"], 1);
+    let out = bfg().arg("info").arg(&bad).output().unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("broken.off") && err.contains("line"), "{err}");
+
+    for ext in ["ply", "obj", "swc"] {
+        let o = dir.join(format!("skel.{ext}"));
+        let st = bfg()
+            .arg("skeleton")
+            .arg(&off)
+            .arg("-o")
+            .arg(&o)
+            .status()
+            .unwrap();
+        assert!(st.success());
+        assert!(std::fs::metadata(&o).unwrap().len() > 100);
+    }
+    let out = bfg()
+        .arg("skeleton")
+        .arg(&off)
+        .arg("-o")
+        .arg(dir.join("skel.xyz"))
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(!dir.join("skel.xyz").exists());
+}

@@ -1,0 +1,192 @@
+//! End-to-end tests on meshes: skeleton loops against genus, rigid
+//! invariance of AutoBFG, determinism, and the Princeton benchmark when it is
+//! present.
+
+use bfg::{auto_bfg, segment, topo_bfg, SeedOptions, SegmentOptions, Skeleton, SkeletonOptions};
+use bfg_mesh::analyse::{analyse, AnalyseOptions, Domain};
+use bfg_mesh::{shapes, DualKind, TriMesh};
+
+fn skeleton_loops(mesh: &TriMesh) -> usize {
+    let g = mesh.graph();
+    let a = auto_bfg(&g, &mesh.positions, &SeedOptions::default());
+    Skeleton::new(&a.bfg, &mesh.positions, &SkeletonOptions::default()).loops()
+}
+
+#[test]
+fn skeleton_loops_follow_genus() {
+    assert_eq!(skeleton_loops(&shapes::figure(20_000)), 0);
+    assert_eq!(skeleton_loops(&shapes::icosphere(4)), 0);
+    assert_eq!(skeleton_loops(&shapes::torus(96, 32, 3.0, 1.0)), 1);
+    assert_eq!(skeleton_loops(&shapes::double_torus(20_000)), 2);
+}
+
+#[test]
+fn figure_segments_into_five_limbs() {
+    let mesh = shapes::figure(30_000);
+    let a = analyse(&mesh, &AnalyseOptions::default());
+    let [lone, caps, _pipes, junctions] = a.analysis.bfg.kind_counts();
+    assert_eq!((lone, caps), (0, 5), "head, two arms, two legs");
+    assert!(junctions >= 1);
+    let [tips, _, _] = a.segmentation.kind_counts();
+    assert_eq!(tips, 5);
+    // Every vertex labelled; the five tip parts hold the extremities.
+    assert!(a.segmentation.labels.iter().all(|&l| l != bfg::NONE));
+    // The skeleton's caps are near the limb ends: farther from the origin
+    // than any junction.
+    let sk = &a.skeleton;
+    let r = |p: [f64; 3]| (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+    let min_cap = (0..sk.node_count())
+        .filter(|&i| sk.kinds[i] == bfg::FrontKind::Cap)
+        .map(|i| r(sk.positions[i]))
+        .fold(f64::INFINITY, f64::min);
+    let max_junction = (0..sk.node_count())
+        .filter(|&i| sk.kinds[i] == bfg::FrontKind::Junction)
+        .map(|i| r(sk.positions[i]))
+        .fold(0.0, f64::max);
+    assert!(min_cap > 2.0 * max_junction, "{min_cap} vs {max_junction}");
+}
+
+/// Rotation from a (normalised) quaternion.
+fn rotate(q: [f64; 4], p: [f64; 3]) -> [f64; 3] {
+    let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let [w, x, y, z] = q.map(|c| c / n);
+    let m = [
+        [
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y - w * z),
+            2.0 * (x * z + w * y),
+        ],
+        [
+            2.0 * (x * y + w * z),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z - w * x),
+        ],
+        [
+            2.0 * (x * z - w * y),
+            2.0 * (y * z + w * x),
+            1.0 - 2.0 * (x * x + y * y),
+        ],
+    ];
+    [0, 1, 2].map(|i| m[i][0] * p[0] + m[i][1] * p[1] + m[i][2] * p[2])
+}
+
+/// The figure with a small deterministic jitter, so no two vertices tie for
+/// "nearest to the centroid" (the figure itself is mirror-symmetric).
+fn jittered_figure() -> TriMesh {
+    let mut m = shapes::figure(15_000);
+    let mut rng = bfg::SplitMix64::new(42);
+    for p in &mut m.positions {
+        for c in p.iter_mut() {
+            *c += 1e-3 * ((rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64 - 0.5);
+        }
+    }
+    m
+}
+
+#[test]
+fn auto_bfg_is_invariant_to_rigid_motions() {
+    let mesh = jittered_figure();
+    let g = mesh.graph();
+    let a = auto_bfg(&g, &mesh.positions, &SeedOptions::default());
+    for (q, t) in [
+        ([0.3, -0.5, 0.7, 0.2], [10.0, -3.0, 2.5]),
+        ([1.0, 2.0, 3.0, 4.0], [-100.0, 0.0, 1e3]),
+    ] {
+        let moved: Vec<[f64; 3]> = mesh
+            .positions
+            .iter()
+            .map(|&p| {
+                let r = rotate(q, p);
+                [r[0] + t[0], r[1] + t[1], r[2] + t[2]]
+            })
+            .collect();
+        let b = auto_bfg(&g, &moved, &SeedOptions::default());
+        assert_eq!(a.components[0].primer_seed, b.components[0].primer_seed);
+        assert_eq!(a.bfg, b.bfg);
+    }
+}
+
+#[test]
+fn analyses_are_deterministic() {
+    let mesh = shapes::figure(12_000);
+    for domain in [Domain::Vertices, Domain::Faces(DualKind::Fan)] {
+        let opts = AnalyseOptions {
+            domain,
+            ..AnalyseOptions::default()
+        };
+        let a = analyse(&mesh, &opts);
+        let b = analyse(&mesh, &opts);
+        assert_eq!(a.analysis, b.analysis);
+        assert_eq!(a.segmentation, b.segmentation);
+        assert_eq!(a.skeleton, b.skeleton);
+        let bytes = |x: &bfg_mesh::analyse::MeshAnalysis| {
+            let mut out = Vec::new();
+            bfg_mesh::write::write_ply_segmented(
+                &mut out,
+                &mesh,
+                bfg_mesh::write::Labels::PerFace(&x.face_labels(&mesh, domain)),
+            )
+            .unwrap();
+            out
+        };
+        assert_eq!(bytes(&a), bytes(&b));
+    }
+}
+
+/// The benchmark's folder: `BFG_PSB`, else `../shared/data/psb`, else
+/// `target/psb`.
+fn psb_dir() -> Option<std::path::PathBuf> {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    std::env::var_os("BFG_PSB")
+        .map(std::path::PathBuf::from)
+        .into_iter()
+        .chain([root.join("../shared/data/psb"), root.join("target/psb")])
+        .find(|d| d.join("classes.csv").is_file())
+}
+
+#[test]
+fn psb_one_mesh_of_every_class() {
+    let Some(dir) = psb_dir() else {
+        eprintln!("skipped: no Princeton benchmark (set BFG_PSB or run ../shared/data/unpack-psb)");
+        return;
+    };
+    let classes = std::fs::read_to_string(dir.join("classes.csv")).unwrap();
+    let mut seen = std::collections::BTreeSet::new();
+    let mut agree = 0;
+    let mut total = 0;
+    for line in classes.lines().skip(1) {
+        let (id, class) = line.split_once(',').unwrap();
+        if !seen.insert(class.to_string()) {
+            continue;
+        }
+        let path = dir.join(format!("off/{id}.off"));
+        let mesh = bfg_mesh::read_mesh(&path, &Default::default()).unwrap();
+        let report = bfg_mesh::report(&mesh);
+        assert!(report.is_closed_manifold(), "{class} {id}");
+        let g = mesh.graph();
+        let a = auto_bfg(&g, &mesh.positions, &SeedOptions::default());
+        assert!(a.bfg.unreached().is_empty());
+        assert!(a.distill_rounds >= 1);
+        let s = segment(&g, &a.bfg, &SegmentOptions::default());
+        assert!(s.labels.iter().all(|&l| (l as usize) < s.segment_count()));
+        let t = topo_bfg(&g, 0, &SeedOptions::default());
+        assert!(t.bfg.unreached().is_empty());
+        let sk = Skeleton::new(&a.bfg, &mesh.positions, &SkeletonOptions::default());
+        let genus = report.genus_total().unwrap() as usize;
+        total += 1;
+        if sk.loops() == genus {
+            agree += 1;
+        }
+        eprintln!(
+            "{class:>10} {id:>3}: {} vertices, {} fronts, kinds {:?}, {} segments, loops {} / genus {genus}",
+            mesh.vertex_count(),
+            a.bfg.front_count(),
+            a.bfg.kind_counts(),
+            s.segment_count(),
+            sk.loops()
+        );
+    }
+    assert_eq!(total, 19);
+    // SPEC §2 I5: the reference implementation agrees on 374 of 380 meshes.
+    assert!(agree >= 17, "skeleton loops = genus on only {agree} of 19");
+}
