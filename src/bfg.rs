@@ -171,123 +171,139 @@ impl Bfg {
             });
         }
         let (offsets, targets) = g.raw_parts();
-        let mut level = vec![NONE; n];
+        // Per-vertex state packed as [level, union–find parent] so the
+        // traversal's random accesses fetch both with one cache line.
+        // Once a level is complete it is finalised, and the second entry
+        // becomes the front id of the vertex.
+        let mut st: Vec<[u32; 2]> = (0..n as u32).map(|v| [NONE, v]).collect();
         let mut queue: Vec<u32> = Vec::with_capacity(n);
-        let mut uf: Vec<u32> = (0..n as u32).collect();
-        // Front (as a union–find root) of the first lower-level neighbour, and
-        // the further distinct ones (rare) in `extra`.
-        let mut parent_root = vec![NONE; n];
-        let mut extra: Vec<(u32, u32)> = Vec::new();
         let mut seed_list: Vec<u32> = Vec::with_capacity(seeds.len().min(n));
         for &s in seeds {
-            if level[s] == NONE {
-                level[s] = 0;
+            if st[s][0] == NONE {
+                st[s][0] = 0;
                 queue.push(s as u32);
                 seed_list.push(s as u32);
             }
         }
         seed_list.sort_unstable();
 
+        // The front of the first lower-level neighbour of each vertex, and the
+        // further distinct ones (rare) as (front, vertex).
+        let mut parent_front = vec![NONE; n];
+        let mut extra: Vec<(u32, u32)> = Vec::new();
+        let mut fin = Finaliser::new(n);
+
         let mut head = 0;
+        let mut level_start = 0;
+        let mut extra_start = 0;
+        let mut current = 0;
         while head < queue.len() {
             let u = queue[head] as usize;
+            let lu = st[u][0];
+            if lu != current {
+                // Level `current` is complete: its unions are all done.
+                fin.level(
+                    &queue[level_start..head],
+                    current,
+                    &mut st,
+                    &parent_front,
+                    &extra[extra_start..],
+                );
+                level_start = head;
+                extra_start = extra.len();
+                current = lu;
+            }
             head += 1;
-            let lu = level[u];
             let mut pr = NONE;
             for &w in &targets[offsets[u]..offsets[u + 1]] {
                 let wi = w as usize;
-                let lw = level[wi];
+                let [lw, fw] = st[wi];
                 if lw == NONE {
-                    level[wi] = lu + 1;
+                    st[wi][0] = lu + 1;
                     queue.push(w);
                 } else if lw == lu {
                     if w < u as u32 {
-                        union(&mut uf, u as u32, w);
+                        union(&mut st, u as u32, w);
                     }
                 } else if lw.wrapping_add(1) == lu {
-                    // Level lu - 1 is complete, so its roots are final.
-                    let r = find(&mut uf, w);
+                    // Level lu - 1 is finalised: fw is its front.
                     if pr == NONE {
-                        pr = r;
-                    } else if pr != r {
-                        extra.push((r, u as u32));
+                        pr = fw;
+                    } else if pr != fw {
+                        extra.push((fw, u as u32));
                     }
                 }
             }
-            parent_root[u] = pr;
+            parent_front[u] = pr;
         }
+        fin.level(
+            &queue[level_start..],
+            current,
+            &mut st,
+            &parent_front,
+            &extra[extra_start..],
+        );
         drop(queue);
-
-        // Roots are the smallest vertex of each front (union links larger
-        // roots under smaller ones). Compress, collect roots in id order.
-        let mut roots: Vec<u32> = Vec::new();
+        drop(parent_front);
+        drop(extra);
+        let mut level = Vec::with_capacity(n);
+        let mut uf = Vec::with_capacity(n);
+        for &[l, f] in &st {
+            level.push(l);
+            uf.push(f);
+        }
+        drop(st);
+        let Finaliser {
+            front_level,
+            front_root,
+            mut edges,
+            needs_sort,
+            ..
+        } = fin;
+        let front_count = front_level.len();
+        let mut owner = uf;
         let mut unreached: Vec<u32> = Vec::new();
         for v in 0..n {
             if level[v] == NONE {
-                unreached.push(v as u32);
-                continue;
-            }
-            let r = find(&mut uf, v as u32);
-            uf[v] = r;
-            if r == v as u32 {
-                roots.push(r);
-            }
-        }
-        // Order the roots by (group, level, id): stable counting sorts.
-        let roots = sort_roots(&roots, &level, group);
-        let front_count = roots.len();
-        // Front id of each root, kept in a vertex-indexed scratch array.
-        let mut fid = vec![NONE; n];
-        let mut front_level = Vec::with_capacity(front_count);
-        let mut front_group = Vec::with_capacity(front_count);
-        for (f, &r) in roots.iter().enumerate() {
-            fid[r as usize] = f as u32;
-            front_level.push(level[r as usize]);
-            front_group.push(group.map_or(0, |(gr, _)| gr[r as usize]));
-        }
-        drop(roots);
-        // owner = front id, in place of the union–find array.
-        let mut owner = uf;
-        for v in 0..n {
-            if level[v] != NONE {
-                owner[v] = fid[owner[v] as usize];
-                if parent_root[v] != NONE {
-                    parent_root[v] = fid[parent_root[v] as usize];
-                }
-            } else {
                 owner[v] = NONE;
+                unreached.push(v as u32);
             }
         }
-        for e in extra.iter_mut() {
-            e.0 = fid[e.0 as usize];
+
+        // Per-component numbering: a stable sort of the fronts by group.
+        let (front_level, front_group) = match group {
+            None => (front_level, vec![0; front_count]),
+            Some((gr, _)) => {
+                let fronts: Vec<u32> = (0..front_count as u32).collect();
+                let order = counting_sort_by(&fronts, |f| gr[front_root[f as usize] as usize]);
+                let mut new_id = vec![0u32; front_count];
+                for (i, &f) in order.iter().enumerate() {
+                    new_id[f as usize] = i as u32;
+                }
+                for o in owner.iter_mut() {
+                    if *o != NONE {
+                        *o = new_id[*o as usize];
+                    }
+                }
+                for e in edges.iter_mut() {
+                    let (a, b) = (new_id[e[0] as usize], new_id[e[1] as usize]);
+                    *e = [a.min(b), a.max(b)];
+                }
+                let levels = order.iter().map(|&f| front_level[f as usize]).collect();
+                let groups = order
+                    .iter()
+                    .map(|&f| gr[front_root[f as usize] as usize])
+                    .collect();
+                (levels, groups)
+            }
+        };
+        if needs_sort || group.is_some() {
+            edges.sort_unstable();
+            edges.dedup();
         }
-        drop(fid);
-        let parent_front = parent_root;
 
         // Core vertex lists by counting sort on the owner (ids ascending).
         let (core_offsets, core) = group_by_front(&owner, front_count);
-
-        // Front edges: per front b, the distinct fronts of its vertices'
-        // parents; `mark[a] == b` dedups.
-        let mut mark = vec![NONE; front_count];
-        let mut edges: Vec<[u32; 2]> = Vec::with_capacity(front_count);
-        for b in 0..front_count {
-            for &u in &core[core_offsets[b]..core_offsets[b + 1]] {
-                let a = parent_front[u as usize];
-                if a != NONE && mark[a as usize] != b as u32 {
-                    mark[a as usize] = b as u32;
-                    edges.push([a, b as u32]);
-                }
-            }
-        }
-        drop(mark);
-        for &(a, u) in &extra {
-            edges.push([a, owner[u as usize]]);
-        }
-        edges.sort_unstable();
-        edges.dedup();
-        drop(parent_front);
-
         let group_count = group.map_or(1, |(_, c)| c);
         let mut bfg = Bfg {
             seeds: seed_list,
@@ -621,15 +637,6 @@ pub(crate) fn group_by_front(owner: &[u32], groups: usize) -> (Vec<usize>, Vec<u
     (offsets, list)
 }
 
-/// Sorts roots (given in ascending id order) by (group, level) stably.
-fn sort_roots(roots: &[u32], level: &[u32], group: Option<(&[u32], u32)>) -> Vec<u32> {
-    let by_level = counting_sort_by(roots, |r| level[r as usize]);
-    match group {
-        None => by_level,
-        Some((gr, _)) => counting_sort_by(&by_level, |r| gr[r as usize]),
-    }
-}
-
 fn counting_sort_by(items: &[u32], key: impl Fn(u32) -> u32) -> Vec<u32> {
     let max = items.iter().map(|&x| key(x)).max().unwrap_or(0) as usize;
     let mut count = vec![0usize; max + 2];
@@ -648,26 +655,125 @@ fn counting_sort_by(items: &[u32], key: impl Fn(u32) -> u32) -> Vec<u32> {
     out
 }
 
+/// Turns each completed level's union–find sets into fronts (numbered by
+/// smallest vertex id within the level) and emits the front edges from the
+/// level below, deduplicated with a small bitmap when the two levels hold
+/// few fronts (the usual case) and by a final sort otherwise.
+struct Finaliser {
+    front_level: Vec<u32>,
+    /// Smallest vertex of each front.
+    front_root: Vec<u32>,
+    edges: Vec<[u32; 2]>,
+    needs_sort: bool,
+    /// First front id of the previous level and of the current one.
+    prev_first: u32,
+    roots: Vec<u32>,
+    /// Front id of each root vertex (vertex-indexed scratch).
+    fid: Vec<u32>,
+    bitmap: Vec<u64>,
+}
+
+const BITMAP_BITS: usize = 1 << 16;
+
+impl Finaliser {
+    fn new(n: usize) -> Self {
+        Finaliser {
+            front_level: Vec::new(),
+            front_root: Vec::new(),
+            edges: Vec::new(),
+            needs_sort: false,
+            prev_first: 0,
+            roots: Vec::new(),
+            fid: vec![NONE; n],
+            bitmap: vec![0; BITMAP_BITS / 64],
+        }
+    }
+
+    fn level(
+        &mut self,
+        verts: &[u32],
+        level: u32,
+        uf: &mut [[u32; 2]],
+        parent_front: &[u32],
+        extra: &[(u32, u32)],
+    ) {
+        self.roots.clear();
+        for &v in verts {
+            let r = find(uf, v);
+            uf[v as usize][1] = r;
+            if r == v {
+                self.roots.push(r);
+            }
+        }
+        self.roots.sort_unstable();
+        let first = self.front_level.len() as u32;
+        for (i, &r) in self.roots.iter().enumerate() {
+            self.fid[r as usize] = first + i as u32;
+            self.front_level.push(level);
+            self.front_root.push(r);
+        }
+        for &v in verts {
+            uf[v as usize][1] = self.fid[uf[v as usize][1] as usize];
+        }
+        // Front edges from the previous level's fronts [prev_first, first)
+        // to this level's [first, end).
+        if level > 0 {
+            let na = (first - self.prev_first) as usize;
+            let nb = self.roots.len();
+            let from = self.edges.len();
+            let pairs = verts
+                .iter()
+                .map(|&u| (parent_front[u as usize], uf[u as usize][1]))
+                .chain(extra.iter().map(|&(a, u)| (a, uf[u as usize][1])));
+            if na * nb <= BITMAP_BITS {
+                for (a, b) in pairs {
+                    let bit = (a - self.prev_first) as usize * nb + (b - first) as usize;
+                    let (w, m) = (bit / 64, 1u64 << (bit % 64));
+                    if self.bitmap[w] & m == 0 {
+                        self.bitmap[w] |= m;
+                        self.edges.push([a, b]);
+                    }
+                }
+                for &[a, b] in &self.edges[from..] {
+                    let bit = (a - self.prev_first) as usize * nb + (b - first) as usize;
+                    self.bitmap[bit / 64] = 0;
+                }
+                self.edges[from..].sort_unstable();
+            } else {
+                let mut last = [NONE; 2];
+                for (a, b) in pairs {
+                    if [a, b] != last {
+                        last = [a, b];
+                        self.edges.push(last);
+                    }
+                }
+                self.needs_sort = true;
+            }
+        }
+        self.prev_first = first;
+    }
+}
+
 #[inline]
-fn find(uf: &mut [u32], mut x: u32) -> u32 {
+fn find(uf: &mut [[u32; 2]], mut x: u32) -> u32 {
     // Path halving.
-    while uf[x as usize] != x {
-        let p = uf[x as usize];
-        let gp = uf[p as usize];
-        uf[x as usize] = gp;
+    while uf[x as usize][1] != x {
+        let p = uf[x as usize][1];
+        let gp = uf[p as usize][1];
+        uf[x as usize][1] = gp;
         x = gp;
     }
     x
 }
 
 #[inline]
-fn union(uf: &mut [u32], a: u32, b: u32) {
+fn union(uf: &mut [[u32; 2]], a: u32, b: u32) {
     let ra = find(uf, a);
     let rb = find(uf, b);
     if ra < rb {
-        uf[rb as usize] = ra;
+        uf[rb as usize][1] = ra;
     } else if rb < ra {
-        uf[ra as usize] = rb;
+        uf[ra as usize][1] = rb;
     }
 }
 
