@@ -51,3 +51,8 @@ pub use rng::SplitMix64;
 pub use seeding::{auto_bfg, topo_bfg, Analysis, ComponentRun, SeedOptions, TipRule};
 pub use segment::{segment, PartKind, SegmentOptions, Segmentation};
 pub use skeleton::{NodePosition, Skeleton, SkeletonOptions};
+
+/// The README's examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
