@@ -10,6 +10,7 @@ mod error;
 pub mod eval;
 mod mesh;
 pub mod read;
+pub mod render;
 pub mod report;
 pub mod shapes;
 pub mod write;
