@@ -9,7 +9,7 @@
 //! (`shapes::figure(N)`, N = 20 000 by default: about 2N faces) on its vertices and writes `out/figure.png`.
 //! Each MESH_FILE (OFF, OBJ, PLY, STL) is segmented on its faces (fan dual
 //! graph) and written to `out/<file stem>.png`. Skeleton nodes are coloured by
-//! kind: cap red, pipe blue, junction green, lone purple.
+//! kind: cap red, junction green, lone purple (pipe nodes get no dot).
 
 use std::path::Path;
 
@@ -41,12 +41,12 @@ fn picture(
         .iter()
         .map(|&k| bfg_mesh::write::kind_color(k as u8))
         .collect();
-    // Big dots for caps, junctions and lone nodes, small ones along pipes.
+    // Dots for caps, junctions and lone nodes; pipes are the lines between.
     let node_radii: Vec<f64> = a
         .skeleton
         .kinds
         .iter()
-        .map(|&k| if k == FrontKind::Pipe { 1.5 } else { 4.0 })
+        .map(|&k| if k == FrontKind::Pipe { 0.0 } else { 4.0 })
         .collect();
     let sk = SkeletonOverlay {
         positions: &a.skeleton.positions,

@@ -567,9 +567,10 @@ impl Projection {
 /// plus a Lambert term from a lamp attached to the camera (a little above and
 /// left of it), two-sided so faces with inverted normals shade like the
 /// others; with `view.outline`, pixels next to the background or in front of
-/// a depth jump are darkened. Skeleton edges (dark, with a thin white halo)
-/// and node dots (node colour, with a dark rim from 2 pixels radius up) are drawn far to near over
-/// everything, not depth tested, so the skeleton shows through the surface.
+/// a depth jump are darkened. The skeleton is drawn over everything, not
+/// depth tested, so it shows through the surface: first a thin white halo
+/// under all edges, then the edges in dark ink, then the node dots far to
+/// near (node colour, with a dark rim from 2 pixels radius up).
 /// Finally each 2 × 2 block is averaged.
 ///
 /// Odd input: faces without a colour (past the end of `face_colors`) are
@@ -579,7 +580,7 @@ impl Projection {
 /// a zero width or height gives an empty image.
 ///
 /// Cost: O(V + F + covered pixels) time, 11 bytes per supersampled pixel
-/// (44 per output pixel) plus 3 per face; about 0.2 s for a million faces at
+/// (44 per output pixel) plus 3 per face; about 0.25 s for a million faces at
 /// 640 × 640 (release build).
 ///
 /// ```
@@ -868,8 +869,8 @@ fn stamp_segment(
     }
 }
 
-/// Draws the skeleton over the supersampled picture: edges far to near (halo,
-/// then ink), then node dots far to near.
+/// Draws the skeleton over the supersampled picture: the halos of all edges,
+/// then their ink, far to near, then node dots far to near.
 fn draw_skeleton(
     hi: &mut [[u8; 3]],
     sw: usize,
@@ -892,10 +893,12 @@ fn draw_skeleton(
     edges.sort_by(|x, y| (x.0[2] + x.1[2]).total_cmp(&(y.0[2] + y.1[2])));
     let core = 0.5 * view.line_width.max(0.0) * ss;
     if core > 0.0 {
-        for (a, b) in &edges {
-            let (p, q) = ([a[0], a[1]], [b[0], b[1]]);
-            stamp_segment(hi, sw, sh, p, q, core + 0.75 * ss, HALO);
-            stamp_segment(hi, sw, sh, p, q, core, INK);
+        // All halos first: a halo drawn after the ink of the edge before it
+        // would cut the line at every shared node.
+        for (radius, color) in [(core + 0.75 * ss, HALO), (core, INK)] {
+            for (a, b) in &edges {
+                stamp_segment(hi, sw, sh, [a[0], a[1]], [b[0], b[1]], radius, color);
+            }
         }
     }
     {
