@@ -8,8 +8,8 @@
 //! writes `OUT_DIR/figure.ply` (vertices coloured by segment, with an integer
 //! `segment` property), `figure.skeleton.ply` (skeleton nodes and edges),
 //! `figure.obj` + `figure.mtl` (one group per segment, for Blender),
-//! `figure.skeleton.obj`, `figure.swc` and `figure.json`. OUT_DIR defaults to
-//! `out/`.
+//! `figure.skeleton.obj`, `figure.swc`, `figure.json` and `figure.png` (a
+//! picture of the segmentation and skeleton). OUT_DIR defaults to `out/`.
 
 use std::path::PathBuf;
 
@@ -22,7 +22,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Some(s) => s
             .parse()
             .map_err(|_| format!("SIZE must be a number, got {s:?}"))?,
-        None => 24,
+        None => 20_000,
     };
     let dir = PathBuf::from(args.next().unwrap_or_else(|| "out".into()));
     std::fs::create_dir_all(&dir)?;
@@ -50,14 +50,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
 
     let labels = &a.segmentation.labels;
-    let mut w = write::create(&dir.join("figure.ply"))?;
-    write::write_ply_segmented(&mut w, &mesh, Labels::PerVertex(labels))?;
     let faces = a.face_labels(&mesh, Domain::Vertices);
-    let mut w = write::create(&dir.join("figure.obj"))?;
-    write::write_obj_segmented(&mut w, &mesh, Some(&faces), Some("figure.mtl"))?;
-    let mut w = write::create(&dir.join("figure.mtl"))?;
-    write::write_mtl(&mut w, &faces)?;
-
     let kinds: Vec<u8> = a.skeleton.kinds.iter().map(|&k| k as u8).collect();
     let sk = SkeletonData {
         positions: &a.skeleton.positions,
@@ -65,9 +58,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         kinds: Some(&kinds),
         radii: Some(&a.skeleton.radii),
     };
-    write::write_skeleton_ply(&mut write::create(&dir.join("figure.skeleton.ply"))?, &sk)?;
-    write::write_skeleton_obj(&mut write::create(&dir.join("figure.skeleton.obj"))?, &sk)?;
-    write::write_swc(&mut write::create(&dir.join("figure.swc"))?, &sk)?;
     let summary = serde_json::json!({
         "vertices": report.vertices,
         "faces": report.faces,
@@ -80,10 +70,49 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "distill_rounds": a.analysis.distill_rounds,
         "skeleton_loops": a.skeleton.loops(),
     });
-    write::write_json_summary(&mut write::create(&dir.join("figure.json"))?, &summary)?;
+    let view = bfg_mesh::render::View::default();
+    let mut img = bfg_mesh::render::render_segmented(&mesh, &faces, &a.skeleton, &view);
+    let caption = format!(
+        "{} segments, {} skeleton nodes",
+        a.segmentation.segment_count(),
+        a.skeleton.node_count()
+    );
+    img.draw_text(8, 8, &caption, [0, 0, 0], 2);
+
+    save(&dir.join("figure.ply"), |w| {
+        write::write_ply_segmented(w, &mesh, Labels::PerVertex(labels))
+    })?;
+    save(&dir.join("figure.obj"), |w| {
+        write::write_obj_segmented(w, &mesh, Some(&faces), Some("figure.mtl"))
+    })?;
+    save(&dir.join("figure.mtl"), |w| write::write_mtl(w, &faces))?;
+    save(&dir.join("figure.skeleton.ply"), |w| {
+        write::write_skeleton_ply(w, &sk)
+    })?;
+    save(&dir.join("figure.skeleton.obj"), |w| {
+        write::write_skeleton_obj(w, &sk)
+    })?;
+    save(&dir.join("figure.swc"), |w| write::write_swc(w, &sk))?;
+    save(&dir.join("figure.json"), |w| {
+        write::write_json_summary(w, &summary)
+    })?;
+    save(&dir.join("figure.png"), |w| img.write_png(w))?;
     println!(
-        "wrote {}/figure.{{ply,skeleton.ply,obj,mtl,skeleton.obj,swc,json}}",
+        "wrote {}/figure.{{ply,skeleton.ply,obj,mtl,skeleton.obj,swc,json,png}}",
         dir.display()
     );
+    Ok(())
+}
+
+/// Creates `path`, writes it with `f` and flushes, so no error is lost.
+fn save(
+    path: &std::path::Path,
+    f: impl FnOnce(&mut std::io::BufWriter<std::fs::File>) -> std::io::Result<()>,
+) -> Result<(), Box<dyn std::error::Error>> {
+    use std::io::Write;
+    let mut w = write::create(path)?;
+    f(&mut w)
+        .and_then(|()| w.flush())
+        .map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(())
 }
