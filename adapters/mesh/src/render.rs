@@ -934,6 +934,54 @@ fn draw_skeleton(
     }
 }
 
+/// Renders a segmented mesh with its skeleton: faces coloured by
+/// `face_labels` ([`face_colors_from_labels`]), skeleton nodes coloured by
+/// kind ([`crate::write::kind_color`]) with dots on caps, junctions and lone
+/// nodes only (pipes are the lines between them).
+///
+/// Cost: as [`render`].
+///
+/// ```
+/// use bfg_mesh::analyse::{analyse, AnalyseOptions, Domain};
+/// let mesh = bfg_mesh::shapes::figure(2_000);
+/// let a = analyse(&mesh, &AnalyseOptions::default());
+/// let faces = a.face_labels(&mesh, Domain::Vertices);
+/// let view = bfg_mesh::render::View { width: 64, height: 64, ..Default::default() };
+/// let img = bfg_mesh::render::render_segmented(&mesh, &faces, &a.skeleton, &view);
+/// assert_eq!(img.rgb.len(), 64 * 64 * 3);
+/// ```
+pub fn render_segmented(
+    mesh: &TriMesh,
+    face_labels: &[u32],
+    skeleton: &bfg::Skeleton,
+    view: &View,
+) -> Image {
+    let colors = face_colors_from_labels(face_labels);
+    let node_colors: Vec<[u8; 3]> = skeleton
+        .kinds
+        .iter()
+        .map(|&k| crate::write::kind_color(k as u8))
+        .collect();
+    let node_radii: Vec<f64> = skeleton
+        .kinds
+        .iter()
+        .map(|&k| {
+            if k == bfg::FrontKind::Pipe {
+                0.0
+            } else {
+                view.node_radius + 1.0
+            }
+        })
+        .collect();
+    let overlay = SkeletonOverlay {
+        positions: &skeleton.positions,
+        edges: &skeleton.edges,
+        node_colors: Some(&node_colors),
+        node_radii: Some(&node_radii),
+    };
+    render(mesh, &colors, Some(&overlay), view)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1259,52 +1307,4 @@ mod tests {
         assert_eq!(big.pixel(6, 28), Some([0; 3]));
         assert_eq!(big.pixel(2, 27), Some([0; 3]));
     }
-}
-
-/// Renders a segmented mesh with its skeleton: faces coloured by
-/// `face_labels` ([`face_colors_from_labels`]), skeleton nodes coloured by
-/// kind ([`crate::write::kind_color`]) with dots on caps, junctions and lone
-/// nodes only (pipes are the lines between them).
-///
-/// Cost: as [`render`].
-///
-/// ```
-/// use bfg_mesh::analyse::{analyse, AnalyseOptions, Domain};
-/// let mesh = bfg_mesh::shapes::figure(2_000);
-/// let a = analyse(&mesh, &AnalyseOptions::default());
-/// let faces = a.face_labels(&mesh, Domain::Vertices);
-/// let view = bfg_mesh::render::View { width: 64, height: 64, ..Default::default() };
-/// let img = bfg_mesh::render::render_segmented(&mesh, &faces, &a.skeleton, &view);
-/// assert_eq!(img.rgb.len(), 64 * 64 * 3);
-/// ```
-pub fn render_segmented(
-    mesh: &TriMesh,
-    face_labels: &[u32],
-    skeleton: &bfg::Skeleton,
-    view: &View,
-) -> Image {
-    let colors = face_colors_from_labels(face_labels);
-    let node_colors: Vec<[u8; 3]> = skeleton
-        .kinds
-        .iter()
-        .map(|&k| crate::write::kind_color(k as u8))
-        .collect();
-    let node_radii: Vec<f64> = skeleton
-        .kinds
-        .iter()
-        .map(|&k| {
-            if k == bfg::FrontKind::Pipe {
-                0.0
-            } else {
-                view.node_radius + 1.0
-            }
-        })
-        .collect();
-    let overlay = SkeletonOverlay {
-        positions: &skeleton.positions,
-        edges: &skeleton.edges,
-        node_colors: Some(&node_colors),
-        node_radii: Some(&node_radii),
-    };
-    render(mesh, &colors, Some(&overlay), view)
 }
