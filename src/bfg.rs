@@ -222,7 +222,8 @@ impl Bfg {
                     st[wi][0] = lu + 1;
                     queue.push(w);
                 } else if lw == lu {
-                    if w < u as u32 {
+                    // Most same-level edges join vertices already in one set.
+                    if w < u as u32 && fw != st[u][1] {
                         union(&mut st, u as u32, w);
                     }
                 } else if lw.wrapping_add(1) == lu {
