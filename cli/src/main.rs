@@ -37,6 +37,33 @@ enum Command {
     Segment(SegmentArgs),
     /// Write the curve-skeleton of one mesh (PLY, OBJ or SWC by extension).
     Skeleton(SkeletonArgs),
+    /// Run the Princeton segmentation benchmark (the dissertation's Chapter
+    /// 6): every BFG variant scored against the human segmentations, plus the
+    /// skeleton measures; writes CSV, Markdown and SVG tables to -o.
+    PsbBench(PsbBenchArgs),
+}
+
+#[derive(Args)]
+struct PsbBenchArgs {
+    /// Benchmark folder (classes.csv, off/, seg/). Default: $BFG_PSB, else
+    /// ../shared/data/psb, else target/psb.
+    #[arg(long)]
+    data: Option<PathBuf>,
+    /// Output folder (created if missing).
+    #[arg(short, long)]
+    output: PathBuf,
+    /// Only the first N meshes of each class (quick runs).
+    #[arg(long)]
+    limit: Option<usize>,
+    /// Only these classes (comma-separated, e.g. Ant,Cup,Human).
+    #[arg(long, value_delimiter = ',')]
+    classes: Option<Vec<String>>,
+    /// Worker threads (default: all cores).
+    #[arg(short, long)]
+    jobs: Option<usize>,
+    /// Number of TopoBFG seeds (0..N).
+    #[arg(long, default_value_t = 6)]
+    topo_seeds: u64,
 }
 
 #[derive(Args)]
@@ -199,6 +226,7 @@ fn main() -> ExitCode {
         Command::Info(a) => info(a),
         Command::Segment(a) => segment_all(a),
         Command::Skeleton(a) => skeleton(a),
+        Command::PsbBench(a) => psb_bench(a),
     };
     match result {
         Ok(code) => code,
@@ -405,4 +433,35 @@ fn skeleton(a: SkeletonArgs) -> Result<ExitCode> {
         a.output.display()
     );
     Ok(ExitCode::SUCCESS)
+}
+
+fn psb_bench(a: PsbBenchArgs) -> Result<ExitCode> {
+    let data = bfg_psb::dataset::find_data(a.data.as_deref())?;
+    let opts = bfg_psb::BenchOptions {
+        limit: a.limit,
+        classes: a.classes,
+        jobs: a.jobs,
+        topo_seeds: a.topo_seeds,
+        ..bfg_psb::BenchOptions::new(data, a.output)
+    };
+    let bar = ProgressBar::new(0);
+    bar.set_style(
+        ProgressStyle::with_template(
+            "{bar:40} {pos}/{len} meshes, {elapsed} elapsed, ETA {eta} {msg}",
+        )
+        .expect("valid template"),
+    );
+    let summary = bfg_psb::run(&opts, &|p| match p {
+        bfg_psb::Progress::Started { meshes } => bar.set_length(meshes as u64),
+        bfg_psb::Progress::Finished { id, error } => {
+            if let Some(e) = error {
+                bar.suspend(|| eprintln!("error: mesh {id}: {e}"));
+            }
+            bar.inc(1);
+        }
+    });
+    bar.finish_and_clear();
+    let summary = summary?;
+    print!("{}", summary.text);
+    Ok(exit_for(summary.failed.len()))
 }

@@ -1,0 +1,243 @@
+//! SVG bar charts of per-class scores, in the style of the dissertation's
+//! Figures 6.4–6.7: for one metric, a group of bars per class (and `ALL`),
+//! one bar per method, with a legend, axis ticks and labels.
+//!
+//! The SVG is written by hand (no dependency) and is deterministic: the same
+//! input gives the same bytes (coordinates are printed with one decimal).
+
+use std::fmt::Write;
+
+/// One method's bars: a value per category, `None` where it is undefined
+/// (no bar is drawn; the legend says `n/a` if any is missing).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Series {
+    /// Legend label.
+    pub name: String,
+    /// One value per category.
+    pub values: Vec<Option<f64>>,
+}
+
+/// Colours of the series, in order (repeated past the eighth).
+const PALETTE: [&str; 8] = [
+    "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#7f7f7f", "#17becf",
+];
+
+/// A "nice" tick step (1, 2, 2.5 or 5 times a power of ten) giving at most
+/// about six intervals up to `max`. `max ≤ 0` or non-finite gives 0.2.
+///
+/// ```
+/// assert_eq!(bfg_psb::charts::tick_step(0.66), 0.1);
+/// assert_eq!(bfg_psb::charts::tick_step(1.0), 0.2);
+/// assert_eq!(bfg_psb::charts::tick_step(13.0), 2.5);
+/// ```
+pub fn tick_step(max: f64) -> f64 {
+    if !(max.is_finite() && max > 0.0) {
+        return 0.2;
+    }
+    let raw = max / 6.0;
+    let p = 10f64.powf(raw.log10().floor());
+    for m in [1.0, 2.0, 2.5, 5.0, 10.0] {
+        if m * p >= raw {
+            return m * p;
+        }
+    }
+    10.0 * p
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// Renders a grouped bar chart as an SVG document.
+///
+/// `categories` label the groups along the x axis (rotated 40°); a dashed
+/// line separates a last category named `ALL`. The y axis runs from 0 to
+/// a multiple of [`tick_step`] at or above the largest value. Cost
+/// O(categories × series). Negative or non-finite values are drawn as 0.
+///
+/// # Panics
+/// If a series does not have one value per category.
+///
+/// ```
+/// use bfg_psb::charts::{bar_chart, Series};
+/// let s = vec![Series { name: "None".into(), values: vec![Some(0.5), None] }];
+/// let svg = bar_chart("1 - RI", "1 - Rand Index", &["Ant".into(), "ALL".into()], &s);
+/// assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+/// assert_eq!(svg.matches("<rect class=\"bar\"").count(), 1);
+/// ```
+pub fn bar_chart(title: &str, y_label: &str, categories: &[String], series: &[Series]) -> String {
+    for s in series {
+        assert_eq!(
+            s.values.len(),
+            categories.len(),
+            "series {} has {} values for {} categories",
+            s.name,
+            s.values.len(),
+            categories.len()
+        );
+    }
+    let (left, right, top, bottom) = (70.0, 20.0, 80.0, 90.0);
+    let group_w = 56.0;
+    let plot_w = group_w * categories.len().max(1) as f64;
+    let plot_h = 300.0;
+    let width = left + plot_w + right;
+    let height = top + plot_h + bottom;
+    let max = series
+        .iter()
+        .flat_map(|s| s.values.iter().flatten())
+        .copied()
+        .filter(|v| v.is_finite())
+        .fold(0.0f64, f64::max);
+    let step = tick_step(max);
+    let ticks = ((max / step).ceil() as usize).max(1);
+    let y_max = step * ticks as f64;
+    let y = |v: f64| top + plot_h - plot_h * (v.max(0.0) / y_max).min(1.0);
+
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width:.0}\" height=\"{height:.0}\" \
+         viewBox=\"0 0 {width:.0} {height:.0}\" font-family=\"Helvetica, Arial, sans-serif\" font-size=\"12\">"
+    );
+    let _ = writeln!(
+        s,
+        "<rect x=\"0\" y=\"0\" width=\"{width:.0}\" height=\"{height:.0}\" fill=\"white\"/>"
+    );
+    let _ = writeln!(
+        s,
+        "<text x=\"{:.1}\" y=\"24\" text-anchor=\"middle\" font-size=\"16\" font-weight=\"bold\">{}</text>",
+        width / 2.0,
+        esc(title)
+    );
+    // Legend: one row of swatches under the title.
+    let mut lx = left;
+    for (k, ser) in series.iter().enumerate() {
+        let colour = PALETTE[k % PALETTE.len()];
+        let missing = ser.values.iter().any(|v| v.is_none());
+        let label = if missing {
+            format!("{} (n/a: no bar)", ser.name)
+        } else {
+            ser.name.clone()
+        };
+        let _ = writeln!(
+            s,
+            "<rect x=\"{lx:.1}\" y=\"42\" width=\"12\" height=\"12\" fill=\"{colour}\"/>\
+             <text x=\"{:.1}\" y=\"52\">{}</text>",
+            lx + 16.0,
+            esc(&label)
+        );
+        lx += 16.0 + 7.0 * label.chars().count() as f64 + 18.0;
+    }
+    // Grid and y ticks.
+    for t in 0..=ticks {
+        let v = step * t as f64;
+        let yy = y(v);
+        let _ = writeln!(
+            s,
+            "<line x1=\"{left:.1}\" y1=\"{yy:.1}\" x2=\"{:.1}\" y2=\"{yy:.1}\" stroke=\"#dddddd\"/>\
+             <text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"end\">{}</text>",
+            left + plot_w,
+            left - 6.0,
+            yy + 4.0,
+            trim_number(v)
+        );
+    }
+    let _ = writeln!(
+        s,
+        "<text transform=\"translate(18 {:.1}) rotate(-90)\" text-anchor=\"middle\">{}</text>",
+        top + plot_h / 2.0,
+        esc(y_label)
+    );
+    // Bars.
+    let n = series.len().max(1) as f64;
+    let bar_w = group_w * 0.8 / n;
+    for (c, cat) in categories.iter().enumerate() {
+        let gx = left + group_w * c as f64;
+        if cat == "ALL" && c > 0 {
+            let _ = writeln!(
+                s,
+                "<line x1=\"{gx:.1}\" y1=\"{top:.1}\" x2=\"{gx:.1}\" y2=\"{:.1}\" stroke=\"#444444\" stroke-dasharray=\"4 3\"/>",
+                top + plot_h
+            );
+        }
+        for (k, ser) in series.iter().enumerate() {
+            let Some(v) = ser.values[c] else { continue };
+            let v = if v.is_finite() { v } else { 0.0 };
+            let x = gx + group_w * 0.1 + bar_w * k as f64;
+            let yy = y(v);
+            let _ = writeln!(
+                s,
+                "<rect class=\"bar\" x=\"{x:.1}\" y=\"{yy:.1}\" width=\"{bar_w:.1}\" height=\"{:.1}\" fill=\"{}\"><title>{} {}: {v:.3}</title></rect>",
+                top + plot_h - yy,
+                PALETTE[k % PALETTE.len()],
+                esc(&ser.name),
+                esc(cat)
+            );
+        }
+        let lx = gx + group_w / 2.0;
+        let ly = top + plot_h + 14.0;
+        let _ = writeln!(
+            s,
+            "<text transform=\"translate({lx:.1} {ly:.1}) rotate(-40)\" text-anchor=\"end\"{}>{}</text>",
+            if cat == "ALL" { " font-weight=\"bold\"" } else { "" },
+            esc(cat)
+        );
+    }
+    // Axes.
+    let _ = writeln!(
+        s,
+        "<line x1=\"{left:.1}\" y1=\"{top:.1}\" x2=\"{left:.1}\" y2=\"{:.1}\" stroke=\"black\"/>\
+         <line x1=\"{left:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"black\"/>",
+        top + plot_h,
+        top + plot_h,
+        left + plot_w,
+        top + plot_h
+    );
+    s.push_str("</svg>\n");
+    s
+}
+
+/// A tick label: up to 3 decimals, trailing zeros removed (`0.25`, `1`).
+fn trim_number(v: f64) -> String {
+    let s = format!("{v:.3}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s.is_empty() || s == "-0" {
+        "0".into()
+    } else {
+        s.to_string()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn chart_is_deterministic_and_scaled() {
+        let cats: Vec<String> = vec!["A".into(), "B<".into(), "ALL".into()];
+        let series = vec![
+            Series {
+                name: "x".into(),
+                values: vec![Some(0.5), Some(0.25), Some(0.375)],
+            },
+            Series {
+                name: "y".into(),
+                values: vec![None, Some(0.0), Some(1.0)],
+            },
+        ];
+        let a = bar_chart("T", "Y", &cats, &series);
+        assert_eq!(a, bar_chart("T", "Y", &cats, &series));
+        assert_eq!(a.matches("<rect class=\"bar\"").count(), 5);
+        assert!(a.contains("B&lt;"));
+        assert!(a.contains("y (n/a: no bar)"));
+        assert!(a.contains("stroke-dasharray")); // the ALL separator
+                                                 // Max 1.0 -> step 0.2, 5 intervals; the value 1 reaches the top (y = 80).
+        assert!(a.contains(">1</text>"));
+        assert!(a.contains("y=\"80.0\" width"));
+        assert_eq!(trim_number(0.25), "0.25");
+        assert_eq!(trim_number(0.0), "0");
+    }
+}

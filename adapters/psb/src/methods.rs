@@ -1,0 +1,136 @@
+//! The segmentation methods the benchmark runs, and their names.
+//!
+//! | name | what |
+//! |---|---|
+//! | `auto-<domain>[-<tips>][-absorb]` | AutoBFG on `primal` (vertex labels → faces by majority), `edge`, `fan` or `vertex` dual; tips `core` (default, no suffix), `vert`, `deepest`; `-absorb` = junction absorption |
+//! | `topo-<domain>-s<k>` | TopoBFG with SplitMix64 seed `k`, default options |
+//! | `topo-<domain>` | the mean over the seeds (an aggregate row, not run) |
+//! | `None`, `Every`, `Human` | one segment; a segment per face; each human against the other humans |
+
+use bfg::{SeedOptions, SegmentOptions, SkeletonOptions, TipRule};
+use bfg_mesh::analyse::{AnalyseOptions, Domain, Method};
+use bfg_mesh::dual::DualKind;
+
+/// One BFG method run on every mesh.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variant {
+    /// Its name in the tables and the output folder `seg/<name>/`.
+    pub name: String,
+    /// The options passed to [`bfg_mesh::analyse::analyse`].
+    pub options: AnalyseOptions,
+}
+
+/// The four domains, in table order, with their names.
+pub const DOMAINS: [(&str, Domain); 4] = [
+    ("primal", Domain::Vertices),
+    ("edge", Domain::Faces(DualKind::Edge)),
+    ("fan", Domain::Faces(DualKind::Fan)),
+    ("vertex", Domain::Faces(DualKind::Vertex)),
+];
+
+/// The name of a domain (`primal`, `edge`, `fan`, `vertex`).
+pub fn domain_name(d: Domain) -> &'static str {
+    DOMAINS
+        .iter()
+        .find(|(_, x)| *x == d)
+        .map(|(n, _)| *n)
+        .expect("every domain is listed")
+}
+
+/// The name of an AutoBFG variant: `auto-<domain>`, then `-vert` or
+/// `-deepest` unless the tips are `core`, then `-absorb` if junctions are
+/// absorbed.
+///
+/// ```
+/// use bfg::TipRule;
+/// use bfg_mesh::{analyse::Domain, dual::DualKind};
+/// let f = Domain::Faces(DualKind::Fan);
+/// assert_eq!(bfg_psb::methods::auto_name(f, TipRule::Core, false), "auto-fan");
+/// assert_eq!(bfg_psb::methods::auto_name(f, TipRule::Deepest, true), "auto-fan-deepest-absorb");
+/// ```
+pub fn auto_name(domain: Domain, tips: TipRule, absorb: bool) -> String {
+    let mut s = format!("auto-{}", domain_name(domain));
+    if tips != TipRule::Core {
+        s.push('-');
+        s.push_str(tips.name());
+    }
+    if absorb {
+        s.push_str("-absorb");
+    }
+    s
+}
+
+/// The name of the aggregate row of the TopoBFG seeds on `domain`
+/// (`topo-fan`); each seed `k` is `topo-fan-s<k>`.
+pub fn topo_name(domain: Domain) -> String {
+    format!("topo-{}", domain_name(domain))
+}
+
+/// The domains TopoBFG runs on: the fan dual and the primal mesh graph.
+pub const TOPO_DOMAINS: [Domain; 2] = [Domain::Faces(DualKind::Fan), Domain::Vertices];
+
+/// All variants: AutoBFG for every domain × absorption {off, on} × tips
+/// {core, vert, deepest} (24), then TopoBFG on [`TOPO_DOMAINS`] with seeds
+/// `0..topo_seeds`. Skeleton options are the defaults throughout.
+///
+/// ```
+/// let v = bfg_psb::methods::variants(6);
+/// assert_eq!(v.len(), 24 + 12);
+/// assert_eq!(v[0].name, "auto-primal");
+/// assert!(v.iter().any(|x| x.name == "topo-fan-s5"));
+/// ```
+pub fn variants(topo_seeds: u64) -> Vec<Variant> {
+    let mut out = Vec::new();
+    for (_, domain) in DOMAINS {
+        for absorb in [false, true] {
+            for tips in [TipRule::Core, TipRule::Vert, TipRule::Deepest] {
+                out.push(Variant {
+                    name: auto_name(domain, tips, absorb),
+                    options: AnalyseOptions {
+                        method: Method::Auto,
+                        domain,
+                        seeding: SeedOptions { tips },
+                        segment: SegmentOptions {
+                            absorb_junctions: absorb,
+                        },
+                        skeleton: SkeletonOptions::default(),
+                    },
+                });
+            }
+        }
+    }
+    for domain in TOPO_DOMAINS {
+        for seed in 0..topo_seeds {
+            out.push(Variant {
+                name: format!("{}-s{seed}", topo_name(domain)),
+                options: AnalyseOptions {
+                    method: Method::Topo(seed),
+                    domain,
+                    ..AnalyseOptions::default()
+                },
+            });
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_are_unique_and_defaults_are_plain() {
+        let v = variants(6);
+        let mut names: Vec<&str> = v.iter().map(|x| x.name.as_str()).collect();
+        names.sort();
+        names.dedup();
+        assert_eq!(names.len(), 36);
+        let plain = v.iter().find(|x| x.name == "auto-primal").unwrap();
+        assert_eq!(plain.options, AnalyseOptions::default());
+        let t = v.iter().find(|x| x.name == "topo-primal-s3").unwrap();
+        assert_eq!(t.options.method, Method::Topo(3));
+        assert!(names.contains(&"auto-primal-vert"));
+        assert!(names.contains(&"auto-vertex-deepest-absorb"));
+        assert!(names.contains(&"auto-edge-absorb"));
+    }
+}
