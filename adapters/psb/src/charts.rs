@@ -23,18 +23,19 @@ const PALETTE: [&str; 8] = [
 ];
 
 /// A "nice" tick step (1, 2, 2.5 or 5 times a power of ten) giving at most
-/// about six intervals up to `max`. `max ≤ 0` or non-finite gives 0.2.
+/// seven intervals up to `max`. `max ≤ 0` or non-finite gives 0.2.
 ///
 /// ```
 /// assert_eq!(bfg_psb::charts::tick_step(0.66), 0.1);
 /// assert_eq!(bfg_psb::charts::tick_step(1.0), 0.2);
-/// assert_eq!(bfg_psb::charts::tick_step(13.0), 2.5);
+/// assert_eq!(bfg_psb::charts::tick_step(13.0), 2.0);
+/// assert_eq!(bfg_psb::charts::tick_step(20.0), 5.0);
 /// ```
 pub fn tick_step(max: f64) -> f64 {
     if !(max.is_finite() && max > 0.0) {
         return 0.2;
     }
-    let raw = max / 6.0;
+    let raw = max / 7.0;
     let p = 10f64.powf(raw.log10().floor());
     for m in [1.0, 2.0, 2.5, 5.0, 10.0] {
         if m * p >= raw {

@@ -171,6 +171,21 @@ fn metric(s: &Scores, m: &str) -> Option<f64> {
     }
 }
 
+/// One line of CPU seconds per phase, summed over meshes.
+fn cpu_line(c: &run::PhaseTimes) -> String {
+    format!(
+        "CPU seconds summed over meshes: {:.1} total = read {:.1}, evaluator + None/Every/Human {:.1}, \
+         analyses {:.1}, scoring {:.1}, writing .seg {:.1}, skeleton inside test + genus {:.1}",
+        c.total(),
+        c.read,
+        c.prepare,
+        c.analyse,
+        c.score,
+        c.write,
+        c.skeleton
+    )
+}
+
 fn write_file(path: &Path, text: &str) -> Result<(), BenchError> {
     std::fs::write(path, text)
         .map_err(|e| BenchError::new(format!("{}: cannot write: {e}", path.display())))
@@ -330,10 +345,10 @@ pub fn run(
         &out.join("segmentation.csv"),
         &tables::segmentation_csv(&rows),
     )?;
-    write_file(
-        &out.join("segmentation.md"),
-        &tables::segmentation_md(&rows, &best, results.len(), failed.len()),
-    )?;
+    let cpu = run::PhaseTimes::sum(results.iter().map(|r| r.cpu));
+    let mut md = tables::segmentation_md(&rows, &best, results.len(), failed.len());
+    md.push_str(&format!("\n{}.\n", cpu_line(&cpu)));
+    write_file(&out.join("segmentation.md"), &md)?;
     write_file(&out.join("topo_spread.csv"), &tables::spread_csv(&spread))?;
     let names: Vec<String> = variants.iter().map(|v| v.name.clone()).collect();
     write_file(
@@ -439,7 +454,6 @@ pub fn run(
     let wall_seconds = start.elapsed().as_secs_f64();
     let inside_all = inside.last().expect("inside_table has an ALL row");
     let auto_all = auto.last().expect("part_table has an ALL row");
-    let inside_secs: f64 = results.iter().map(|r| r.skeleton.inside_seconds).sum();
     let mut text = String::new();
     text.push_str(&format!(
         "Princeton benchmark: {} meshes ({} failed), {} methods; ALL, sorted by 1 − RI:\n\n",
@@ -451,7 +465,7 @@ pub fn run(
     text.push_str(&format!(
         "\nbest AutoBFG variant: {best}\n\
          skeletons (AutoBFG, primal): {:.2}% of samples inside (dissertation {:.2}%), \
-         {:.0} samples a mesh, inside test {:.1} s summed over meshes;\n  \
+         {:.0} samples a mesh;\n  \
          J±1 {:.0}% (diss. {:.0}%), C±1 {:.0}% (diss. {:.0}%), distill rounds {:.2} (diss. {:.2});\n  \
          loops = genus on {agree_auto} of {known} meshes ({positive} of genus > 0)\n\
          wall time {:.1} s; outputs in {}: segmentation.{{csv,md}}, topo_spread.csv, timing.csv, \
@@ -459,7 +473,6 @@ pub fn run(
         inside_all.pct_inside,
         skeleton_measures::DISSERTATION.iter().map(|d| d.inside).sum::<f64>() / 19.0,
         inside_all.mean_samples,
-        inside_secs,
         auto_all.j_pm1,
         skeleton_measures::DISSERTATION.iter().map(|d| d.auto_j).sum::<f64>() / 19.0,
         auto_all.c_pm1,
@@ -469,6 +482,8 @@ pub fn run(
         wall_seconds,
         out.display()
     ));
+    text.push_str(&cpu_line(&cpu));
+    text.push('\n');
     Ok(Summary {
         out: out.clone(),
         meshes: results.len(),

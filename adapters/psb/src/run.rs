@@ -24,6 +24,85 @@ use crate::methods::Variant;
 use crate::skeleton_measures::{inside_count, BfgCounts, SkeletonRecord};
 use crate::{BenchError, Progress};
 
+/// CPU seconds of the phases of one mesh (the calling thread's CPU time
+/// from `/proc/thread-self/schedstat` on Linux, so that other processes on a
+/// shared machine do not inflate them; wall time where that file is
+/// missing). The inside test runs in parallel; its figure sums the CPU time
+/// of its chunks on whichever threads ran them.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PhaseTimes {
+    /// Reading the mesh and the human segmentations.
+    pub read: f64,
+    /// Building the evaluator (human cut fields) and scoring None, Every
+    /// and Human.
+    pub prepare: f64,
+    /// All variants' analyses.
+    pub analyse: f64,
+    /// Face labels from vertex labels, scoring every variant.
+    pub score: f64,
+    /// Writing the `.seg` files.
+    pub write: f64,
+    /// The skeleton inside test (Table 6.1) and the genus report.
+    pub skeleton: f64,
+}
+
+impl PhaseTimes {
+    /// The field-wise sum.
+    pub fn sum(all: impl IntoIterator<Item = PhaseTimes>) -> PhaseTimes {
+        all.into_iter()
+            .fold(PhaseTimes::default(), |a, b| PhaseTimes {
+                read: a.read + b.read,
+                prepare: a.prepare + b.prepare,
+                analyse: a.analyse + b.analyse,
+                score: a.score + b.score,
+                write: a.write + b.write,
+                skeleton: a.skeleton + b.skeleton,
+            })
+    }
+
+    /// The total of the phases.
+    pub fn total(&self) -> f64 {
+        self.read + self.prepare + self.analyse + self.score + self.write + self.skeleton
+    }
+}
+
+/// A stopwatch of the calling thread's CPU time (see [`PhaseTimes`]).
+#[derive(Clone, Copy, Debug)]
+pub struct CpuClock {
+    cpu_ns: Option<u64>,
+    wall: Instant,
+}
+
+fn thread_cpu_ns() -> Option<u64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    s.split_whitespace().next()?.parse().ok()
+}
+
+impl CpuClock {
+    /// Starts the stopwatch.
+    pub fn start() -> CpuClock {
+        CpuClock {
+            cpu_ns: thread_cpu_ns(),
+            wall: Instant::now(),
+        }
+    }
+
+    /// Seconds since [`CpuClock::start`]: thread CPU time, else wall time.
+    pub fn seconds(&self) -> f64 {
+        match (self.cpu_ns, thread_cpu_ns()) {
+            (Some(a), Some(b)) => b.saturating_sub(a) as f64 * 1e-9,
+            _ => self.wall.elapsed().as_secs_f64(),
+        }
+    }
+
+    /// The seconds so far, and restarts.
+    pub fn lap(&mut self) -> f64 {
+        let s = self.seconds();
+        *self = CpuClock::start();
+        s
+    }
+}
+
 /// Everything measured on one mesh.
 #[derive(Clone, Debug)]
 pub struct MeshResult {
@@ -51,6 +130,8 @@ pub struct MeshResult {
     pub human: Option<Scores>,
     /// The skeleton measures.
     pub skeleton: SkeletonRecord,
+    /// CPU seconds per phase.
+    pub cpu: PhaseTimes,
 }
 
 /// Runs `variants` on every mesh of `data`, writing face labels under
@@ -192,16 +273,20 @@ fn run_mesh(
     variants: &[Variant],
     out: &Path,
 ) -> Result<MeshResult, BenchError> {
+    let mut cpu = PhaseTimes::default();
+    let mut clock = CpuClock::start();
     let path = data.mesh_path(entry.id);
     let mesh = read_mesh(&path, &ReadOptions::default())?;
     let faces = mesh.face_count();
     let humans = data.read_humans(entry.id, faces)?;
+    cpu.read = clock.lap();
     let ev = MeshEvaluator::with_humans(&mesh, &humans);
     let adjacency = face_adjacency(&mesh);
     let cuts: Vec<bool> = humans.iter().map(|h| has_cut(&adjacency, h)).collect();
     let none = ev.evaluate(&vec![0; faces], &humans);
     let every = ev.evaluate(&(0..faces as u32).collect::<Vec<_>>(), &humans);
     let human = human_baseline(&ev, &humans, &cuts);
+    cpu.prepare = clock.lap();
 
     let mut scores = Vec::with_capacity(variants.len());
     let mut segments = Vec::with_capacity(variants.len());
@@ -210,11 +295,14 @@ fn run_mesh(
     let mut topo = None;
     let (mut samples, mut inside, mut inside_seconds) = (0, 0, 0.0);
     for v in variants {
+        let mut clock = CpuClock::start();
         let a = analyse(&mesh, &v.options);
         seconds.push(a.seconds);
+        cpu.analyse += clock.lap();
         let labels = a.face_labels(&mesh, v.options.domain);
         scores.push(ev.evaluate(&labels, &humans));
         segments.push(distinct(&labels));
+        cpu.score += clock.lap();
         let seg_path = out
             .join("seg")
             .join(&v.name)
@@ -222,11 +310,23 @@ fn run_mesh(
         let w = create(&seg_path)?;
         write_seg(w, &labels)
             .map_err(|e| BenchError::new(format!("{}: write error: {e}", seg_path.display())))?;
+        cpu.write += clock.lap();
         if auto.is_none() && is_skeleton_run(&v.options, Method::Auto) {
             auto = Some(BfgCounts::of(&a));
             let t = Instant::now();
             let tester = InsideTester::new(&mesh);
-            (samples, inside) = inside_count(&tester, &a.skeleton, mesh.bounding_box_diagonal());
+            cpu.skeleton += clock.lap();
+            let counted = inside_count(
+                &tester,
+                &a.skeleton.positions,
+                &a.skeleton.edges,
+                mesh.bounding_box_diagonal(),
+            );
+            (samples, inside) = (counted.0, counted.1);
+            // The queries' own CPU time; while waiting for them this thread
+            // may have run other meshes' work, which the clock must not see.
+            cpu.skeleton += counted.2;
+            clock = CpuClock::start();
             inside_seconds = t.elapsed().as_secs_f64();
         }
         if topo.is_none() && is_skeleton_run(&v.options, Method::Topo(0)) {
@@ -238,6 +338,9 @@ fn run_mesh(
         // The variant list lacks the default primal AutoBFG: run it here.
         None => BfgCounts::of(&analyse(&mesh, &AnalyseOptions::default())),
     };
+    let mut clock = CpuClock::start();
+    let genus = bfg_mesh::report::report(&mesh).genus_total();
+    cpu.skeleton += clock.lap();
     Ok(MeshResult {
         id: entry.id,
         class: entry.class.clone(),
@@ -250,13 +353,14 @@ fn run_mesh(
         every,
         human,
         skeleton: SkeletonRecord {
-            genus: bfg_mesh::report::report(&mesh).genus_total(),
+            genus,
             auto,
             topo,
             samples,
             inside,
             inside_seconds,
         },
+        cpu,
     })
 }
 

@@ -2,10 +2,11 @@
 //! structure of Tables 6.2 and 6.3, the distillation rounds of Table 4.1 and
 //! skeleton loops against surface genus; with the dissertation's figures.
 
-use bfg::Skeleton;
 use bfg_mesh::analyse::MeshAnalysis;
 use bfg_mesh::eval::{sample_segment, InsideTester};
 use rayon::prelude::*;
+
+use crate::run::CpuClock;
 
 /// The shape of one final distilled BFG and its skeleton.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -54,8 +55,9 @@ pub struct SkeletonRecord {
     pub inside_seconds: f64,
 }
 
-/// The sample points of a skeleton for Table 6.1: every node once, plus the
-/// interior points of [`sample_segment`] on every edge with `step`. So a node
+/// The sample points of a skeleton (`positions` of its nodes, `edges`
+/// between them) for Table 6.1: every node once, plus the interior points
+/// of [`sample_segment`] on every edge with `step`. So a node
 /// shared by several edges is counted once (deduplicated), which is what
 /// "nodes included" means here; an edge of length `L` adds `⌈L/step⌉ − 1`
 /// points. Cost O(samples).
@@ -64,24 +66,15 @@ pub struct SkeletonRecord {
 /// If `step` is not positive and finite, or an edge names a missing node.
 ///
 /// ```
-/// use bfg::{FrontKind, Skeleton};
-/// let s = Skeleton {
-///     positions: vec![[0.0; 3], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0]],
-///     edges: vec![[0, 1], [1, 2]],
-///     kinds: vec![FrontKind::Cap, FrontKind::Pipe, FrontKind::Cap],
-///     radii: vec![0.1; 3],
-/// };
+/// let positions = [[0.0; 3], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0]];
 /// // 3 nodes + 3 interior points on each unit edge at step 0.25.
-/// assert_eq!(bfg_psb::skeleton_measures::inside_samples(&s, 0.25).len(), 3 + 3 + 3);
+/// let s = bfg_psb::skeleton_measures::inside_samples(&positions, &[[0, 1], [1, 2]], 0.25);
+/// assert_eq!(s.len(), 3 + 3 + 3);
 /// ```
-pub fn inside_samples(skeleton: &Skeleton, step: f64) -> Vec<[f64; 3]> {
-    let mut out = skeleton.positions.clone();
-    for &[a, b] in &skeleton.edges {
-        let pts = sample_segment(
-            skeleton.positions[a as usize],
-            skeleton.positions[b as usize],
-            step,
-        );
+pub fn inside_samples(positions: &[[f64; 3]], edges: &[[u32; 2]], step: f64) -> Vec<[f64; 3]> {
+    let mut out = positions.to_vec();
+    for &[a, b] in edges {
+        let pts = sample_segment(positions[a as usize], positions[b as usize], step);
         let m = pts.len();
         if m > 2 {
             out.extend(pts.skip(1).take(m - 2));
@@ -90,23 +83,32 @@ pub fn inside_samples(skeleton: &Skeleton, step: f64) -> Vec<[f64; 3]> {
     out
 }
 
-/// `(samples, inside)`: the [`inside_samples`] of `skeleton` at 1/128 of
-/// `diagonal`, and how many have winding number ≥ 0.5 under `tester`. The
-/// queries run in parallel (rayon); each costs O(F) unless the point is
-/// outside the mesh's bounding box. A zero or non-finite diagonal (a
-/// degenerate mesh) tests the nodes only.
-pub fn inside_count(tester: &InsideTester, skeleton: &Skeleton, diagonal: f64) -> (usize, usize) {
+/// `(samples, inside, cpu_seconds)`: the [`inside_samples`] of a skeleton
+/// at 1/128 of `diagonal`, how many have winding number ≥ 0.5 under
+/// `tester`, and the CPU seconds of the queries summed over the threads that
+/// ran them. The queries run in parallel (rayon, chunks of 16); each costs
+/// O(F) unless the point is outside the mesh's bounding box. A zero or
+/// non-finite diagonal (a degenerate mesh) tests the nodes only.
+pub fn inside_count(
+    tester: &InsideTester,
+    positions: &[[f64; 3]],
+    edges: &[[u32; 2]],
+    diagonal: f64,
+) -> (usize, usize, f64) {
     let pts = if diagonal.is_finite() && diagonal > 0.0 {
-        inside_samples(skeleton, diagonal / 128.0)
+        inside_samples(positions, edges, diagonal / 128.0)
     } else {
-        skeleton.positions.clone()
+        positions.to_vec()
     };
-    let inside = pts
-        .par_iter()
-        .with_min_len(8)
-        .filter(|p| tester.is_inside(**p))
-        .count();
-    (pts.len(), inside)
+    let (inside, cpu) = pts
+        .par_chunks(16)
+        .map(|chunk| {
+            let clock = CpuClock::start();
+            let n = chunk.iter().filter(|p| tester.is_inside(**p)).count();
+            (n, clock.seconds())
+        })
+        .reduce(|| (0, 0.0), |a, b| (a.0 + b.0, a.1 + b.1));
+    (pts.len(), inside, cpu)
 }
 
 /// One class row of Table 6.1.
@@ -369,18 +371,12 @@ pub fn dissertation(class: &str) -> Option<&'static Dissertation> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use bfg::FrontKind;
 
     #[test]
     fn samples_dedupe_nodes_and_keep_lone_nodes() {
-        let s = Skeleton {
-            positions: vec![[0.0; 3], [0.0, 0.0, 1.0], [5.0, 5.0, 5.0]],
-            edges: vec![[0, 1], [1, 0]],
-            kinds: vec![FrontKind::Cap, FrontKind::Cap, FrontKind::Lone],
-            radii: vec![0.0; 3],
-        };
+        let pos = [[0.0; 3], [0.0, 0.0, 1.0], [5.0, 5.0, 5.0]];
         // Each unit edge at step 0.5: ends + 1 interior point; 3 nodes + 2.
-        let p = inside_samples(&s, 0.5);
+        let p = inside_samples(&pos, &[[0, 1], [1, 0]], 0.5);
         assert_eq!(p.len(), 5);
         assert_eq!(p[3], [0.0, 0.0, 0.5]);
     }
@@ -389,13 +385,10 @@ mod tests {
     fn inside_count_on_a_tetrahedron() {
         let mesh = bfg_mesh::shapes::tetrahedron();
         let t = InsideTester::new(&mesh);
-        let s = Skeleton {
-            positions: vec![[0.0; 3], [9.0, 9.0, 9.0]],
-            edges: vec![],
-            kinds: vec![FrontKind::Lone; 2],
-            radii: vec![0.0; 2],
-        };
-        assert_eq!(inside_count(&t, &s, mesh.bounding_box_diagonal()), (2, 1));
+        let pos = [[0.0; 3], [9.0, 9.0, 9.0]];
+        let (n, inside, cpu) = inside_count(&t, &pos, &[], mesh.bounding_box_diagonal());
+        assert_eq!((n, inside), (2, 1));
+        assert!(cpu >= 0.0);
     }
 
     #[test]
@@ -421,7 +414,7 @@ mod tests {
         assert_eq!(DISSERTATION.len(), 19);
         assert_eq!(dissertation("Cup").unwrap().inside, 39.58);
         let m = mean(DISSERTATION.iter().map(|d| d.rounds));
-        assert!((m - 1.9289).abs() < 1e-3, "{m}"); // SPEC: 1.93
+        assert!((m - 36.75 / 19.0).abs() < 1e-12, "{m}"); // SPEC: 1.93
         assert!(pearson(&[1.0, 1.0], &[1.0, 2.0]).is_nan());
     }
 }
