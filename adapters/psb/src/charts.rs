@@ -8,7 +8,7 @@
 use std::fmt::Write;
 
 /// One method's bars: a value per category, `None` where it is undefined
-/// (no bar is drawn; the legend says `n/a` if any is missing).
+/// (no bar is drawn, and a note by the legend says so).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Series {
     /// Legend label.
@@ -81,8 +81,17 @@ pub fn bar_chart(title: &str, y_label: &str, categories: &[String], series: &[Se
         );
     }
     let (left, right, top, bottom) = (70.0, 20.0, 80.0, 90.0);
-    let group_w = 56.0;
-    let plot_w = group_w * categories.len().max(1) as f64;
+    // Wide enough for the legend (about 7 px a character), the note about
+    // missing bars and the title; groups at least 56 px wide.
+    let legend_w: f64 = series
+        .iter()
+        .map(|ser| 34.0 + 7.0 * ser.name.chars().count() as f64)
+        .sum::<f64>()
+        + 140.0;
+    let title_w = 9.0 * title.chars().count() as f64;
+    let cats = categories.len().max(1) as f64;
+    let group_w = (56.0f64).max(legend_w.max(title_w) / cats);
+    let plot_w = group_w * cats;
     let plot_h = 300.0;
     let width = left + plot_w + right;
     let height = top + plot_h + bottom;
@@ -117,20 +126,24 @@ pub fn bar_chart(title: &str, y_label: &str, categories: &[String], series: &[Se
     let mut lx = left;
     for (k, ser) in series.iter().enumerate() {
         let colour = PALETTE[k % PALETTE.len()];
-        let missing = ser.values.iter().any(|v| v.is_none());
-        let label = if missing {
-            format!("{} (n/a: no bar)", ser.name)
-        } else {
-            ser.name.clone()
-        };
         let _ = writeln!(
             s,
             "<rect x=\"{lx:.1}\" y=\"42\" width=\"12\" height=\"12\" fill=\"{colour}\"/>\
              <text x=\"{:.1}\" y=\"52\">{}</text>",
             lx + 16.0,
-            esc(&label)
+            esc(&ser.name)
         );
-        lx += 16.0 + 7.0 * label.chars().count() as f64 + 18.0;
+        lx += 16.0 + 7.0 * ser.name.chars().count() as f64 + 18.0;
+    }
+    if series
+        .iter()
+        .any(|ser| ser.values.iter().any(|v| v.is_none()))
+    {
+        let _ = writeln!(
+            s,
+            "<text x=\"{:.1}\" y=\"52\" text-anchor=\"end\" fill=\"#555555\">no bar = undefined</text>",
+            left + plot_w
+        );
     }
     // Grid and y ticks.
     for t in 0..=ticks {
@@ -233,7 +246,7 @@ mod tests {
         assert_eq!(a, bar_chart("T", "Y", &cats, &series));
         assert_eq!(a.matches("<rect class=\"bar\"").count(), 5);
         assert!(a.contains("B&lt;"));
-        assert!(a.contains("y (n/a: no bar)"));
+        assert!(a.contains("no bar = undefined"));
         assert!(a.contains("stroke-dasharray")); // the ALL separator
                                                  // Max 1.0 -> step 0.2, 5 intervals; the value 1 reaches the top (y = 80).
         assert!(a.contains(">1</text>"));
