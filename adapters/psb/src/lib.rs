@@ -3,7 +3,7 @@
 //! segmentations, the trivial baselines, and the curve-skeleton measures
 //! (Tables 6.1–6.3, 4.1, loops vs genus), written as CSV, Markdown and SVG.
 //!
-//! [`run`] does it all; the `bfg psb-bench` command is a thin wrapper.
+//! [`run()`] does it all; the `bfg psb-bench` command is a thin wrapper.
 //!
 //! Outputs under `OUT/`:
 //!
@@ -80,7 +80,7 @@ impl From<MeshError> for BenchError {
     }
 }
 
-/// What [`run`] reports while it works, through its callback.
+/// What [`run()`] reports while it works, through its callback.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Progress<'a> {
     /// The run starts on this many meshes.
@@ -97,7 +97,7 @@ pub enum Progress<'a> {
     },
 }
 
-/// Options of [`run`].
+/// Options of [`run()`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct BenchOptions {
     /// The benchmark folder (see [`dataset::find_data`]).
@@ -128,7 +128,7 @@ impl BenchOptions {
     }
 }
 
-/// What [`run`] produced.
+/// What [`run()`] produced.
 #[derive(Clone, Debug)]
 pub struct Summary {
     /// The output folder.
