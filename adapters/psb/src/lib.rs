@@ -10,6 +10,7 @@
 //! | file | what |
 //! |---|---|
 //! | `segmentation.csv` | `method,class,CD,HD,Rm,Rf,RI,GCE,LCE`, a row per method and class plus `ALL` (RI = 1 − RI, CD empty when undefined) |
+//! | `gallery.png` | the first mesh of every class segmented by the best AutoBFG variant, with its skeleton |
 //! | `segmentation.md` | the `ALL` table sorted by 1 − RI, peers, per-class table of the best AutoBFG variant |
 //! | `topo_spread.csv` | std over TopoBFG seeds of each `ALL` figure |
 //! | `timing.csv` | per mesh: faces, analysis seconds per variant |
@@ -20,6 +21,7 @@
 
 pub mod charts;
 pub mod dataset;
+pub mod gallery;
 pub mod methods;
 pub mod run;
 pub mod skeleton_measures;
@@ -355,6 +357,11 @@ pub fn run(
         &out.join("timing.csv"),
         &tables::timing_csv(&names, &results),
     )?;
+
+    // The gallery, with the best AutoBFG variant.
+    if let Some(v) = variants.iter().find(|v| v.name == best) {
+        gallery::write_gallery(&data, &v.options, &best, 320, &out.join("gallery.png"))?;
+    }
 
     // Charts.
     let mut chosen: Vec<&str> = vec![best.as_str()];
