@@ -167,8 +167,12 @@ impl Csr {
         })
     }
 
-    /// Counting-sort fill from per-vertex upper-bound degrees, then sorts and
-    /// deduplicates each list in place (lists are short; total O(E log d)).
+    /// Counting-sort fill from per-vertex upper-bound degrees. `arcs` emits
+    /// every arc in both directions, so the lists filled by source are also
+    /// the transpose; scattering them once more, source by source in
+    /// increasing order, writes every list sorted, and duplicates (now
+    /// adjacent) are dropped on the way. Two linear passes, no comparison
+    /// sort: O(V + E).
     fn fill(n: usize, degree: Vec<usize>, arcs: impl FnOnce(&mut dyn FnMut(usize, usize))) -> Csr {
         let mut offsets = degree;
         let mut sum = 0;
@@ -183,33 +187,35 @@ impl Csr {
             raw[cursor[u]] = v as u32;
             cursor[u] += 1;
         });
-        drop(cursor);
-        // Compact: sort each list, drop duplicates, shift left.
-        let mut write = 0;
-        let mut start = 0;
-        for u in 0..n {
-            let end = offsets[u + 1];
-            let list = &mut raw[start..end];
-            list.sort_unstable();
-            let begin = write;
-            let mut last = NONE;
-            for i in start..end {
-                let v = raw[i];
-                if v != last {
-                    raw[write] = v;
-                    write += 1;
-                    last = v;
+        // raw[v] lists the u of every arc u → v (symmetry): scatter v into
+        // row u in increasing v, skipping a repeat of the row's last entry.
+        cursor[..n].copy_from_slice(&offsets[..n]);
+        let mut sorted = vec![0u32; sum];
+        for v in 0..n {
+            for &u in &raw[offsets[v]..offsets[v + 1]] {
+                let u = u as usize;
+                let c = cursor[u];
+                if c == offsets[u] || sorted[c - 1] != v as u32 {
+                    sorted[c] = v as u32;
+                    cursor[u] = c + 1;
                 }
             }
-            offsets[u] = begin;
-            start = end;
+        }
+        drop(raw);
+        // Compact the rows (duplicates left gaps).
+        let mut write = 0;
+        for u in 0..n {
+            let (start, end) = (offsets[u], cursor[u]);
+            offsets[u] = write;
+            sorted.copy_within(start..end, write);
+            write += end - start;
         }
         offsets[n] = write;
-        raw.truncate(write);
-        raw.shrink_to_fit();
+        sorted.truncate(write);
+        sorted.shrink_to_fit();
         Csr {
             offsets,
-            targets: raw,
+            targets: sorted,
         }
     }
 
