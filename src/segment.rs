@@ -6,6 +6,7 @@ use std::borrow::Cow;
 
 use crate::bfg::{Bfg, FrontKind};
 use crate::graph::{Csr, Graph, NONE};
+use crate::refine::{refine, RefineOptions};
 
 /// What a segment (a *part*) is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -31,11 +32,15 @@ impl PartKind {
 }
 
 /// Options of [`segment`].
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct SegmentOptions {
     /// Give each junction's vertices to the neighbouring non-junction
     /// segments, by a BFS inside the junction (SPEC §5.1 **[decision]**).
     pub absorb_junctions: bool,
+    /// Re-cut the literal parts by front sizes ([`crate::refine`]); `None`
+    /// (the default) is the literal algorithm. When set, junction absorption
+    /// is not applied (refinement puts junctions inside body segments).
+    pub refine: Option<RefineOptions>,
 }
 
 /// A segmentation of a graph's vertices.
@@ -98,7 +103,7 @@ impl Segmentation {
 /// let s = segment(&g, &b, &SegmentOptions::default());
 /// assert_eq!(s.kinds, vec![PartKind::Junction, PartKind::Tip, PartKind::Tip, PartKind::Tip]);
 /// assert_eq!(s.labels, vec![0, 1, 1, 2, 2, 3, 3]);
-/// let s = segment(&g, &b, &SegmentOptions { absorb_junctions: true });
+/// let s = segment(&g, &b, &SegmentOptions { absorb_junctions: true, ..Default::default() });
 /// assert_eq!(s.labels, vec![0, 0, 0, 1, 1, 2, 2]); // the centre joins arm 0
 /// ```
 pub fn segment<G: Graph + ?Sized>(graph: &G, bfg: &Bfg, opts: &SegmentOptions) -> Segmentation {
@@ -149,6 +154,9 @@ pub fn segment<G: Graph + ?Sized>(graph: &G, bfg: &Bfg, opts: &SegmentOptions) -
         kinds,
         front_segment: seg,
     };
+    if let Some(r) = &opts.refine {
+        return refine(graph, bfg, &out, r);
+    }
     if opts.absorb_junctions && out.kinds.contains(&PartKind::Junction) {
         let csr: Cow<'_, Csr> = match graph.as_csr() {
             Some(c) => Cow::Borrowed(c),
@@ -300,6 +308,7 @@ mod tests {
             &b,
             &SegmentOptions {
                 absorb_junctions: true,
+                ..SegmentOptions::default()
             },
         );
         // Vertex 1 touches {0} (seg 0) and {4} (seg 2) → 0; 2 touches 0 and 6

@@ -176,6 +176,7 @@ impl AnalysisArgs {
             },
             segment: SegmentOptions {
                 absorb_junctions: self.absorb_junctions,
+                ..SegmentOptions::default()
             },
             skeleton: SkeletonOptions {
                 position: match self.centroid {

@@ -12,7 +12,10 @@
 //! candidate; `--dump ID` prints the front-size profile of each chain of the
 //! final and primer BFGs of mesh ID and exits.
 
-use bfg::{auto_bfg, segment, Analysis, Bfg, Csr, FrontKind, SeedOptions, SegmentOptions, NONE};
+use bfg::{
+    auto_bfg, segment, Analysis, Bfg, Csr, FrontKind, RefineOptions, SeedOptions, SegmentOptions,
+    NONE,
+};
 use bfg_mesh::eval::{aggregate, MeshEvaluator, Scores};
 use bfg_mesh::read::{read_mesh, ReadOptions};
 use bfg_mesh::write::read_seg;
@@ -91,7 +94,12 @@ fn labels_from_fronts(b: &Bfg, seg: &[u32]) -> Vec<u32> {
 
 /// Compact relabelling.
 fn compact(l: &mut [u32]) -> usize {
-    let k = l.iter().copied().filter(|&x| x != NONE).max().map_or(0, |m| m as usize + 1);
+    let k = l
+        .iter()
+        .copied()
+        .filter(|&x| x != NONE)
+        .max()
+        .map_or(0, |m| m as usize + 1);
     let mut map = vec![NONE; k];
     let mut next = 0;
     for x in l.iter_mut() {
@@ -117,7 +125,12 @@ struct Chain {
 fn chains(b: &Bfg) -> Vec<Chain> {
     let f = b.front_count();
     let junc = |x: usize| b.kind(x) == FrontKind::Junction;
-    let juncs_of = |x: usize| b.front_neighbors(x).iter().copied().filter(|&y| junc(y as usize));
+    let juncs_of = |x: usize| {
+        b.front_neighbors(x)
+            .iter()
+            .copied()
+            .filter(|&y| junc(y as usize))
+    };
     let mut seen = vec![false; f];
     let mut out = Vec::new();
     for pass in 0..3 {
@@ -154,9 +167,18 @@ fn chains(b: &Bfg) -> Vec<Chain> {
             }
             let first = fronts[0] as usize;
             let last = *fronts.last().unwrap() as usize;
-            let e0 = if pass == 0 { NONE } else { juncs_of(first).next().unwrap_or(NONE) };
-            let e1 = juncs_of(last).filter(|&j| fronts.len() > 1 || j != e0).next().unwrap_or(NONE);
-            out.push(Chain { fronts, ends: [e0, e1] });
+            let e0 = if pass == 0 {
+                NONE
+            } else {
+                juncs_of(first).next().unwrap_or(NONE)
+            };
+            let e1 = juncs_of(last)
+                .find(|&j| fronts.len() > 1 || j != e0)
+                .unwrap_or(NONE);
+            out.push(Chain {
+                fronts,
+                ends: [e0, e1],
+            });
         }
     }
     out
@@ -226,7 +248,10 @@ fn merge_small(g: &Csr, labels: &mut [u32], min: usize) {
                 }
             }
         }
-        let Some(best) = (0..k).filter(|&s| count[s] > 0).max_by_key(|&s| (count[s], std::cmp::Reverse(s))) else {
+        let Some(best) = (0..k)
+            .filter(|&s| count[s] > 0)
+            .max_by_key(|&s| (count[s], std::cmp::Reverse(s)))
+        else {
             return;
         };
         for l in labels.iter_mut() {
@@ -239,9 +264,9 @@ fn merge_small(g: &Csr, labels: &mut [u32], min: usize) {
 
 /// Rounds of majority smoothing on graph `g`: a vertex takes the label held
 /// by a strict majority of its neighbours.
-fn smooth(g: &Csr, labels: &mut Vec<u32>, rounds: usize) {
+fn smooth(g: &Csr, labels: &mut [u32], rounds: usize) {
     for _ in 0..rounds {
-        let old = labels.clone();
+        let old = labels.to_vec();
         let mut changed = false;
         for v in 0..old.len() {
             let nb = g.neighbors(v);
@@ -272,11 +297,27 @@ fn smooth(g: &Csr, labels: &mut Vec<u32>, rounds: usize) {
 // ---------------------------------------------------------------- segmenters
 
 fn literal(it: &Item, absorb: bool) -> Vec<u32> {
-    segment(&it.g, &it.a.bfg, &SegmentOptions { absorb_junctions: absorb }).labels
+    segment(
+        &it.g,
+        &it.a.bfg,
+        &SegmentOptions {
+            absorb_junctions: absorb,
+            ..Default::default()
+        },
+    )
+    .labels
 }
 
 fn primer_seg(it: &Item, absorb: bool) -> Vec<u32> {
-    segment(&it.g, &it.primer, &SegmentOptions { absorb_junctions: absorb }).labels
+    segment(
+        &it.g,
+        &it.primer,
+        &SegmentOptions {
+            absorb_junctions: absorb,
+            ..Default::default()
+        },
+    )
+    .labels
 }
 
 /// Non-tip parts of a BFG, merged per connected component of non-tip fronts;
@@ -287,7 +328,11 @@ fn body_merge(b: &Bfg) -> Vec<u32> {
 
 fn body_merge_opt(b: &Bfg, seed_is_body: bool) -> Vec<u32> {
     let f = b.front_count();
-    let s = segment(&Csr::from_edges(b.vertex_count(), std::iter::empty()).unwrap(), b, &SegmentOptions::default());
+    let s = segment(
+        &Csr::from_edges(b.vertex_count(), std::iter::empty()).unwrap(),
+        b,
+        &SegmentOptions::default(),
+    );
     let mut seeded = vec![false; s.kinds.len()];
     if seed_is_body {
         for &v in b.seeds() {
@@ -371,7 +416,12 @@ fn tip_cut(b: &Bfg, seg: &mut [u32], k: f64, w: usize, start: usize) {
 /// pieces get new segment ids; with `tail_to_anchor`, the piece of a tip
 /// chain next to its anchor junction takes the junction's segment.
 fn split_chains(b: &Bfg, seg: &mut [u32], w: usize, r: f64, m: usize, tail_to_anchor: bool) {
-    let mut next = seg.iter().copied().filter(|&x| x != NONE).max().map_or(0, |x| x + 1);
+    let mut next = seg
+        .iter()
+        .copied()
+        .filter(|&x| x != NONE)
+        .max()
+        .map_or(0, |x| x + 1);
     let med = |v: &[usize]| {
         let mut t = v.to_vec();
         t.sort_unstable();
@@ -409,14 +459,21 @@ fn split_chains(b: &Bfg, seg: &mut [u32], w: usize, r: f64, m: usize, tail_to_an
 /// Per-vertex "in a tip part" of a BFG (the part holding a seed is not a tip
 /// when `seed_is_body`).
 fn tip_vertices(b: &Bfg, seed_is_body: bool) -> Vec<bool> {
-    let s = segment(&Csr::from_edges(b.vertex_count(), std::iter::empty()).unwrap(), b, &SegmentOptions::default());
+    let s = segment(
+        &Csr::from_edges(b.vertex_count(), std::iter::empty()).unwrap(),
+        b,
+        &SegmentOptions::default(),
+    );
     let mut is_tip: Vec<bool> = s.kinds.iter().map(|&k| k == bfg::PartKind::Tip).collect();
     if seed_is_body {
         for &v in b.seeds() {
             is_tip[s.front_segment[b.owners()[v as usize] as usize] as usize] = false;
         }
     }
-    s.labels.iter().map(|&l| l != NONE && is_tip[l as usize]).collect()
+    s.labels
+        .iter()
+        .map(|&l| l != NONE && is_tip[l as usize])
+        .collect()
 }
 
 /// Final BFG parts (body-merged), with final tip vertices outside the
@@ -438,11 +495,7 @@ fn intersect(it: &Item, seed_is_body: bool, union: bool) -> Vec<u32> {
     (0..b.vertex_count())
         .map(|v| {
             let o = own[v] as usize;
-            if !ftip[v] {
-                seg[o]
-            } else if ptip[v] {
-                seg[o]
-            } else if union {
+            if !ftip[v] || ptip[v] || union {
                 seg[o]
             } else {
                 anchor_seg[o]
@@ -472,7 +525,12 @@ fn tip_cut3(
     neck: usize,
     limb_split: Option<f64>,
 ) {
-    let mut next = seg.iter().copied().filter(|&x| x != NONE).max().map_or(0, |x| x + 1);
+    let mut next = seg
+        .iter()
+        .copied()
+        .filter(|&x| x != NONE)
+        .max()
+        .map_or(0, |x| x + 1);
     let med = |v: &[usize]| {
         let mut t = v.to_vec();
         t.sort_unstable();
@@ -543,7 +601,7 @@ fn chain_cuts(s: &[usize], w: usize, r: f64, m: usize) -> Vec<usize> {
             if cuts.iter().any(|&c| c.abs_diff(i) < m) {
                 continue;
             }
-            if best.is_none_or(|bi: usize| score[i] > score[bi]) {
+            if best.is_none() || best.is_some_and(|bi: usize| score[i] > score[bi]) {
                 best = Some(i);
             }
         }
@@ -572,8 +630,139 @@ fn split_nontip(b: &Bfg, seg: &mut [u32], w: usize, r: f64, m: usize) {
 
 type Segmenter = Box<dyn Fn(&Item) -> Vec<u32> + Sync>;
 
+fn lib(it: &Item, o: RefineOptions) -> Vec<u32> {
+    segment(
+        &it.g,
+        &it.a.bfg,
+        &SegmentOptions {
+            refine: Some(o),
+            ..SegmentOptions::default()
+        },
+    )
+    .labels
+}
+
 fn candidates() -> Vec<(String, Segmenter)> {
+    let d = RefineOptions::default();
     let mut v: Vec<(String, Segmenter)> = vec![
+        ("lib_default".into(), Box::new(move |it| lib(it, d))),
+        (
+            "lib_min5".into(),
+            Box::new(move |it| {
+                lib(
+                    it,
+                    RefineOptions {
+                        min_fraction: 0.05,
+                        ..d
+                    },
+                )
+            }),
+        ),
+        (
+            "lib_min2".into(),
+            Box::new(move |it| {
+                lib(
+                    it,
+                    RefineOptions {
+                        min_fraction: 0.02,
+                        ..d
+                    },
+                )
+            }),
+        ),
+        (
+            "lib_jump1.7".into(),
+            Box::new(move |it| lib(it, RefineOptions { tip_jump: 1.7, ..d })),
+        ),
+        (
+            "lib_jump1.3".into(),
+            Box::new(move |it| lib(it, RefineOptions { tip_jump: 1.3, ..d })),
+        ),
+        (
+            "lib_start8".into(),
+            Box::new(move |it| {
+                lib(
+                    it,
+                    RefineOptions {
+                        tip_min_fronts: 8,
+                        ..d
+                    },
+                )
+            }),
+        ),
+        (
+            "lib_start12".into(),
+            Box::new(move |it| {
+                lib(
+                    it,
+                    RefineOptions {
+                        tip_min_fronts: 12,
+                        ..d
+                    },
+                )
+            }),
+        ),
+        (
+            "lib_split2".into(),
+            Box::new(move |it| {
+                lib(
+                    it,
+                    RefineOptions {
+                        split_ratio: 2.0,
+                        ..d
+                    },
+                )
+            }),
+        ),
+        (
+            "lib_split1.3".into(),
+            Box::new(move |it| {
+                lib(
+                    it,
+                    RefineOptions {
+                        split_ratio: 1.3,
+                        ..d
+                    },
+                )
+            }),
+        ),
+        (
+            "lib_splitm6".into(),
+            Box::new(move |it| {
+                lib(
+                    it,
+                    RefineOptions {
+                        split_min_fronts: 6,
+                        split_window: 6,
+                        ..d
+                    },
+                )
+            }),
+        ),
+        (
+            "lib_nosplit".into(),
+            Box::new(move |it| {
+                lib(
+                    it,
+                    RefineOptions {
+                        split_ratio: f64::INFINITY,
+                        ..d
+                    },
+                )
+            }),
+        ),
+        (
+            "lib_nocut".into(),
+            Box::new(move |it| {
+                lib(
+                    it,
+                    RefineOptions {
+                        tip_jump: f64::INFINITY,
+                        ..d
+                    },
+                )
+            }),
+        ),
         ("literal".into(), Box::new(|it| literal(it, false))),
         ("literal+absorb".into(), Box::new(|it| literal(it, true))),
         ("primer".into(), Box::new(|it| primer_seg(it, false))),
@@ -667,16 +856,31 @@ fn candidates() -> Vec<(String, Segmenter)> {
             }),
         ));
     }
-    v.push(("intersect".into(), Box::new(|it| intersect(it, false, false))));
-    v.push(("intersect_seed".into(), Box::new(|it| intersect(it, true, false))));
+    v.push((
+        "intersect".into(),
+        Box::new(|it| intersect(it, false, false)),
+    ));
+    v.push((
+        "intersect_seed".into(),
+        Box::new(|it| intersect(it, true, false)),
+    ));
     v.push((
         "primer_bodyseed".into(),
         Box::new(|it| labels_from_fronts(&it.primer, &body_merge_opt(&it.primer, true))),
     ));
-    for (w, r, m) in [(4, 1.5, 4), (4, 2.0, 4), (6, 1.5, 6), (6, 2.0, 6), (3, 1.6, 3)] {
+    for (w, r, m) in [
+        (4, 1.5, 4),
+        (4, 2.0, 4),
+        (6, 1.5, 6),
+        (6, 2.0, 6),
+        (3, 1.6, 3),
+    ] {
         for (base, tail) in [("literal", false), ("body", false), ("body", true)] {
             v.push((
-                format!("split_{base}{}_{w}_{r}_{m}", if tail { "_tail" } else { "" }),
+                format!(
+                    "split_{base}{}_{w}_{r}_{m}",
+                    if tail { "_tail" } else { "" }
+                ),
                 Box::new(move |it: &Item| {
                     let b = &it.a.bfg;
                     let mut seg = if base == "literal" {
