@@ -13,7 +13,9 @@
 //!    junction, the chain is cut at the first front `i ≥ tip_min_fronts`
 //!    where the median size of the `ahead` fronts from `i` exceeds
 //!    `tip_jump` times the median size of the `behind` fronts before `i`;
-//!    fronts `i..` join the anchor's body.
+//!    fronts `i..` join the anchor's body. A tip part as thick as its
+//!    anchor (median of its last `behind` fronts ≥ `thick_tip` × the
+//!    anchor's core size) joins the body whole.
 //! 3. **Chain split.** Every chain of non-junction fronts that is not a tip
 //!    chain (a chain between junctions, a junction-free path or cycle) is cut
 //!    at the boundaries where the median size of the `split_window` fronts
@@ -41,14 +43,19 @@ pub struct RefineOptions {
     /// Growth factor that ends a tip part (default 1.5). `f64::INFINITY`
     /// turns the tip cut off.
     pub tip_jump: f64,
-    /// Fronts a tip part keeps at least, counted from its cap (default 10).
+    /// Fronts a tip part keeps at least, counted from its cap (default 12).
     pub tip_min_fronts: usize,
     /// Fronts before a candidate cut whose median is the limb's size
     /// (default 6).
     pub behind: usize,
     /// Fronts from a candidate cut whose median is compared (default 3).
     pub ahead: usize,
-    /// Size ratio that splits a non-tip chain (default 1.5).
+    /// A tip part whose last `behind` fronts (before its cut) have a median
+    /// size of at least this share of its anchor junction's core size is as
+    /// thick as the body it meets (the nose of a fuselage, not a limb) and
+    /// joins that body whole (default 0.5; `f64::INFINITY` turns it off).
+    pub thick_tip: f64,
+    /// Size ratio that splits a non-tip chain (default 1.4).
     /// `f64::INFINITY` turns chain splitting off.
     pub split_ratio: f64,
     /// Window on each side of a candidate split (default 4).
@@ -64,10 +71,11 @@ impl Default for RefineOptions {
     fn default() -> Self {
         RefineOptions {
             tip_jump: 1.5,
-            tip_min_fronts: 10,
+            tip_min_fronts: 12,
+            thick_tip: 0.5,
             behind: 6,
             ahead: 3,
-            split_ratio: 1.5,
+            split_ratio: 1.4,
             split_window: 4,
             split_min_fronts: 4,
             min_fraction: 0.03,
@@ -301,11 +309,17 @@ pub fn refine<G: Graph + ?Sized>(
             .collect();
         let tip_chain = c.from_cap && c.ends[1] != NONE && is_tip(c.fronts[0] as usize);
         if tip_chain {
-            if let Some(i) = tip_cut(&sizes, opts, &mut scratch) {
-                let body = seg[c.ends[1] as usize];
-                for &x in &c.fronts[i..] {
-                    seg[x as usize] = body;
-                }
+            let cut = tip_cut(&sizes, opts, &mut scratch).unwrap_or(sizes.len());
+            let anchor = c.ends[1] as usize;
+            let limb = median(
+                &sizes[cut.saturating_sub(opts.behind.max(1))..cut],
+                &mut scratch,
+            );
+            let thick = limb >= opts.thick_tip * bfg.core(anchor).len() as f64;
+            let from = if thick { 0 } else { cut };
+            let body = seg[anchor];
+            for &x in &c.fronts[from..] {
+                seg[x as usize] = body;
             }
         } else {
             let cuts = chain_splits(
@@ -531,6 +545,34 @@ mod tests {
         assert_eq!(root, vec![0, 0, 2]);
         // Nothing below the minimum: unchanged.
         assert_eq!(merge_small(&g, &[0, 0, 0, 1, 2, 2], 3, 1), vec![0, 1, 2]);
+    }
+
+    #[test]
+    fn thin_arms_stay_tips_and_thick_ones_join_the_body() {
+        // Star: centre 0, arms 0-1-2, 0-3-4, 0-5-6, seeded at the centre.
+        // Fronts: {0} (junction), {1}, {3}, {5}, then caps {2}, {4}, {6};
+        // every front has one core vertex.
+        let g = Csr::from_edges(7, [(0, 1), (1, 2), (0, 3), (3, 4), (0, 5), (5, 6)]).unwrap();
+        let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
+        let s = segment(&g, &b, &SegmentOptions::default());
+        // Thick-tip rule off: arms of 2 fronts are shorter than
+        // tip_min_fronts, so nothing is cut; the junction is the body.
+        let o = RefineOptions {
+            thick_tip: f64::INFINITY,
+            ..RefineOptions::default()
+        };
+        let r = refine(&g, &b, &s, &o);
+        assert_eq!(r.labels, vec![0, 1, 1, 2, 2, 3, 3]);
+        assert_eq!(
+            r.kinds,
+            vec![PartKind::Body, PartKind::Tip, PartKind::Tip, PartKind::Tip]
+        );
+        assert_eq!(r.front_segment, vec![0, 1, 2, 3, 1, 2, 3]);
+        // Default (0.5): each arm's median size 1 is ≥ 0.5 × the centre's
+        // core size 1, so every arm is as thick as the body: one segment.
+        let r = refine(&g, &b, &s, &RefineOptions::default());
+        assert_eq!(r.labels, vec![0; 7]);
+        assert_eq!(r.kinds, vec![PartKind::Body]);
     }
 
     /// A "broom": a handle (path) of 12 single-vertex fronts ending in a

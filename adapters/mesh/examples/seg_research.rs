@@ -62,7 +62,12 @@ fn load(root: &Path, id: u32, class: &str) -> Item {
         })
         .collect();
     let ev = MeshEvaluator::with_humans(&mesh, &humans);
-    let g = dual_graph(&mesh, DualKind::Fan);
+    let kind = match std::env::var("BFG_DUAL").as_deref() {
+        Ok("vertex") => DualKind::Vertex,
+        Ok("edge") => DualKind::Edge,
+        _ => DualKind::Fan,
+    };
+    let g = dual_graph(&mesh, kind);
     let edge = dual_graph(&mesh, DualKind::Edge);
     let pos = mesh.face_centroids();
     let a = auto_bfg(&g, &pos, &SeedOptions::default());
@@ -614,6 +619,46 @@ fn chain_cuts(s: &[usize], w: usize, r: f64, m: usize) -> Vec<usize> {
     cuts
 }
 
+/// After the library refinement: every tip segment whose tip chain part
+/// (cap to cut) has at least `len` fronts is split at its middle front.
+fn halve_limbs(it: &Item, o: RefineOptions, len: usize, pieces: usize) -> Vec<u32> {
+    let b = &it.a.bfg;
+    let r = segment(
+        &it.g,
+        b,
+        &SegmentOptions {
+            refine: Some(o),
+            ..SegmentOptions::default()
+        },
+    );
+    let mut seg = r.front_segment.clone();
+    let mut next = r.segment_count() as u32;
+    for c in chains(b) {
+        if c.ends[0] != NONE || c.ends[1] == NONE {
+            continue;
+        }
+        let t = seg[c.fronts[0] as usize];
+        if r.kinds[t as usize] != bfg::PartKind::Tip {
+            continue;
+        }
+        let n = c
+            .fronts
+            .iter()
+            .take_while(|&&x| seg[x as usize] == t)
+            .count();
+        if n < len {
+            continue;
+        }
+        for p in 1..pieces {
+            for &x in &c.fronts[n * p / pieces..n * (p + 1) / pieces] {
+                seg[x as usize] = next;
+            }
+            next += 1;
+        }
+    }
+    labels_from_fronts(b, &seg)
+}
+
 /// [`split_chains`] restricted to chains without a cap.
 fn split_nontip(b: &Bfg, seg: &mut [u32], w: usize, r: f64, m: usize) {
     let mut tmp = seg.to_vec();
@@ -752,6 +797,46 @@ fn candidates() -> Vec<(String, Segmenter)> {
             }),
         ),
         (
+            "halve16".into(),
+            Box::new(move |it| halve_limbs(it, d, 16, 2)),
+        ),
+        (
+            "halve20".into(),
+            Box::new(move |it| halve_limbs(it, d, 20, 2)),
+        ),
+        (
+            "halve26".into(),
+            Box::new(move |it| halve_limbs(it, d, 26, 2)),
+        ),
+        (
+            "halve20_split2".into(),
+            Box::new(move |it| {
+                halve_limbs(
+                    it,
+                    RefineOptions {
+                        split_ratio: 2.0,
+                        ..d
+                    },
+                    20,
+                    2,
+                )
+            }),
+        ),
+        (
+            "halve14_split2".into(),
+            Box::new(move |it| {
+                halve_limbs(
+                    it,
+                    RefineOptions {
+                        split_ratio: 2.0,
+                        ..d
+                    },
+                    14,
+                    2,
+                )
+            }),
+        ),
+        (
             "lib_nocut".into(),
             Box::new(move |it| {
                 lib(
@@ -856,6 +941,33 @@ fn candidates() -> Vec<(String, Segmenter)> {
             }),
         ));
     }
+    for (start, split, min, sm) in [
+        (12, 1.4, 0.5, 2usize),
+        (12, 1.4, 0.5, 6),
+        (12, 1.4, 0.55, 0),
+        (11, 1.4, 0.5, 0),
+    ] {
+        {
+            {
+                v.push((
+                    format!("g_{start}_{split}_{min}_s{sm}"),
+                    Box::new(move |it: &Item| {
+                        let mut l = lib(
+                            it,
+                            RefineOptions {
+                                tip_min_fronts: start,
+                                split_ratio: split,
+                                thick_tip: min,
+                                ..d
+                            },
+                        );
+                        smooth(&it.edge, &mut l, sm);
+                        l
+                    }),
+                ));
+            }
+        }
+    }
     v.push((
         "intersect".into(),
         Box::new(|it| intersect(it, false, false)),
@@ -906,6 +1018,48 @@ fn candidates() -> Vec<(String, Segmenter)> {
     v
 }
 
+/// Median and mean wall time of `analyse` (graph, AutoBFG, refined
+/// segmentation, skeleton; reading excluded) per mesh, one mesh at a time.
+fn time_analysis(root: &Path, meshes: &[(u32, String)]) {
+    use bfg_mesh::analyse::{analyse, AnalyseOptions, Domain};
+    for kind in [DualKind::Fan, DualKind::Vertex] {
+        for refine in [None, Some(RefineOptions::default())] {
+            let opts = AnalyseOptions {
+                domain: Domain::Faces(kind),
+                segment: SegmentOptions {
+                    refine,
+                    ..SegmentOptions::default()
+                },
+                ..AnalyseOptions::default()
+            };
+            let mut t: Vec<f64> = meshes
+                .iter()
+                .map(|(id, _)| {
+                    let mesh = read_mesh(
+                        &root.join("off").join(format!("{id}.off")),
+                        &ReadOptions::default(),
+                    )
+                    .unwrap();
+                    let mut best = f64::INFINITY;
+                    for _ in 0..3 {
+                        best = best.min(analyse(&mesh, &opts).seconds);
+                    }
+                    best
+                })
+                .collect();
+            t.sort_by(f64::total_cmp);
+            println!(
+                "{} refine={}: median {:.2} ms, mean {:.2} ms, max {:.2} ms (best of 3 per mesh)",
+                kind.name(),
+                refine.is_some(),
+                t[t.len() / 2] * 1e3,
+                t.iter().sum::<f64>() / t.len() as f64 * 1e3,
+                t[t.len() - 1] * 1e3
+            );
+        }
+    }
+}
+
 fn row(s: &Scores) -> String {
     let cd = s.cd.map_or("  undef".to_string(), |c| format!("{c:7.3}"));
     format!(
@@ -932,6 +1086,7 @@ fn main() {
                 i += 1;
             }
             "--classes" => per_class = true,
+            "--time" => {}
             "--dump" => {
                 dump_id = Some(args[i + 1].parse::<u32>().unwrap());
                 i += 1;
@@ -952,6 +1107,10 @@ fn main() {
             Some((id.trim().parse().ok()?, class.trim().to_string()))
         })
         .collect();
+    if args.iter().any(|a| a == "--time") {
+        time_analysis(&root, &meshes);
+        return;
+    }
     if let Some(id) = dump_id {
         let (_, class) = meshes.iter().find(|m| m.0 == id).unwrap().clone();
         dump(&load(&root, id, &class));
