@@ -194,6 +194,12 @@ fn sizes(b: &Bfg, fronts: &[u32]) -> Vec<usize> {
 }
 
 fn dump(it: &Item) {
+    let l = lib(it, RefineOptions::default());
+    let mut c = vec![0usize; l.iter().max().map_or(0, |&m| m as usize + 1)];
+    for &x in &l {
+        c[x as usize] += 1;
+    }
+    println!("refined segment sizes: {c:?}");
     for (name, b) in [("final", &it.a.bfg), ("primer", &it.primer)] {
         println!(
             "{name}: {} fronts, kinds {:?}, faces {}",
