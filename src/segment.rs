@@ -43,6 +43,23 @@ pub struct SegmentOptions {
     pub refine: Option<RefineOptions>,
 }
 
+impl SegmentOptions {
+    /// The literal algorithm of the dissertation (SPEC §5.1), no absorption:
+    /// the same as `SegmentOptions::default()`.
+    pub fn literal() -> SegmentOptions {
+        SegmentOptions::default()
+    }
+
+    /// The literal parts re-cut by [`crate::refine`] with its defaults: the
+    /// setting that measured best on the Princeton benchmark.
+    pub fn refined() -> SegmentOptions {
+        SegmentOptions {
+            absorb_junctions: false,
+            refine: Some(RefineOptions::default()),
+        }
+    }
+}
+
 /// A segmentation of a graph's vertices.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Segmentation {

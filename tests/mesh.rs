@@ -22,15 +22,35 @@ fn skeleton_loops_follow_genus() {
 
 #[test]
 fn figure_segments_into_five_limbs() {
-    let mesh = shapes::figure(30_000);
+    let mesh = shapes::figure(20_000);
+    for opts in [AnalyseOptions::literal(), AnalyseOptions::default()] {
+        let a = analyse(&mesh, &opts);
+        let [lone, caps, _pipes, junctions] = a.analysis.bfg.kind_counts();
+        assert_eq!((lone, caps), (0, 5), "head, two arms, two legs");
+        assert!(junctions >= 1);
+        let [tips, _, _] = a.segmentation.kind_counts();
+        assert_eq!(tips, 5, "{:?}", opts.segment);
+        // Every vertex labelled.
+        assert!(a.segmentation.labels.iter().all(|&l| l != bfg::NONE));
+    }
     let a = analyse(&mesh, &AnalyseOptions::default());
-    let [lone, caps, _pipes, junctions] = a.analysis.bfg.kind_counts();
-    assert_eq!((lone, caps), (0, 5), "head, two arms, two legs");
-    assert!(junctions >= 1);
-    let [tips, _, _] = a.segmentation.kind_counts();
-    assert_eq!(tips, 5);
-    // Every vertex labelled; the five tip parts hold the extremities.
-    assert!(a.segmentation.labels.iter().all(|&l| l != bfg::NONE));
+    // The refined tip parts stop at the torso: each limb part lies beyond
+    // the torso ellipsoid (|x| > 1 for arms, z < -1.4 for legs, z > 1.4
+    // for the head) for most of its vertices.
+    let mut outside = vec![(0usize, 0usize); a.segmentation.segment_count()];
+    for (v, &l) in a.segmentation.labels.iter().enumerate() {
+        let p = mesh.positions[v];
+        let beyond = p[0].abs() > 1.0 || p[2].abs() > 1.4;
+        outside[l as usize].1 += 1;
+        if beyond {
+            outside[l as usize].0 += 1;
+        }
+    }
+    for (s, &(o, n)) in outside.iter().enumerate() {
+        if a.segmentation.kinds[s] == bfg::PartKind::Tip {
+            assert!(o * 10 >= n * 9, "tip part {s}: {o} of {n} beyond the torso");
+        }
+    }
     // The skeleton's caps are near the limb ends: farther from the origin
     // than any junction.
     let sk = &a.skeleton;

@@ -120,8 +120,8 @@ struct AnalysisArgs {
     /// Segment faces (through a dual graph) instead of vertices.
     #[arg(long)]
     faces: bool,
-    /// Dual graph for --faces.
-    #[arg(long, value_enum, default_value = "fan")]
+    /// Dual graph for --faces (vertex measured best on the Princeton benchmark).
+    #[arg(long, value_enum, default_value = "vertex")]
     dual: DualArg,
     /// Primer seeding.
     #[arg(long, value_enum, default_value = "auto")]
@@ -132,8 +132,12 @@ struct AnalysisArgs {
     /// Which vertices of each primer cap seed the final BFG.
     #[arg(long, value_enum, default_value = "core")]
     tips: TipsArg,
-    /// Give junction vertices to their neighbouring segments.
+    /// The dissertation's segmentation, literally: no re-cutting of the
+    /// parts by front sizes (the default re-cuts them; it measured better).
     #[arg(long)]
+    literal: bool,
+    /// Give junction vertices to their neighbouring segments (with --literal).
+    #[arg(long, requires = "literal")]
     absorb_junctions: bool,
     /// Skeleton node placement.
     #[arg(long, value_enum, default_value = "core")]
@@ -201,9 +205,13 @@ impl AnalysisArgs {
                     TipsArg::Deepest => TipRule::Deepest,
                 },
             },
-            segment: SegmentOptions {
-                absorb_junctions: self.absorb_junctions,
-                ..SegmentOptions::default()
+            segment: if self.literal {
+                SegmentOptions {
+                    absorb_junctions: self.absorb_junctions,
+                    ..SegmentOptions::literal()
+                }
+            } else {
+                SegmentOptions::refined()
             },
             skeleton: SkeletonOptions {
                 position: match self.centroid {

@@ -698,6 +698,30 @@ fn candidates() -> Vec<(String, Segmenter)> {
     let mut v: Vec<(String, Segmenter)> = vec![
         ("lib_default".into(), Box::new(move |it| lib(it, d))),
         (
+            "lib_thick_off".into(),
+            Box::new(move |it| {
+                lib(
+                    it,
+                    RefineOptions {
+                        thick_tip: f64::INFINITY,
+                        ..d
+                    },
+                )
+            }),
+        ),
+        (
+            "lib_thick07".into(),
+            Box::new(move |it| {
+                lib(
+                    it,
+                    RefineOptions {
+                        thick_tip: 0.7,
+                        ..d
+                    },
+                )
+            }),
+        ),
+        (
             "lib_min5".into(),
             Box::new(move |it| {
                 lib(

@@ -54,14 +54,39 @@ pub struct AnalyseOptions {
     pub skeleton: SkeletonOptions,
 }
 
+/// The defaults are the settings that measured best on the Princeton
+/// benchmark: AutoBFG with core tips and the refined segmentation
+/// ([`SegmentOptions::refined`]), on the mesh vertices.
+/// [`AnalyseOptions::faces`] is the best face segmentation and
+/// [`AnalyseOptions::literal`] the dissertation's algorithm.
 impl Default for AnalyseOptions {
     fn default() -> Self {
         AnalyseOptions {
             method: Method::Auto,
             domain: Domain::Vertices,
             seeding: SeedOptions::default(),
-            segment: SegmentOptions::default(),
+            segment: SegmentOptions::refined(),
             skeleton: SkeletonOptions::default(),
+        }
+    }
+}
+
+impl AnalyseOptions {
+    /// The best face segmentation measured on the Princeton benchmark:
+    /// AutoBFG on the vertex dual, refined.
+    pub fn faces() -> AnalyseOptions {
+        AnalyseOptions {
+            domain: Domain::Faces(DualKind::Vertex),
+            ..AnalyseOptions::default()
+        }
+    }
+
+    /// The dissertation's algorithm, literally: AutoBFG, core tips, literal
+    /// segmentation (SPEC §5.1), on the mesh vertices.
+    pub fn literal() -> AnalyseOptions {
+        AnalyseOptions {
+            segment: SegmentOptions::literal(),
+            ..AnalyseOptions::default()
         }
     }
 }

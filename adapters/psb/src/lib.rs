@@ -36,7 +36,7 @@ use bfg_mesh::MeshError;
 
 use crate::charts::{bar_chart, Series};
 use crate::dataset::Dataset;
-use crate::methods::{topo_name, variants, TOPO_DOMAINS};
+use crate::methods::{topo_groups, variants};
 use crate::run::{run_meshes, MeshResult};
 use crate::skeleton_measures::{inside_table, loops_agreement, part_table};
 use crate::tables::{class_mean, median, MethodRow};
@@ -277,8 +277,8 @@ pub fn run(
         });
     }
     let mut spread = Vec::new();
-    for domain in TOPO_DOMAINS {
-        let name = topo_name(domain);
+    for group in topo_groups() {
+        let name = group.name.to_string();
         let prefix = format!("{name}-s");
         let ks: Vec<usize> = variants
             .iter()

@@ -3,8 +3,9 @@
 //! | name | what |
 //! |---|---|
 //! | `auto-<domain>[-<tips>][-absorb]` | AutoBFG on `primal` (vertex labels → faces by majority), `edge`, `fan` or `vertex` dual; tips `core` (default, no suffix), `vert`, `deepest`; `-absorb` = junction absorption |
-//! | `topo-<domain>-s<k>` | TopoBFG with SplitMix64 seed `k`, default options |
-//! | `topo-<domain>` | the mean over the seeds (an aggregate row, not run) |
+//! | `auto-<domain>-refine` | AutoBFG, the literal parts re-cut by `bfg::refine` |
+//! | `topo-<group>-s<k>` | TopoBFG with SplitMix64 seed `k` ([`topo_groups`]: `topo-fan`, `topo-primal` literal, `topo-vertex-refine`) |
+//! | `topo-<group>` | the mean over the seeds (an aggregate row, not run) |
 //! | `None`, `Every`, `Human` | one segment; a segment per face; each human against the other humans |
 
 use bfg::{SeedOptions, SegmentOptions, SkeletonOptions, TipRule};
@@ -60,30 +61,65 @@ pub fn auto_name(domain: Domain, tips: TipRule, absorb: bool) -> String {
     s
 }
 
-/// The name of the aggregate row of the TopoBFG seeds on `domain`
-/// (`topo-fan`); each seed `k` is `topo-fan-s<k>`.
-pub fn topo_name(domain: Domain) -> String {
-    format!("topo-{}", domain_name(domain))
+/// A group of TopoBFG runs (one per seed) reported with its mean and spread.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TopoGroup {
+    /// The aggregate row's name; seed `k` is `<name>-s<k>`.
+    pub name: &'static str,
+    /// Where it runs.
+    pub domain: Domain,
+    /// Segmentation options.
+    pub segment: SegmentOptions,
 }
 
-/// The domains TopoBFG runs on: the fan dual and the primal mesh graph.
-pub const TOPO_DOMAINS: [Domain; 2] = [Domain::Faces(DualKind::Fan), Domain::Vertices];
+/// The TopoBFG groups: the literal algorithm on the fan dual and the primal
+/// mesh graph, and the refined segmentation on the vertex dual.
+pub fn topo_groups() -> [TopoGroup; 3] {
+    [
+        TopoGroup {
+            name: "topo-fan",
+            domain: Domain::Faces(DualKind::Fan),
+            segment: SegmentOptions::literal(),
+        },
+        TopoGroup {
+            name: "topo-primal",
+            domain: Domain::Vertices,
+            segment: SegmentOptions::literal(),
+        },
+        TopoGroup {
+            name: "topo-vertex-refine",
+            domain: Domain::Faces(DualKind::Vertex),
+            segment: SegmentOptions::refined(),
+        },
+    ]
+}
 
-/// All variants: AutoBFG for every domain × absorption {off, on} × tips
-/// {core, vert, deepest} (24), then TopoBFG on [`TOPO_DOMAINS`] with seeds
-/// `0..topo_seeds`. Skeleton options are the defaults throughout.
+/// All variants, in table order:
+/// - the literal algorithm (SPEC §5.1): AutoBFG for every domain ×
+///   absorption {off, on} × tips {core, vert, deepest} (the edge dual, a
+///   negative control, with core tips only): 20;
+/// - the refined segmentation ([`bfg::refine`]), AutoBFG on the primal graph,
+///   fan and vertex duals (`auto-<domain>-refine`): 3;
+/// - the [`topo_groups`] with seeds `0..topo_seeds`.
+///
+/// Skeleton options are the defaults throughout.
 ///
 /// ```
 /// let v = bfg_psb::methods::variants(6);
-/// assert_eq!(v.len(), 24 + 12);
+/// assert_eq!(v.len(), 20 + 3 + 18);
 /// assert_eq!(v[0].name, "auto-primal");
 /// assert!(v.iter().any(|x| x.name == "topo-fan-s5"));
+/// assert!(v.iter().any(|x| x.name == "auto-vertex-refine"));
 /// ```
 pub fn variants(topo_seeds: u64) -> Vec<Variant> {
     let mut out = Vec::new();
     for (_, domain) in DOMAINS {
+        let edge = domain == Domain::Faces(DualKind::Edge);
         for absorb in [false, true] {
             for tips in [TipRule::Core, TipRule::Vert, TipRule::Deepest] {
+                if edge && tips != TipRule::Core {
+                    continue;
+                }
                 out.push(Variant {
                     name: auto_name(domain, tips, absorb),
                     options: AnalyseOptions {
@@ -92,6 +128,7 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
                         seeding: SeedOptions { tips },
                         segment: SegmentOptions {
                             absorb_junctions: absorb,
+                            refine: None,
                         },
                         skeleton: SkeletonOptions::default(),
                     },
@@ -99,14 +136,31 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
             }
         }
     }
-    for domain in TOPO_DOMAINS {
+    for (name, domain) in DOMAINS {
+        if domain == Domain::Faces(DualKind::Edge) {
+            continue;
+        }
+        out.push(Variant {
+            name: format!("auto-{name}-refine"),
+            options: AnalyseOptions {
+                method: Method::Auto,
+                domain,
+                seeding: SeedOptions::default(),
+                segment: SegmentOptions::refined(),
+                skeleton: SkeletonOptions::default(),
+            },
+        });
+    }
+    for group in topo_groups() {
         for seed in 0..topo_seeds {
             out.push(Variant {
-                name: format!("{}-s{seed}", topo_name(domain)),
+                name: format!("{}-s{seed}", group.name),
                 options: AnalyseOptions {
                     method: Method::Topo(seed),
-                    domain,
-                    ..AnalyseOptions::default()
+                    domain: group.domain,
+                    seeding: SeedOptions::default(),
+                    segment: group.segment,
+                    skeleton: SkeletonOptions::default(),
                 },
             });
         }
@@ -124,13 +178,16 @@ mod tests {
         let mut names: Vec<&str> = v.iter().map(|x| x.name.as_str()).collect();
         names.sort();
         names.dedup();
-        assert_eq!(names.len(), 36);
+        assert_eq!(names.len(), 41);
         let plain = v.iter().find(|x| x.name == "auto-primal").unwrap();
-        assert_eq!(plain.options, AnalyseOptions::default());
+        assert_eq!(plain.options.segment, SegmentOptions::literal());
+        let best = v.iter().find(|x| x.name == "auto-vertex-refine").unwrap();
+        assert_eq!(best.options, AnalyseOptions::faces());
         let t = v.iter().find(|x| x.name == "topo-primal-s3").unwrap();
         assert_eq!(t.options.method, Method::Topo(3));
         assert!(names.contains(&"auto-primal-vert"));
         assert!(names.contains(&"auto-vertex-deepest-absorb"));
         assert!(names.contains(&"auto-edge-absorb"));
+        assert!(!names.contains(&"auto-edge-vert"));
     }
 }

@@ -60,6 +60,8 @@ fn limit_one_on_three_classes() {
         "charts/RI.svg",
         "charts/CD.svg",
         "seg/auto-fan/81.seg",
+        "seg/auto-vertex-refine/41.seg",
+        "gallery.png",
         "seg/topo-primal-s1/21.seg",
     ] {
         assert!(out.join(f).is_file(), "missing {f}");
@@ -69,9 +71,9 @@ fn limit_one_on_three_classes() {
     let csv = std::fs::read_to_string(out.join("segmentation.csv")).unwrap();
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines[0], "method,class,CD,HD,Rm,Rf,RI,GCE,LCE");
-    // 24 AutoBFG + 2×2 TopoBFG seeds + 2 TopoBFG means + None, Every, Human,
-    // each with 3 classes and ALL.
-    assert_eq!(lines.len(), 1 + (24 + 4 + 2 + 3) * 4);
+    // 20 literal AutoBFG + 3 refined + 3×2 TopoBFG seeds + 3 TopoBFG means
+    // + None, Every, Human, each with 3 classes and ALL.
+    assert_eq!(lines.len(), 1 + (20 + 3 + 6 + 3 + 3) * 4);
     let rows = |m: &str| -> Vec<Vec<&str>> {
         lines
             .iter()
