@@ -106,7 +106,7 @@ fn limit_one_on_three_classes() {
     }
     let timing = std::fs::read_to_string(out.join("timing.csv")).unwrap();
     assert_eq!(timing.lines().count(), 4);
-    assert_eq!(fields(timing.lines().next().unwrap()).len(), 3 + 28);
+    assert_eq!(fields(timing.lines().next().unwrap()).len(), 3 + 20 + 3 + 6);
     let loops = std::fs::read_to_string(out.join("loops.csv")).unwrap();
     assert_eq!(loops.lines().count(), 4);
     let svg = std::fs::read_to_string(out.join("charts/RI.svg")).unwrap();
