@@ -131,8 +131,15 @@ pub fn dual_graph(mesh: &TriMesh, kind: DualKind) -> Csr {
         if faces.len() < 2 {
             continue;
         }
+        if kind == DualKind::Vertex {
+            // Every pair of faces around v; no cycle test needed.
+            for (i, &f) in faces.iter().enumerate() {
+                pairs.extend(faces[i + 1..].iter().map(|&g| (f, g)));
+            }
+            continue;
+        }
         let proper = scratch.load(mesh, v as u32, faces);
-        if kind != DualKind::Vertex {
+        {
             // Faces sharing the edge (v, w), each edge taken at its smaller end.
             for group in scratch.by_corner.chunk_by(|a, b| a.0 == b.0) {
                 if group[0].0 as usize > v {
