@@ -373,16 +373,11 @@ fn segment_one(a: &SegmentArgs, path: &Path) -> Result<()> {
         }
     }
     flush(w)?;
-    let kinds = skeleton_kind_codes(&result.skeleton);
-    let sk = SkeletonData {
-        positions: &result.skeleton.positions,
-        edges: &result.skeleton.edges,
-        kinds: Some(&kinds),
-        radii: Some(&result.skeleton.radii),
-    };
-    let mut w = write::create(&dir.join(format!("{stem}.skeleton.ply")))?;
-    write::write_skeleton_ply(&mut w, &sk)?;
-    flush(w)?;
+    write_skeleton(
+        &dir.join(format!("{stem}.skeleton.ply")),
+        &result.skeleton,
+        "ply",
+    )?;
     let json = summary::analysis_json(
         path,
         &report,
@@ -402,9 +397,23 @@ fn flush(mut w: std::io::BufWriter<std::fs::File>) -> Result<()> {
     Ok(())
 }
 
-/// Node kinds as the skeleton writers' codes: 0 lone, 1 cap, 2 pipe, 3 junction.
-fn skeleton_kind_codes(s: &bfg::Skeleton) -> Vec<u8> {
-    s.kinds.iter().map(|&k| k as u8).collect()
+/// Writes a skeleton as PLY, OBJ or SWC (`ext`), nodes coloured by kind
+/// (the writers' codes: 0 lone, 1 cap, 2 pipe, 3 junction).
+fn write_skeleton(path: &Path, s: &bfg::Skeleton, ext: &str) -> Result<()> {
+    let kinds: Vec<u8> = s.kinds.iter().map(|&k| k as u8).collect();
+    let sk = SkeletonData {
+        positions: &s.positions,
+        edges: &s.edges,
+        kinds: Some(&kinds),
+        radii: Some(&s.radii),
+    };
+    let mut w = write::create(path)?;
+    match ext {
+        "ply" => write::write_skeleton_ply(&mut w, &sk)?,
+        "obj" => write::write_skeleton_obj(&mut w, &sk)?,
+        _ => write::write_swc(&mut w, &sk)?,
+    }
+    flush(w)
 }
 
 fn skeleton(a: SkeletonArgs) -> Result<ExitCode> {
@@ -421,20 +430,7 @@ fn skeleton(a: SkeletonArgs) -> Result<ExitCode> {
     }
     let mesh = a.analysis.read(&a.mesh)?;
     let result = analyse(&mesh, &a.analysis.options());
-    let kinds = skeleton_kind_codes(&result.skeleton);
-    let sk = SkeletonData {
-        positions: &result.skeleton.positions,
-        edges: &result.skeleton.edges,
-        kinds: Some(&kinds),
-        radii: Some(&result.skeleton.radii),
-    };
-    let mut w = write::create(&a.output)?;
-    match ext.as_str() {
-        "ply" => write::write_skeleton_ply(&mut w, &sk)?,
-        "obj" => write::write_skeleton_obj(&mut w, &sk)?,
-        _ => write::write_swc(&mut w, &sk)?,
-    }
-    flush(w)?;
+    write_skeleton(&a.output, &result.skeleton, &ext)?;
     eprintln!(
         "{}: {} nodes, {} edges, {} loops -> {}",
         a.mesh.display(),

@@ -13,10 +13,9 @@
 
 use std::path::Path;
 
-use bfg::FrontKind;
 use bfg_mesh::analyse::{analyse, AnalyseOptions, Domain};
 use bfg_mesh::read::{read_mesh, ReadOptions};
-use bfg_mesh::render::{face_colors_from_labels, render, Image, SkeletonOverlay, Up, View};
+use bfg_mesh::render::{render_segmented, Image, Up, View};
 use bfg_mesh::{DualKind, TriMesh};
 
 /// Segments `mesh` on `domain`, renders it with its skeleton and a caption,
@@ -34,28 +33,8 @@ fn picture(
     };
     let a = analyse(mesh, &opts);
     let faces = a.face_labels(mesh, domain);
-    let colors = face_colors_from_labels(&faces);
-    let node_colors: Vec<[u8; 3]> = a
-        .skeleton
-        .kinds
-        .iter()
-        .map(|&k| bfg_mesh::write::kind_color(k as u8))
-        .collect();
-    // Dots for caps, junctions and lone nodes; pipes are the lines between.
-    let node_radii: Vec<f64> = a
-        .skeleton
-        .kinds
-        .iter()
-        .map(|&k| if k == FrontKind::Pipe { 0.0 } else { 4.0 })
-        .collect();
-    let sk = SkeletonOverlay {
-        positions: &a.skeleton.positions,
-        edges: &a.skeleton.edges,
-        node_colors: Some(&node_colors),
-        node_radii: Some(&node_radii),
-    };
     let start = std::time::Instant::now();
-    let mut img: Image = render(mesh, &colors, Some(&sk), view);
+    let mut img: Image = render_segmented(mesh, &faces, &a.skeleton, view);
     let secs = start.elapsed().as_secs_f64();
     let caption = format!(
         "{name}: {} segments, {} skeleton nodes",
