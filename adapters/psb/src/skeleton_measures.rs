@@ -86,8 +86,9 @@ pub fn inside_samples(positions: &[[f64; 3]], edges: &[[u32; 2]], step: f64) -> 
 /// `(samples, inside, cpu_seconds)`: the [`inside_samples`] of a skeleton
 /// at 1/128 of `diagonal`, how many have winding number ≥ 0.5 under
 /// `tester`, and the CPU seconds of the queries summed over the threads that
-/// ran them. The queries run in parallel (rayon, chunks of 16); each costs
-/// O(F) unless the point is outside the mesh's bounding box. A zero or
+/// ran them. The queries run in parallel (rayon, chunks of 16); on a closed
+/// mesh each is a ray-crossing count over one grid cell (O(F) only for a
+/// ray through an edge or vertex, see [`InsideTester`]). A zero or
 /// non-finite diagonal (a degenerate mesh) tests the nodes only.
 pub fn inside_count(
     tester: &InsideTester,
