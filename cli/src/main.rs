@@ -89,6 +89,9 @@ enum MethodArg {
 
 #[derive(Clone, Copy, ValueEnum)]
 enum DualArg {
+    /// No dual: segment the mesh vertices, then give each face the majority
+    /// label of its corners (measured best on the Princeton benchmark).
+    Primal,
     /// Faces sharing an edge (a negative control: close to one segment per face).
     Edge,
     /// Edge-sharing faces plus a fan around each vertex (the dissertation's choice).
@@ -117,11 +120,13 @@ enum CentroidArg {
 
 #[derive(Args, Clone)]
 struct AnalysisArgs {
-    /// Segment faces (through a dual graph) instead of vertices.
+    /// Label faces (writes <stem>.seg and a PLY coloured per face) instead
+    /// of vertices.
     #[arg(long)]
     faces: bool,
-    /// Dual graph for --faces (vertex measured best on the Princeton benchmark).
-    #[arg(long, value_enum, default_value = "vertex")]
+    /// How --faces gets face labels: from the vertex segmentation by
+    /// majority (primal, measured best), or by segmenting a dual graph.
+    #[arg(long, value_enum, default_value = "primal")]
     dual: DualArg,
     /// Primer seeding.
     #[arg(long, value_enum, default_value = "auto")]
@@ -189,14 +194,11 @@ impl AnalysisArgs {
                 MethodArg::Auto => Method::Auto,
                 MethodArg::Topo => Method::Topo(self.seed),
             },
-            domain: if self.faces {
-                Domain::Faces(match self.dual {
-                    DualArg::Edge => DualKind::Edge,
-                    DualArg::Fan => DualKind::Fan,
-                    DualArg::Vertex => DualKind::Vertex,
-                })
-            } else {
-                Domain::Vertices
+            domain: match (self.faces, self.dual) {
+                (false, _) | (true, DualArg::Primal) => Domain::Vertices,
+                (true, DualArg::Edge) => Domain::Faces(DualKind::Edge),
+                (true, DualArg::Fan) => Domain::Faces(DualKind::Fan),
+                (true, DualArg::Vertex) => Domain::Faces(DualKind::Vertex),
             },
             seeding: SeedOptions {
                 tips: match self.tips {
@@ -356,21 +358,18 @@ fn segment_one(a: &SegmentArgs, path: &Path) -> Result<()> {
     let ply_opts = write::PlyOptions { ascii: a.ascii };
 
     let mut w = write::create(&dir.join(format!("{stem}.ply")))?;
-    match opts.domain {
-        Domain::Faces(_) => {
-            let labels = &result.segmentation.labels;
-            write::write_ply_with(&mut w, &mesh, Labels::PerFace(labels), ply_opts)?;
-            let mut s = write::create(&dir.join(format!("{stem}.seg")))?;
-            write::write_seg(&mut s, labels)?;
-            flush(s)?;
-        }
-        Domain::Vertices => {
-            let labels = &result.segmentation.labels;
-            write::write_ply_with(&mut w, &mesh, Labels::PerVertex(labels), ply_opts)?;
-            let mut s = write::create(&dir.join(format!("{stem}.labels")))?;
-            write::write_seg(&mut s, labels)?;
-            flush(s)?;
-        }
+    if a.analysis.faces {
+        let labels = result.face_labels(&mesh, opts.domain);
+        write::write_ply_with(&mut w, &mesh, Labels::PerFace(&labels), ply_opts)?;
+        let mut s = write::create(&dir.join(format!("{stem}.seg")))?;
+        write::write_seg(&mut s, &labels)?;
+        flush(s)?;
+    } else {
+        let labels = &result.segmentation.labels;
+        write::write_ply_with(&mut w, &mesh, Labels::PerVertex(labels), ply_opts)?;
+        let mut s = write::create(&dir.join(format!("{stem}.labels")))?;
+        write::write_seg(&mut s, labels)?;
+        flush(s)?;
     }
     flush(w)?;
     write_skeleton(

@@ -56,9 +56,10 @@ pub struct AnalyseOptions {
 
 /// The defaults are the settings that measured best on the Princeton
 /// benchmark: AutoBFG with core tips and the refined segmentation
-/// ([`SegmentOptions::refined`]), on the mesh vertices.
-/// [`AnalyseOptions::faces`] is the best face segmentation and
-/// [`AnalyseOptions::literal`] the dissertation's algorithm.
+/// ([`SegmentOptions::refined`]) on the mesh vertices, whose
+/// [`MeshAnalysis::face_labels`] (majority of the corners) were also the
+/// best face segmentation, ahead of every dual graph.
+/// [`AnalyseOptions::literal`] is the dissertation's algorithm.
 impl Default for AnalyseOptions {
     fn default() -> Self {
         AnalyseOptions {
@@ -72,15 +73,6 @@ impl Default for AnalyseOptions {
 }
 
 impl AnalyseOptions {
-    /// The best face segmentation measured on the Princeton benchmark:
-    /// AutoBFG on the vertex dual, refined.
-    pub fn faces() -> AnalyseOptions {
-        AnalyseOptions {
-            domain: Domain::Faces(DualKind::Vertex),
-            ..AnalyseOptions::default()
-        }
-    }
-
     /// The dissertation's algorithm, literally: AutoBFG, core tips, literal
     /// segmentation (SPEC §5.1), on the mesh vertices.
     pub fn literal() -> AnalyseOptions {

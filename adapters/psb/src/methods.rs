@@ -181,8 +181,8 @@ mod tests {
         assert_eq!(names.len(), 41);
         let plain = v.iter().find(|x| x.name == "auto-primal").unwrap();
         assert_eq!(plain.options.segment, SegmentOptions::literal());
-        let best = v.iter().find(|x| x.name == "auto-vertex-refine").unwrap();
-        assert_eq!(best.options, AnalyseOptions::faces());
+        let best = v.iter().find(|x| x.name == "auto-primal-refine").unwrap();
+        assert_eq!(best.options, AnalyseOptions::default());
         let t = v.iter().find(|x| x.name == "topo-primal-s3").unwrap();
         assert_eq!(t.options.method, Method::Topo(3));
         assert!(names.contains(&"auto-primal-vert"));
