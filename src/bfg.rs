@@ -82,7 +82,7 @@ impl std::error::Error for BfgError {}
 ///
 /// Fronts are numbered in BFS order — by level, and within a level by the
 /// smallest vertex id they contain (per component first, for the
-/// per-component drivers of [`crate::seeding`]) — so the same graph and seeds
+/// per-component drivers of [`crate::auto_bfg`] and [`crate::topo_bfg`]) — so the same graph and seeds
 /// give the same BFG on every run and thread count.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Bfg {

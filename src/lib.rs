@@ -10,8 +10,9 @@
 //! ids, `neighbors(v)`); positions come separately through [`Geometry`], and
 //! only AutoBFG's primer seed and the skeleton embedding read them.
 //!
-//! Data flows one way: graph → [`Bfg`] → [`Bfg::distill`] → [`segment`] /
-//! [`Skeleton`]; [`auto_bfg`] and [`topo_bfg`] run the first steps.
+//! Data flows one way: graph → [`Bfg`] → [`Bfg::distill`] → [`segment`]
+//! (literally, or re-cut by front sizes with [`refine`]) / [`Skeleton`];
+//! [`auto_bfg`] and [`topo_bfg`] run the first steps.
 //!
 //! ```
 //! use bfg::{auto_bfg, segment, Csr, SeedOptions, SegmentOptions, Skeleton, SkeletonOptions};

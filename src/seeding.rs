@@ -11,7 +11,7 @@ use crate::distill::RoundTrace;
 use crate::graph::{Csr, Geometry, Graph};
 use crate::rng::SplitMix64;
 
-/// Which vertices of each primer cap seed the final BFG (SPEC §4 **[decision]**).
+/// Which vertices of each primer cap seed the final BFG (SPEC §4 **\[decision\]**).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum TipRule {
     /// The cap's own level-set vertices (the default).

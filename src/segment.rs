@@ -35,7 +35,7 @@ impl PartKind {
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct SegmentOptions {
     /// Give each junction's vertices to the neighbouring non-junction
-    /// segments, by a BFS inside the junction (SPEC §5.1 **[decision]**).
+    /// segments, by a BFS inside the junction (SPEC §5.1 **\[decision\]**).
     pub absorb_junctions: bool,
     /// Re-cut the literal parts by front sizes ([`crate::refine`]); `None`
     /// (the default) is the literal algorithm. When set, junction absorption
