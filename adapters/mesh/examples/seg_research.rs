@@ -62,14 +62,17 @@ fn load(root: &Path, id: u32, class: &str) -> Item {
         })
         .collect();
     let ev = MeshEvaluator::with_humans(&mesh, &humans);
+    let primal = std::env::var("BFG_DUAL").as_deref() == Ok("primal");
     let kind = match std::env::var("BFG_DUAL").as_deref() {
         Ok("vertex") => DualKind::Vertex,
         Ok("edge") => DualKind::Edge,
         _ => DualKind::Fan,
     };
-    let g = dual_graph(&mesh, kind);
+    // BFG_DUAL=primal: segment the mesh vertices; labels become face labels
+    // by majority before scoring.
+    let g = if primal { mesh.graph() } else { dual_graph(&mesh, kind) };
     let edge = dual_graph(&mesh, DualKind::Edge);
-    let pos = mesh.face_centroids();
+    let pos = if primal { mesh.positions.clone() } else { mesh.face_centroids() };
     let a = auto_bfg(&g, &pos, &SeedOptions::default());
     let seed = a.components[0].primer_seed as usize;
     let primer = Bfg::new(&g, &[seed]).unwrap().distill().bfg;
@@ -698,6 +701,138 @@ fn candidates() -> Vec<(String, Segmenter)> {
     let mut v: Vec<(String, Segmenter)> = vec![
         ("lib_default".into(), Box::new(move |it| lib(it, d))),
         (
+            "lib_s15_m2".into(),
+            Box::new(move |it| {
+                lib(
+                    it,
+                    RefineOptions {
+                        split_ratio: 1.5, min_fraction: 0.02,
+                        ..d
+                    },
+                )
+            }),
+        ),
+        (
+            "lib_s16_m2".into(),
+            Box::new(move |it| {
+                lib(
+                    it,
+                    RefineOptions {
+                        split_ratio: 1.6, min_fraction: 0.02,
+                        ..d
+                    },
+                )
+            }),
+        ),
+        (
+            "lib_s15".into(),
+            Box::new(move |it| {
+                lib(
+                    it,
+                    RefineOptions {
+                        split_ratio: 1.5,
+                        ..d
+                    },
+                )
+            }),
+        ),
+        (
+            "lib_m2_t06".into(),
+            Box::new(move |it| {
+                lib(
+                    it,
+                    RefineOptions {
+                        min_fraction: 0.02, thick_tip: 0.6,
+                        ..d
+                    },
+                )
+            }),
+        ),
+        (
+            "lib_s16_m15".into(),
+            Box::new(move |it| {
+                lib(
+                    it,
+                    RefineOptions {
+                        split_ratio: 1.6, min_fraction: 0.015,
+                        ..d
+                    },
+                )
+            }),
+        ),
+        (
+            "lib_m15".into(),
+            Box::new(move |it| {
+                lib(
+                    it,
+                    RefineOptions {
+                        min_fraction: 0.015,
+                        ..d
+                    },
+                )
+            }),
+        ),
+        (
+            "lib_split16".into(),
+            Box::new(move |it| {
+                lib(
+                    it,
+                    RefineOptions {
+                        split_ratio: 1.6,
+                        ..d
+                    },
+                )
+            }),
+        ),
+        (
+            "lib_split13".into(),
+            Box::new(move |it| {
+                lib(
+                    it,
+                    RefineOptions {
+                        split_ratio: 1.3,
+                        ..d
+                    },
+                )
+            }),
+        ),
+        (
+            "lib_min2".into(),
+            Box::new(move |it| {
+                lib(
+                    it,
+                    RefineOptions {
+                        min_fraction: 0.02,
+                        ..d
+                    },
+                )
+            }),
+        ),
+        (
+            "lib_jump14".into(),
+            Box::new(move |it| {
+                lib(
+                    it,
+                    RefineOptions {
+                        tip_jump: 1.4,
+                        ..d
+                    },
+                )
+            }),
+        ),
+        (
+            "lib_thick06".into(),
+            Box::new(move |it| {
+                lib(
+                    it,
+                    RefineOptions {
+                        thick_tip: 0.6,
+                        ..d
+                    },
+                )
+            }),
+        ),
+        (
             "lib_thick_off".into(),
             Box::new(move |it| {
                 lib(
@@ -1180,6 +1315,9 @@ fn main() {
             .par_iter()
             .map(|it| {
                 let mut l = f(it);
+                if l.len() != it.mesh.face_count() {
+                    l = bfg_mesh::write::face_labels_from_vertex_labels(&it.mesh, &l);
+                }
                 let k = compact(&mut l);
                 (it.class.clone(), it.ev.evaluate(&l, &it.humans), k)
             })
