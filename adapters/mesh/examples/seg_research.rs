@@ -70,9 +70,17 @@ fn load(root: &Path, id: u32, class: &str) -> Item {
     };
     // BFG_DUAL=primal: segment the mesh vertices; labels become face labels
     // by majority before scoring.
-    let g = if primal { mesh.graph() } else { dual_graph(&mesh, kind) };
+    let g = if primal {
+        mesh.graph()
+    } else {
+        dual_graph(&mesh, kind)
+    };
     let edge = dual_graph(&mesh, DualKind::Edge);
-    let pos = if primal { mesh.positions.clone() } else { mesh.face_centroids() };
+    let pos = if primal {
+        mesh.positions.clone()
+    } else {
+        mesh.face_centroids()
+    };
     let a = auto_bfg(&g, &pos, &SeedOptions::default());
     let seed = a.components[0].primer_seed as usize;
     let primer = Bfg::new(&g, &[seed]).unwrap().distill().bfg;
@@ -706,7 +714,8 @@ fn candidates() -> Vec<(String, Segmenter)> {
                 lib(
                     it,
                     RefineOptions {
-                        split_ratio: 1.5, min_fraction: 0.02,
+                        split_ratio: 1.5,
+                        min_fraction: 0.02,
                         ..d
                     },
                 )
@@ -718,7 +727,8 @@ fn candidates() -> Vec<(String, Segmenter)> {
                 lib(
                     it,
                     RefineOptions {
-                        split_ratio: 1.6, min_fraction: 0.02,
+                        split_ratio: 1.6,
+                        min_fraction: 0.02,
                         ..d
                     },
                 )
@@ -742,7 +752,8 @@ fn candidates() -> Vec<(String, Segmenter)> {
                 lib(
                     it,
                     RefineOptions {
-                        min_fraction: 0.02, thick_tip: 0.6,
+                        min_fraction: 0.02,
+                        thick_tip: 0.6,
                         ..d
                     },
                 )
@@ -754,7 +765,8 @@ fn candidates() -> Vec<(String, Segmenter)> {
                 lib(
                     it,
                     RefineOptions {
-                        split_ratio: 1.6, min_fraction: 0.015,
+                        split_ratio: 1.6,
+                        min_fraction: 0.015,
                         ..d
                     },
                 )
@@ -810,15 +822,7 @@ fn candidates() -> Vec<(String, Segmenter)> {
         ),
         (
             "lib_jump14".into(),
-            Box::new(move |it| {
-                lib(
-                    it,
-                    RefineOptions {
-                        tip_jump: 1.4,
-                        ..d
-                    },
-                )
-            }),
+            Box::new(move |it| lib(it, RefineOptions { tip_jump: 1.4, ..d })),
         ),
         (
             "lib_thick06".into(),
