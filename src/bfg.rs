@@ -114,8 +114,12 @@ impl Bfg {
     /// [`BfgError::NoSeeds`] for an empty seed set and
     /// [`BfgError::SeedOutOfRange`] for a seed `>= vertex_count()`.
     ///
-    /// Cost: O(V + E) time (each adjacency list is read once), about
-    /// `24 V` bytes of which `12 V` stay in the result.
+    /// Cost: O(V + E) time (each adjacency list is read once; front edges are
+    /// deduplicated with a bitmap per pair of levels, falling back to a sort
+    /// when two adjacent levels hold more than 65,536 front pairs). Memory:
+    /// the result keeps about `12 V` bytes (levels, owners, core lists);
+    /// AutoBFG's measured peak, two of these plus distillation, is 24 bytes a
+    /// vertex beyond the CSR (`tests/memory.rs`).
     ///
     /// ```
     /// // A path 0 – 1 – 2 – 3 – 4 seeded at its middle. Level 1 is {1, 3}, but
