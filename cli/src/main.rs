@@ -141,8 +141,9 @@ struct AnalysisArgs {
     /// parts by front sizes (the default re-cuts them; it measured better).
     #[arg(long)]
     literal: bool,
-    /// Give junction vertices to their neighbouring segments (with --literal).
-    #[arg(long, requires = "literal")]
+    /// Give junction vertices to their neighbouring segments (a variant of
+    /// the literal segmentation, so it implies --literal).
+    #[arg(long)]
     absorb_junctions: bool,
     /// Skeleton node placement.
     #[arg(long, value_enum, default_value = "core")]
@@ -207,7 +208,7 @@ impl AnalysisArgs {
                     TipsArg::Deepest => TipRule::Deepest,
                 },
             },
-            segment: if self.literal {
+            segment: if self.literal || self.absorb_junctions {
                 SegmentOptions {
                     absorb_junctions: self.absorb_junctions,
                     ..SegmentOptions::literal()
