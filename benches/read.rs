@@ -16,36 +16,14 @@ use bfg_mesh::read::{read_off, read_ply};
 use bfg_mesh::TriMesh;
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 
-/// A closed torus of `n × m` vertices and `2nm` triangles (genus 1).
+/// The built-in torus (genus 1) with `n × m` vertices, positions rounded to
+/// `f32` so the OFF text and the float PLY hold the same values.
 fn torus(n: u32, m: u32) -> TriMesh {
-    let (big, small) = (3.0f64, 1.0f64);
-    let mut positions = Vec::with_capacity((n * m) as usize);
-    for i in 0..n {
-        let u = std::f64::consts::TAU * f64::from(i) / f64::from(n);
-        for j in 0..m {
-            let v = std::f64::consts::TAU * f64::from(j) / f64::from(m);
-            let r = big + small * v.cos();
-            // Round to f32 so the OFF text and the float PLY hold the same values.
-            positions.push([
-                f64::from((r * u.cos()) as f32),
-                f64::from((r * u.sin()) as f32),
-                f64::from((small * v.sin()) as f32),
-            ]);
-        }
+    let mut mesh = bfg_mesh::shapes::torus(n as usize, m as usize, 3.0, 1.0);
+    for p in &mut mesh.positions {
+        *p = p.map(|c| f64::from(c as f32));
     }
-    let id = |i: u32, j: u32| (i % n) * m + (j % m);
-    let mut triangles = Vec::with_capacity(2 * (n * m) as usize);
-    for i in 0..n {
-        for j in 0..m {
-            let (a, b, c, d) = (id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
-            triangles.push([a, b, c]);
-            triangles.push([a, c, d]);
-        }
-    }
-    TriMesh {
-        positions,
-        triangles,
-    }
+    mesh
 }
 
 fn off_text(mesh: &TriMesh) -> String {

@@ -310,25 +310,18 @@ impl Bfg {
         // Core vertex lists by counting sort on the owner (ids ascending).
         let (core_offsets, core) = group_by_front(&owner, front_count);
         let group_count = group.map_or(1, |(_, c)| c);
-        let mut bfg = Bfg {
-            seeds: seed_list,
+        Ok(Bfg::from_parts(
+            seed_list,
             level,
             owner,
             front_level,
             front_group,
             group_count,
-            kinds: Vec::new(),
-            core_offsets,
-            core,
-            absorbed_offsets: vec![0; front_count + 1],
-            absorbed: Vec::new(),
+            (core_offsets, core),
+            (vec![0; front_count + 1], Vec::new()),
             edges,
-            adj_offsets: Vec::new(),
-            adj: Vec::new(),
             unreached,
-        };
-        bfg.rebuild_adjacency();
-        Ok(bfg)
+        ))
     }
 
     /// Assembles a BFG from parts (used by distillation); recomputes the

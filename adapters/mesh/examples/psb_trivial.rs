@@ -11,59 +11,11 @@
 //! scored in parallel (rayon); the timings printed are the thread CPU time of
 //! each phase summed over meshes, and the wall time of the whole run.
 
-use bfg_mesh::eval::{aggregate, relabel, MeshEvaluator, Scores};
-use bfg_mesh::TriMesh;
+use bfg_mesh::eval::{aggregate, MeshEvaluator, Scores};
+use bfg_mesh::write::read_seg;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
-
-/// The next token of `tokens`, parsed, or an error naming `what` was expected.
-fn next<'a, T: std::str::FromStr>(
-    tokens: &mut impl Iterator<Item = &'a str>,
-    path: &Path,
-    what: &str,
-) -> Result<T, String> {
-    tokens
-        .next()
-        .and_then(|t| t.parse().ok())
-        .ok_or_else(|| format!("{}: expected {what}", path.display()))
-}
-
-/// A minimal OFF reader for the benchmark's files: `OFF`, `V F E`, V lines of
-/// three coordinates, F lines `3 a b c`. `#` starts a comment.
-fn read_off(path: &Path) -> Result<TriMesh, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut tokens = text
-        .lines()
-        .map(|l| l.split('#').next().unwrap_or(""))
-        .flat_map(str::split_whitespace);
-    if tokens.next() != Some("OFF") {
-        return Err(format!("{}: expected OFF", path.display()));
-    }
-    let nv: usize = next(&mut tokens, path, "the vertex count")?;
-    let nf: usize = next(&mut tokens, path, "the face count")?;
-    let _edges: usize = next(&mut tokens, path, "the edge count")?;
-    let mut positions = Vec::with_capacity(nv.min(1 << 16));
-    for _ in 0..nv {
-        let mut p = [0.0; 3];
-        for c in &mut p {
-            *c = next(&mut tokens, path, "a coordinate")?;
-        }
-        positions.push(p);
-    }
-    let mut triangles = Vec::with_capacity(nf.min(1 << 16));
-    for _ in 0..nf {
-        if next::<u32>(&mut tokens, path, "a corner count")? != 3 {
-            return Err(format!("{}: expected a triangle", path.display()));
-        }
-        let mut t = [0u32; 3];
-        for c in &mut t {
-            *c = next(&mut tokens, path, "a corner index")?;
-        }
-        triangles.push(t);
-    }
-    TriMesh::new(positions, triangles).map_err(|e| format!("{}: {e}", path.display()))
-}
 
 /// The human segmentations `seg/N/N_k.seg` of mesh `id`, in order of `k`.
 fn read_humans(root: &Path, id: u32, faces: usize) -> Result<Vec<Vec<u32>>, String> {
@@ -81,22 +33,8 @@ fn read_humans(root: &Path, id: u32, faces: usize) -> Result<Vec<Vec<u32>>, Stri
     files
         .iter()
         .map(|(_, p)| {
-            let text = std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?;
-            let ids: Vec<i64> = text
-                .split_whitespace()
-                .map(|t| {
-                    t.parse()
-                        .map_err(|_| format!("{}: bad id {t:?}", p.display()))
-                })
-                .collect::<Result<_, _>>()?;
-            if ids.len() != faces {
-                return Err(format!(
-                    "{}: {} ids for {faces} faces",
-                    p.display(),
-                    ids.len()
-                ));
-            }
-            Ok(relabel(&ids).0)
+            let f = std::fs::File::open(p).map_err(|e| format!("{}: {e}", p.display()))?;
+            read_seg(std::io::BufReader::new(f), p, Some(faces)).map_err(|e| e.to_string())
         })
         .collect()
 }
@@ -169,7 +107,8 @@ fn main() {
         .par_iter()
         .map(|(id, class)| {
             let t = Clock::start();
-            let mesh = read_off(&root.join("off").join(format!("{id}.off"))).unwrap();
+            let path = root.join("off").join(format!("{id}.off"));
+            let mesh = bfg_mesh::read_mesh(&path, &Default::default()).unwrap();
             let humans = read_humans(&root, *id, mesh.face_count()).unwrap();
             let t_read = t.elapsed();
             let t = Clock::start();

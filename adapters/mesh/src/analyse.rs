@@ -1,6 +1,7 @@
 //! The whole pipeline on one mesh: graph (primal or dual) → AutoBFG/TopoBFG →
 //! segmentation → skeleton, with the options the command line exposes.
 
+use std::borrow::Cow;
 use std::time::Instant;
 
 use bfg::{
@@ -110,11 +111,12 @@ impl MeshAnalysis {
     }
 }
 
-/// The graph an analysis runs on, with its positions.
-pub fn domain_graph(mesh: &TriMesh, domain: Domain) -> (Csr, Vec<[f64; 3]>) {
+/// The graph an analysis runs on, with its positions (the mesh's own, not
+/// copied, for the vertex domain; face centroids for a dual).
+pub fn domain_graph(mesh: &TriMesh, domain: Domain) -> (Csr, Cow<'_, [[f64; 3]]>) {
     match domain {
-        Domain::Vertices => (mesh.graph(), mesh.positions.clone()),
-        Domain::Faces(kind) => (dual_graph(mesh, kind), mesh.face_centroids()),
+        Domain::Vertices => (mesh.graph(), Cow::Borrowed(&mesh.positions[..])),
+        Domain::Faces(kind) => (dual_graph(mesh, kind), Cow::Owned(mesh.face_centroids())),
     }
 }
 
@@ -133,11 +135,11 @@ pub fn analyse(mesh: &TriMesh, opts: &AnalyseOptions) -> MeshAnalysis {
     let start = Instant::now();
     let (graph, positions) = domain_graph(mesh, opts.domain);
     let analysis = match opts.method {
-        Method::Auto => auto_bfg(&graph, &positions, &opts.seeding),
+        Method::Auto => auto_bfg(&graph, &*positions, &opts.seeding),
         Method::Topo(seed) => topo_bfg(&graph, seed, &opts.seeding),
     };
     let segmentation = segment(&graph, &analysis.bfg, &opts.segment);
-    let skeleton = Skeleton::new(&analysis.bfg, &positions, &opts.skeleton);
+    let skeleton = Skeleton::new(&analysis.bfg, &*positions, &opts.skeleton);
     MeshAnalysis {
         analysis,
         segmentation,
