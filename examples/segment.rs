@@ -70,8 +70,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "distill_rounds": a.analysis.distill_rounds,
         "skeleton_loops": a.skeleton.loops(),
     });
-    let view = bfg_mesh::render::View::default();
-    let mut img = bfg_mesh::render::render_segmented(&mesh, &faces, &a.skeleton, &view);
+    let view = bfg_render::View::default();
+    let mut img = bfg_render::render_segmented(&mesh, &faces, &a.skeleton, &view);
     let caption = format!(
         "{} segments, {} skeleton nodes",
         a.segmentation.segment_count(),

@@ -7,6 +7,7 @@
 //! construction reads each adjacency list once.
 
 use crate::graph::{Csr, Graph, NONE};
+use crate::union_find::{find, union};
 
 /// What a front is, by its degree in the BFG.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -228,7 +229,7 @@ impl Bfg {
                 } else if lw == lu {
                     // Most same-level edges join vertices already in one set.
                     if w < u as u32 && fw != st[u][1] {
-                        union(&mut st, u as u32, w);
+                        union(&mut st[..], u as u32, w);
                     }
                 } else if lw.wrapping_add(1) == lu {
                     // Level lu - 1 is finalised: fw is its front.
@@ -749,29 +750,6 @@ impl Finaliser {
             }
         }
         self.prev_first = first;
-    }
-}
-
-#[inline]
-fn find(uf: &mut [[u32; 2]], mut x: u32) -> u32 {
-    // Path halving.
-    while uf[x as usize][1] != x {
-        let p = uf[x as usize][1];
-        let gp = uf[p as usize][1];
-        uf[x as usize][1] = gp;
-        x = gp;
-    }
-    x
-}
-
-#[inline]
-fn union(uf: &mut [[u32; 2]], a: u32, b: u32) {
-    let ra = find(uf, a);
-    let rb = find(uf, b);
-    if ra < rb {
-        uf[rb as usize][1] = ra;
-    } else if rb < ra {
-        uf[ra as usize][1] = rb;
     }
 }
 

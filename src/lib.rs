@@ -43,6 +43,8 @@ mod rng;
 mod seeding;
 mod segment;
 mod skeleton;
+mod union_find;
+pub mod vec3;
 
 pub use crate::bfg::{Bfg, BfgError, FrontKind};
 pub use bfs::bfs_levels;
@@ -54,6 +56,7 @@ pub use rng::SplitMix64;
 pub use seeding::{auto_bfg, topo_bfg, Analysis, ComponentRun, SeedOptions, TipRule};
 pub use segment::{segment, PartKind, SegmentOptions, Segmentation};
 pub use skeleton::{NodePosition, Skeleton, SkeletonOptions};
+pub use union_find::UnionFind;
 
 /// The README's examples, compiled and run as doctests.
 #[cfg(doctest)]

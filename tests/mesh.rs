@@ -153,21 +153,9 @@ fn analyses_are_deterministic() {
     }
 }
 
-/// The benchmark's folder: `BFG_PSB`, else `../shared/data/psb`, else
-/// `target/psb`.
-fn psb_dir() -> Option<std::path::PathBuf> {
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    std::env::var_os("BFG_PSB")
-        .map(std::path::PathBuf::from)
-        .into_iter()
-        .chain([root.join("../shared/data/psb"), root.join("target/psb")])
-        .find(|d| d.join("classes.csv").is_file())
-}
-
 #[test]
 fn psb_one_mesh_of_every_class() {
-    let Some(dir) = psb_dir() else {
-        eprintln!("skipped: no Princeton benchmark (set BFG_PSB or run ../shared/data/unpack-psb)");
+    let Some(dir) = bfg_eval::data::psb_or_skip("psb_one_mesh_of_every_class") else {
         return;
     };
     let classes = std::fs::read_to_string(dir.join("classes.csv")).unwrap();

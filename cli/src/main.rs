@@ -443,13 +443,13 @@ fn skeleton(a: SkeletonArgs) -> Result<ExitCode> {
 }
 
 fn psb_bench(a: PsbBenchArgs) -> Result<ExitCode> {
-    let data = bfg_psb::dataset::find_data(a.data.as_deref())?;
-    let opts = bfg_psb::BenchOptions {
+    let data = bfg_eval::psb::dataset::find_data(a.data.as_deref())?;
+    let opts = bfg_eval::psb::BenchOptions {
         limit: a.limit,
         classes: a.classes,
         jobs: a.jobs,
         topo_seeds: a.topo_seeds,
-        ..bfg_psb::BenchOptions::new(data, a.output)
+        ..bfg_eval::psb::BenchOptions::new(data, a.output)
     };
     let bar = ProgressBar::new(0);
     bar.set_style(
@@ -458,9 +458,9 @@ fn psb_bench(a: PsbBenchArgs) -> Result<ExitCode> {
         )
         .expect("valid template"),
     );
-    let summary = bfg_psb::run(&opts, &|p| match p {
-        bfg_psb::Progress::Started { meshes } => bar.set_length(meshes as u64),
-        bfg_psb::Progress::Finished { id, error } => {
+    let summary = bfg_eval::psb::run(&opts, &|p| match p {
+        bfg_eval::psb::Progress::Started { meshes } => bar.set_length(meshes as u64),
+        bfg_eval::psb::Progress::Finished { id, error } => {
             if let Some(e) = error {
                 bar.suspend(|| eprintln!("error: mesh {id}: {e}"));
             }

@@ -1,16 +1,16 @@
 //! Triangle meshes for [`bfg`]: the [`TriMesh`] type, readers for OFF, OBJ,
 //! PLY and STL, the mesh report, the dual graphs used for face segmentation,
 //! writers for segmented meshes and skeletons, built-in example shapes and the
-//! segmentation metrics of the Princeton benchmark.
+//! analysis pipeline ([`analyse`]). Pictures are drawn by the `bfg-render`
+//! crate and the benchmarks live in `bfg-eval`, so reading meshes needs
+//! neither a PNG encoder nor the benchmark code.
 #![deny(missing_docs)]
 
 pub mod analyse;
 pub mod dual;
 mod error;
-pub mod eval;
 mod mesh;
 pub mod read;
-pub mod render;
 pub mod report;
 pub mod shapes;
 pub mod write;

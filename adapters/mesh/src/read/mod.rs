@@ -317,34 +317,6 @@ mod tests {
         std::fs::remove_dir_all(&dir).ok();
     }
 
-    /// The Princeton benchmark's first model, if unpacked: the counts of
-    /// its header.
-    #[test]
-    fn psb_model_1_if_present() {
-        let root = std::env::var("BFG_PSB").unwrap_or_else(|_| "/work/main/target/psb".into());
-        let path = Path::new(&root).join("off/1.off");
-        let Ok(text) = std::fs::read_to_string(&path) else {
-            eprintln!("skipped: {} not found", path.display());
-            return;
-        };
-        let counts: Vec<usize> = text
-            .lines()
-            .map(|l| l.split('#').next().unwrap_or_default().trim())
-            .filter(|l| !l.is_empty())
-            .flat_map(|l| {
-                l.trim_start_matches("OFF")
-                    .split_whitespace()
-                    .map(String::from)
-                    .collect::<Vec<_>>()
-            })
-            .take(2)
-            .map(|t| t.parse().unwrap())
-            .collect();
-        let m = read_mesh(&path, &ReadOptions::default()).unwrap();
-        assert_eq!(m.vertex_count(), counts[0]);
-        assert!(m.face_count() >= counts[1]);
-    }
-
     mod fuzz {
         use super::*;
         use proptest::prelude::*;

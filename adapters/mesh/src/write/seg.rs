@@ -380,42 +380,4 @@ mod tests {
         assert!(e.source.is_some());
         assert_eq!(e.to_string(), "x.seg:line 2: read error: disk on fire");
     }
-
-    /// With `BFG_PSB` set: the human segmentations of meshes 1–10 (all 380
-    /// meshes with `BFG_PSB_ALL=1`) read with the face count from the OFF
-    /// header, and round-trip.
-    #[test]
-    fn psb_files_if_present() {
-        let Ok(root) = std::env::var("BFG_PSB") else {
-            return;
-        };
-        let root = Path::new(&root);
-        let Ok(dirs) = std::fs::read_dir(root.join("seg")) else {
-            return;
-        };
-        let mut files = 0;
-        for dir in dirs {
-            let dir = dir.unwrap().path();
-            let id = dir.file_name().unwrap().to_str().unwrap().to_string();
-            let small = id.parse::<u32>().is_ok_and(|i| i <= 10);
-            if !small && std::env::var_os("BFG_PSB_ALL").is_none() {
-                continue;
-            }
-            let off = std::fs::read_to_string(root.join("off").join(format!("{id}.off"))).unwrap();
-            let counts = off.lines().nth(1).unwrap();
-            let faces: usize = counts.split_whitespace().nth(1).unwrap().parse().unwrap();
-            for seg in std::fs::read_dir(&dir).unwrap() {
-                let path = seg.unwrap().path();
-                let f = std::fs::File::open(&path).unwrap();
-                let labels = read_seg(io::BufReader::new(f), &path, Some(faces))
-                    .unwrap_or_else(|e| panic!("{e}"));
-                let mut out = Vec::new();
-                write_seg(&mut out, &labels).unwrap();
-                assert_eq!(read_seg(&out[..], &path, Some(faces)).unwrap(), labels);
-                files += 1;
-            }
-        }
-        eprintln!("read {files} PSB .seg files");
-        assert!(files > 0);
-    }
 }

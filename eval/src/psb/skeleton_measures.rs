@@ -2,11 +2,11 @@
 //! structure of Tables 6.2 and 6.3, the distillation rounds of Table 4.1 and
 //! skeleton loops against surface genus; with the dissertation's figures.
 
+use crate::inside::{sample_segment, InsideTester};
 use bfg_mesh::analyse::MeshAnalysis;
-use bfg_mesh::eval::{sample_segment, InsideTester};
 use rayon::prelude::*;
 
-use crate::run::CpuClock;
+use crate::psb::run::CpuClock;
 
 /// The shape of one final distilled BFG and its skeleton.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -68,7 +68,7 @@ pub struct SkeletonRecord {
 /// ```
 /// let positions = [[0.0; 3], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0]];
 /// // 3 nodes + 3 interior points on each unit edge at step 0.25.
-/// let s = bfg_psb::skeleton_measures::inside_samples(&positions, &[[0, 1], [1, 2]], 0.25);
+/// let s = bfg_eval::psb::skeleton_measures::inside_samples(&positions, &[[0, 1], [1, 2]], 0.25);
 /// assert_eq!(s.len(), 3 + 3 + 3);
 /// ```
 pub fn inside_samples(positions: &[[f64; 3]], edges: &[[u32; 2]], step: f64) -> Vec<[f64; 3]> {
@@ -171,7 +171,7 @@ fn mean(v: impl IntoIterator<Item = f64>) -> f64 {
 /// (the mean of the class rows). A mesh with no sample counts 0% inside.
 ///
 /// ```
-/// let t = bfg_psb::skeleton_measures::inside_table(&[("A", (10, 5)), ("A", (30, 30)), ("B", (4, 4))]);
+/// let t = bfg_eval::psb::skeleton_measures::inside_table(&[("A", (10, 5)), ("A", (30, 30)), ("B", (4, 4))]);
 /// assert_eq!(t[0].mean_samples, 20.0);
 /// assert_eq!(t[0].pct_inside, 75.0);
 /// assert_eq!(t[2].class, "ALL");
@@ -207,7 +207,7 @@ pub fn inside_table(per_mesh: &[(&str, (usize, usize))]) -> Vec<InsideRow> {
 /// `|junctions − avg_j| ≤ 1` with the unrounded class mean; `C±1` likewise.
 ///
 /// ```
-/// use bfg_psb::skeleton_measures::{part_table, BfgCounts};
+/// use bfg_eval::psb::skeleton_measures::{part_table, BfgCounts};
 /// let c = |junctions, caps| BfgCounts { fronts: 10, junctions, caps, distill_rounds: 2, loops: 0 };
 /// // Junctions 0, 1, 5: mean 2, only the 1 is within 1 of it.
 /// let t = part_table(&[("A", c(0, 2)), ("A", c(1, 2)), ("A", c(5, 2))]);
@@ -260,7 +260,7 @@ pub fn part_table(per_mesh: &[(&str, BfgCounts)]) -> Vec<PartRow> {
 /// (`None`: not a closed orientable manifold) are left out.
 ///
 /// ```
-/// let r = bfg_psb::skeleton_measures::loops_agreement(&[(Some(0), 0), (Some(1), 0), (Some(2), 2), (None, 3)]);
+/// let r = bfg_eval::psb::skeleton_measures::loops_agreement(&[(Some(0), 0), (Some(1), 0), (Some(2), 2), (None, 3)]);
 /// assert_eq!(r, (3, 2, 2));
 /// ```
 pub fn loops_agreement(per_mesh: &[(Option<u32>, usize)]) -> (usize, usize, usize) {
@@ -279,7 +279,7 @@ pub fn loops_agreement(per_mesh: &[(Option<u32>, usize)]) -> (usize, usize, usiz
 /// constant or they are shorter than 2.
 ///
 /// ```
-/// let r = bfg_psb::skeleton_measures::pearson(&[1.0, 2.0, 3.0], &[2.0, 4.0, 7.0]);
+/// let r = bfg_eval::psb::skeleton_measures::pearson(&[1.0, 2.0, 3.0], &[2.0, 4.0, 7.0]);
 /// assert!(r > 0.98 && r < 1.0);
 /// ```
 pub fn pearson(a: &[f64], b: &[f64]) -> f64 {

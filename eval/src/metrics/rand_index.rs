@@ -27,7 +27,7 @@ fn pairs(x: u64) -> u128 {
 ///
 /// ```
 /// // Pairs {0,1}: agree (same, same); {0,2}, {1,2}: disagree (different, same).
-/// let d = bfg_mesh::eval::one_minus_rand_index(&[0, 0, 1], &[4, 4, 4]);
+/// let d = bfg_eval::metrics::one_minus_rand_index(&[0, 0, 1], &[4, 4, 4]);
 /// assert!((d - 2.0 / 3.0).abs() < 1e-12);
 /// ```
 pub fn one_minus_rand_index(s1: &[u32], s2: &[u32]) -> f64 {

@@ -17,7 +17,7 @@ pub struct Hamming {
 
 /// Hamming distance between face segmentations `s1` (computed) and `s2`
 /// (reference), with `areas[f]` the weight of face `f` (normally
-/// [`crate::TriMesh::face_areas`]).
+/// [`bfg_mesh::TriMesh::face_areas`]).
 ///
 /// With `I_ij` = total area of the faces in segment `i` of `s1` and `j` of
 /// `s2`, and `A` the total area:
@@ -36,7 +36,7 @@ pub struct Hamming {
 ///
 /// ```
 /// // Two faces of equal area; s1 merges them, s2 keeps them apart.
-/// let h = bfg_mesh::eval::hamming(&[1.0, 1.0], &[0, 0], &[0, 1]);
+/// let h = bfg_eval::metrics::hamming(&[1.0, 1.0], &[0, 0], &[0, 1]);
 /// assert_eq!((h.rm, h.rf, h.hd), (0.0, 0.5, 0.25));
 /// ```
 pub fn hamming(areas: &[f64], s1: &[u32], s2: &[u32]) -> Hamming {

@@ -12,17 +12,18 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::Path;
 use std::time::Instant;
 
+use crate::inside::InsideTester;
+use crate::metrics::{MeshEvaluator, Scores};
 use bfg_mesh::analyse::{analyse, AnalyseOptions, Domain, Method};
-use bfg_mesh::eval::{InsideTester, MeshEvaluator, Scores};
 use bfg_mesh::read::{read_mesh, ReadOptions};
 use bfg_mesh::write::{create, write_seg};
 use bfg_mesh::TriMesh;
 use rayon::prelude::*;
 
-use crate::dataset::{Dataset, MeshEntry};
-use crate::methods::Variant;
-use crate::skeleton_measures::{inside_count, BfgCounts, SkeletonRecord};
-use crate::{BenchError, Progress};
+use crate::psb::dataset::{Dataset, MeshEntry};
+use crate::psb::methods::Variant;
+use crate::psb::skeleton_measures::{inside_count, BfgCounts, SkeletonRecord};
+use crate::psb::{BenchError, Progress};
 
 /// CPU seconds of the phases of one mesh (the calling thread's CPU time
 /// from `/proc/thread-self/schedstat` on Linux, so that other processes on a

@@ -46,8 +46,8 @@ pub fn domain_name(d: Domain) -> &'static str {
 /// use bfg::TipRule;
 /// use bfg_mesh::{analyse::Domain, dual::DualKind};
 /// let f = Domain::Faces(DualKind::Fan);
-/// assert_eq!(bfg_psb::methods::auto_name(f, TipRule::Core, false), "auto-fan");
-/// assert_eq!(bfg_psb::methods::auto_name(f, TipRule::Deepest, true), "auto-fan-deepest-absorb");
+/// assert_eq!(bfg_eval::psb::methods::auto_name(f, TipRule::Core, false), "auto-fan");
+/// assert_eq!(bfg_eval::psb::methods::auto_name(f, TipRule::Deepest, true), "auto-fan-deepest-absorb");
 /// ```
 pub fn auto_name(domain: Domain, tips: TipRule, absorb: bool) -> String {
     let mut s = format!("auto-{}", domain_name(domain));
@@ -105,7 +105,7 @@ pub fn topo_groups() -> [TopoGroup; 3] {
 /// Skeleton options are the defaults throughout.
 ///
 /// ```
-/// let v = bfg_psb::methods::variants(6);
+/// let v = bfg_eval::psb::methods::variants(6);
 /// assert_eq!(v.len(), 20 + 3 + 18);
 /// assert_eq!(v[0].name, "auto-primal");
 /// assert!(v.iter().any(|x| x.name == "topo-fan-s5"));

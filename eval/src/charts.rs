@@ -26,10 +26,10 @@ const PALETTE: [&str; 8] = [
 /// seven intervals up to `max`. `max ≤ 0` or non-finite gives 0.2.
 ///
 /// ```
-/// assert_eq!(bfg_psb::charts::tick_step(0.66), 0.1);
-/// assert_eq!(bfg_psb::charts::tick_step(1.0), 0.2);
-/// assert_eq!(bfg_psb::charts::tick_step(13.0), 2.0);
-/// assert_eq!(bfg_psb::charts::tick_step(20.0), 5.0);
+/// assert_eq!(bfg_eval::charts::tick_step(0.66), 0.1);
+/// assert_eq!(bfg_eval::charts::tick_step(1.0), 0.2);
+/// assert_eq!(bfg_eval::charts::tick_step(13.0), 2.0);
+/// assert_eq!(bfg_eval::charts::tick_step(20.0), 5.0);
 /// ```
 pub fn tick_step(max: f64) -> f64 {
     if !(max.is_finite() && max > 0.0) {
@@ -63,7 +63,7 @@ fn esc(s: &str) -> String {
 /// If a series does not have one value per category.
 ///
 /// ```
-/// use bfg_psb::charts::{bar_chart, Series};
+/// use bfg_eval::charts::{bar_chart, Series};
 /// let s = vec![Series { name: "None".into(), values: vec![Some(0.5), None] }];
 /// let svg = bar_chart("1 - RI", "1 - Rand Index", &["Ant".into(), "ALL".into()], &s);
 /// assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));

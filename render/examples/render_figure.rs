@@ -1,7 +1,7 @@
 //! Renders segmented meshes with their curve-skeletons to PNG:
 //!
 //! ```text
-//! cargo run --release -p bfg-mesh --example render_figure [-- [--yaw DEG] [--pitch DEG] [--up x|y|z] [--size N] [MESH_FILE ...]]
+//! cargo run --release -p bfg-render --example render_figure [-- [--yaw DEG] [--pitch DEG] [--up x|y|z] [--size N] [MESH_FILE ...]]
 //! ```
 //!
 //! The view defaults to [`View::default`] (yaw 35°, pitch 20°, +z up).
@@ -15,8 +15,8 @@ use std::path::Path;
 
 use bfg_mesh::analyse::{analyse, AnalyseOptions, Domain};
 use bfg_mesh::read::{read_mesh, ReadOptions};
-use bfg_mesh::render::{render_segmented, Image, Up, View};
 use bfg_mesh::{DualKind, TriMesh};
+use bfg_render::{render_segmented, Image, Up, View};
 
 /// Segments `mesh` on `domain`, renders it with its skeleton and a caption,
 /// and writes `out`.

@@ -8,10 +8,10 @@
 
 use std::fmt::Write;
 
-use bfg_mesh::eval::{Aggregate, Scores};
+use crate::metrics::{Aggregate, Scores};
 
-use crate::run::MeshResult;
-use crate::skeleton_measures::{dissertation, pearson, InsideRow, PartRow, DISSERTATION};
+use crate::psb::run::MeshResult;
+use crate::psb::skeleton_measures::{dissertation, pearson, InsideRow, PartRow, DISSERTATION};
 
 /// The header of `segmentation.csv`.
 pub const SEGMENTATION_HEADER: &str = "method,class,CD,HD,Rm,Rf,RI,GCE,LCE";
@@ -72,8 +72,8 @@ fn score_cells(s: &Scores) -> Vec<String> {
 /// given order) one row per class and a last row `ALL`. `RI` is `1 − RI`.
 ///
 /// ```
-/// use bfg_mesh::eval::{aggregate, Scores};
-/// use bfg_psb::tables::{segmentation_csv, MethodRow};
+/// use bfg_eval::metrics::{aggregate, Scores};
+/// use bfg_eval::psb::tables::{segmentation_csv, MethodRow};
 /// let s = Scores { cd: None, hd: 0.25, rm: 0.0, rf: 0.5, ri: 0.5, gce: 0.0, lce: 0.0 };
 /// let row = MethodRow { method: "None".into(), agg: aggregate(&[("Ant", s)]), segments: None, median_ms: None };
 /// let csv = segmentation_csv(&[row]);
@@ -98,10 +98,10 @@ pub fn segmentation_csv(rows: &[MethodRow]) -> String {
 /// seeds or, for CD, fewer than two defined values).
 ///
 /// ```
-/// use bfg_mesh::eval::Scores;
+/// use bfg_eval::metrics::Scores;
 /// let a = Scores { cd: Some(0.3), hd: 0.2, rm: 0.1, rf: 0.3, ri: 0.3, gce: 0.1, lce: 0.1 };
 /// let b = Scores { cd: Some(0.5), hd: 0.4, ..a };
-/// let csv = bfg_psb::tables::spread_csv(&[("topo-fan".into(), vec![a, b])]);
+/// let csv = bfg_eval::psb::tables::spread_csv(&[("topo-fan".into(), vec![a, b])]);
 /// assert_eq!(csv.lines().nth(1), Some("topo-fan,2,0.141421,0.141421,0.000000,0.000000,0.000000,0.000000,0.000000"));
 /// ```
 pub fn spread_csv(per_domain: &[(String, Vec<Scores>)]) -> String {
@@ -138,7 +138,7 @@ pub fn std_dev(v: &[f64]) -> f64 {
 /// NaN for an empty slice. NaNs sort last.
 ///
 /// ```
-/// assert_eq!(bfg_psb::tables::median(&[3.0, 1.0, 2.0, 10.0]), 2.5);
+/// assert_eq!(bfg_eval::psb::tables::median(&[3.0, 1.0, 2.0, 10.0]), 2.5);
 /// ```
 pub fn median(v: &[f64]) -> f64 {
     if v.is_empty() {
@@ -157,7 +157,7 @@ pub fn median(v: &[f64]) -> f64 {
 /// The mean over classes of the per-class means of `(class, value)`.
 ///
 /// ```
-/// assert_eq!(bfg_psb::tables::class_mean(&[("A", 1.0), ("A", 3.0), ("B", 4.0)]), 3.0);
+/// assert_eq!(bfg_eval::psb::tables::class_mean(&[("A", 1.0), ("A", 3.0), ("B", 4.0)]), 3.0);
 /// ```
 pub fn class_mean(per_mesh: &[(&str, f64)]) -> f64 {
     let mut v: Vec<(&str, f64)> = per_mesh.to_vec();
@@ -200,7 +200,7 @@ pub fn timing_csv(names: &[String], results: &[MeshResult]) -> String {
 /// column but the first), then the rows.
 ///
 /// ```
-/// let t = bfg_psb::tables::markdown_table(&["a", "b"], &[vec!["x".into(), "1".into()]]);
+/// let t = bfg_eval::psb::tables::markdown_table(&["a", "b"], &[vec!["x".into(), "1".into()]]);
 /// assert_eq!(t, "| a | b |\n|---|---:|\n| x | 1 |\n");
 /// ```
 pub fn markdown_table(header: &[&str], rows: &[Vec<String>]) -> String {
@@ -351,7 +351,7 @@ pub fn table6_1_csv(rows: &[InsideRow]) -> String {
     s
 }
 
-fn dissertation_mean(f: fn(&crate::skeleton_measures::Dissertation) -> f64) -> f64 {
+fn dissertation_mean(f: fn(&crate::psb::skeleton_measures::Dissertation) -> f64) -> f64 {
     DISSERTATION.iter().map(f).sum::<f64>() / DISSERTATION.len() as f64
 }
 
@@ -360,9 +360,9 @@ fn dissertation_mean(f: fn(&crate::skeleton_measures::Dissertation) -> f64) -> f
 /// (percentages).
 ///
 /// ```
-/// use bfg_psb::skeleton_measures::{part_table, BfgCounts};
+/// use bfg_eval::psb::skeleton_measures::{part_table, BfgCounts};
 /// let c = BfgCounts { fronts: 7, junctions: 1, caps: 2, distill_rounds: 1, loops: 0 };
-/// let csv = bfg_psb::tables::parts_csv(&part_table(&[("Cup", c)]), false);
+/// let csv = bfg_eval::psb::tables::parts_csv(&part_table(&[("Cup", c)]), false);
 /// assert_eq!(csv.lines().nth(1), Some("Cup,1,7.000,1.000,2.000,100.0,100.0,90,100"));
 /// ```
 pub fn parts_csv(rows: &[PartRow], topo: bool) -> String {
@@ -607,7 +607,7 @@ pub fn pct(a: usize, b: usize) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use bfg_mesh::eval::aggregate;
+    use crate::metrics::aggregate;
 
     fn s(ri: f64, cd: Option<f64>) -> Scores {
         Scores {
@@ -678,7 +678,7 @@ mod tests {
 
     #[test]
     fn skeleton_tables_carry_the_dissertation() {
-        use crate::skeleton_measures::{inside_table, part_table, BfgCounts};
+        use crate::psb::skeleton_measures::{inside_table, part_table, BfgCounts};
         let t = inside_table(&[("Cup", (100, 40))]);
         let csv = table6_1_csv(&t);
         assert_eq!(csv.lines().nth(1), Some("Cup,1,100.000,40.000,39.580"));

@@ -1,7 +1,7 @@
 //! Inside tests by the generalised winding number, and the sampling of
 //! skeleton edges used to score curve-skeletons (SPEC §7.3, Table 6.1).
 
-use crate::TriMesh;
+use bfg_mesh::TriMesh;
 
 fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
@@ -56,9 +56,9 @@ fn solid_angle(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> f64 {
 ///
 /// ```
 /// let m = bfg_mesh::shapes::tetrahedron();
-/// let w = bfg_mesh::eval::winding_number(&m, [0.0, 0.0, 0.0]);
+/// let w = bfg_eval::inside::winding_number(&m, [0.0, 0.0, 0.0]);
 /// assert!((w - 1.0).abs() < 1e-12);
-/// assert!(bfg_mesh::eval::winding_number(&m, [5.0, 0.0, 0.0]).abs() < 1e-12);
+/// assert!(bfg_eval::inside::winding_number(&m, [5.0, 0.0, 0.0]).abs() < 1e-12);
 /// ```
 pub fn winding_number(mesh: &TriMesh, p: [f64; 3]) -> f64 {
     let sum: f64 = mesh
@@ -116,7 +116,7 @@ pub fn winding_number(mesh: &TriMesh, p: [f64; 3]) -> f64 {
 /// [`is_inside`]: InsideTester::is_inside
 ///
 /// ```
-/// use bfg_mesh::eval::InsideTester;
+/// use bfg_eval::inside::InsideTester;
 /// let t = InsideTester::new(&bfg_mesh::shapes::tetrahedron());
 /// assert!(t.is_closed());
 /// assert!(t.is_inside([0.1, 0.0, 0.0]));
@@ -533,7 +533,7 @@ fn orient3(c: &[f64; 9], p: [f64; 3], under3: f64) -> i8 {
 /// If `step` is not a positive finite number.
 ///
 /// ```
-/// let pts: Vec<_> = bfg_mesh::eval::sample_segment([0.0; 3], [1.0, 0.0, 0.0], 0.4).collect();
+/// let pts: Vec<_> = bfg_eval::inside::sample_segment([0.0; 3], [1.0, 0.0, 0.0], 0.4).collect();
 /// assert_eq!(pts, vec![[0.0, 0.0, 0.0], [1.0 / 3.0, 0.0, 0.0], [2.0 / 3.0, 0.0, 0.0], [1.0, 0.0, 0.0]]);
 /// ```
 pub fn sample_segment(
@@ -570,7 +570,7 @@ pub fn sample_segment(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::shapes;
+    use bfg_mesh::shapes;
     use proptest::prelude::*;
 
     /// SplitMix64: a small deterministic generator of uniform `[0, 1)`.
@@ -923,17 +923,15 @@ mod tests {
     }
 
     /// Ten Princeton benchmark meshes (evenly spaced in id order), 2 000
-    /// probe points each. Needs the data (`BFG_PSB`, the directory holding
-    /// `off/`) and a release build:
-    /// `BFG_PSB=… cargo test --release -p bfg-mesh -- --ignored psb`.
+    /// probe points each. Needs the data ([`crate::data`]) and a release
+    /// build: `cargo test --release -p bfg-eval -- --ignored psb`.
     #[test]
-    #[ignore = "needs BFG_PSB and a release build"]
+    #[ignore = "needs the benchmark data and a release build"]
     fn psb_meshes_agree_with_the_sum() {
-        let Ok(dir) = std::env::var("BFG_PSB") else {
-            eprintln!("BFG_PSB not set: skipped");
+        let Some(dir) = crate::data::psb_or_skip("psb_meshes_agree_with_the_sum") else {
             return;
         };
-        let off = std::path::Path::new(&dir).join("off");
+        let off = dir.join("off");
         let mut ids: Vec<u64> = std::fs::read_dir(&off)
             .unwrap()
             .filter_map(|e| {
@@ -950,7 +948,7 @@ mod tests {
         let (mut total, mut by_ray) = (0, 0);
         for &id in ids.iter().step_by(ids.len() / 10).take(10) {
             let path = off.join(format!("{id}.off"));
-            let m = crate::read::read_mesh(&path, &Default::default()).unwrap();
+            let m = bfg_mesh::read::read_mesh(&path, &Default::default()).unwrap();
             by_ray += check_against_the_sum(&m, 2000, id);
             total += 2000;
         }

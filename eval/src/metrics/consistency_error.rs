@@ -30,7 +30,7 @@ pub struct ConsistencyError {
 /// If `s1` and `s2` differ in length.
 ///
 /// ```
-/// use bfg_mesh::eval::consistency_error;
+/// use bfg_eval::metrics::consistency_error;
 /// // A refinement is consistent: GCE = LCE = 0.
 /// let e = consistency_error(&[0, 0, 1, 1], &[0, 1, 2, 2]);
 /// assert_eq!((e.gce, e.lce), (0.0, 0.0));

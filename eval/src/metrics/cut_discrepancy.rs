@@ -1,7 +1,7 @@
 //! Cut Discrepancy: how far the cuts of one segmentation lie from the cuts of
 //! the other, along the mesh edges.
 
-use crate::TriMesh;
+use bfg_mesh::TriMesh;
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
@@ -181,7 +181,7 @@ pub(crate) fn from_fields(
 ///     vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]],
 ///     vec![[0, 1, 2], [0, 2, 3]],
 /// ).unwrap();
-/// let r = bfg_mesh::eval::mean_radius(&square);
+/// let r = bfg_eval::metrics::mean_radius(&square);
 /// assert!((r - 2f64.sqrt() / 6.0).abs() < 1e-12);
 /// ```
 pub fn mean_radius(mesh: &TriMesh) -> f64 {
@@ -229,9 +229,9 @@ pub fn mean_radius(mesh: &TriMesh) -> f64 {
 ///
 /// ```
 /// let mesh = bfg_mesh::shapes::tetrahedron();
-/// let cd = bfg_mesh::eval::cut_discrepancy(&mesh, &[0, 0, 1, 1], &[0, 0, 1, 1]);
+/// let cd = bfg_eval::metrics::cut_discrepancy(&mesh, &[0, 0, 1, 1], &[0, 0, 1, 1]);
 /// assert_eq!(cd, Some(0.0));
-/// assert_eq!(bfg_mesh::eval::cut_discrepancy(&mesh, &[0; 4], &[0, 0, 1, 1]), None);
+/// assert_eq!(bfg_eval::metrics::cut_discrepancy(&mesh, &[0; 4], &[0, 0, 1, 1]), None);
 /// ```
 pub fn cut_discrepancy(mesh: &TriMesh, s1: &[u32], s2: &[u32]) -> Option<f64> {
     let n = mesh.face_count();

@@ -5,10 +5,10 @@ use std::path::Path;
 
 use bfg_mesh::analyse::{analyse, AnalyseOptions};
 use bfg_mesh::read::{read_mesh, ReadOptions};
-use bfg_mesh::render::{render_segmented, Image, View};
+use bfg_render::{render_segmented, Image, View};
 
-use crate::dataset::Dataset;
-use crate::BenchError;
+use crate::psb::dataset::Dataset;
+use crate::psb::BenchError;
 
 /// Renders the first mesh of every class of `data` (the lowest id) segmented
 /// with `options`, as `cols` tiles of `tile` pixels per row with a caption

@@ -19,7 +19,6 @@
 //! | `skeleton.md`, `table6_1.csv`, `table6_2.csv`, `table6_3.csv`, `table4_1.csv`, `loops.csv` | skeleton measures beside the dissertation's |
 #![deny(missing_docs)]
 
-pub mod charts;
 pub mod dataset;
 pub mod gallery;
 pub mod methods;
@@ -31,15 +30,15 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use bfg_mesh::eval::{aggregate, Scores};
+use crate::metrics::{aggregate, Scores};
 use bfg_mesh::MeshError;
 
 use crate::charts::{bar_chart, Series};
-use crate::dataset::Dataset;
-use crate::methods::{topo_groups, variants};
-use crate::run::{run_meshes, MeshResult};
-use crate::skeleton_measures::{inside_table, loops_agreement, part_table};
-use crate::tables::{class_mean, median, MethodRow};
+use crate::psb::dataset::Dataset;
+use crate::psb::methods::{topo_groups, variants};
+use crate::psb::run::{run_meshes, MeshResult};
+use crate::psb::skeleton_measures::{inside_table, loops_agreement, part_table};
+use crate::psb::tables::{class_mean, median, MethodRow};
 
 /// An error of the benchmark run: a message naming the file or setting at
 /// fault.
@@ -212,8 +211,8 @@ fn create_dir(path: &Path) -> Result<(), BenchError> {
 /// written.
 ///
 /// ```no_run
-/// let opts = bfg_psb::BenchOptions::new("/data/psb".into(), "/tmp/psb-out".into());
-/// let summary = bfg_psb::run(&opts, &|_| {}).unwrap();
+/// let opts = bfg_eval::psb::BenchOptions::new("/data/psb".into(), "/tmp/psb-out".into());
+/// let summary = bfg_eval::psb::run(&opts, &|_| {}).unwrap();
 /// println!("{}", summary.text);
 /// ```
 pub fn run(

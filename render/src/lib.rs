@@ -14,7 +14,7 @@
 //! platform (integer edge functions, no threads, no time stamps in the PNG).
 //!
 //! ```
-//! use bfg_mesh::render::{face_colors_from_labels, render, View};
+//! use bfg_render::{face_colors_from_labels, render, View};
 //! let mesh = bfg_mesh::shapes::tetrahedron();
 //! let colors = face_colors_from_labels(&[0, 1, 2, 3]);
 //! let view = View { width: 64, height: 48, ..View::default() };
@@ -28,8 +28,8 @@
 
 use std::io::{self, Write};
 
-use crate::write::segment_color;
-use crate::TriMesh;
+use bfg_mesh::write::segment_color;
+use bfg_mesh::TriMesh;
 
 /// An 8-bit RGB raster, rows top to bottom, 3 bytes per pixel.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -46,7 +46,7 @@ impl Image {
     /// A `width × height` image filled with `color`. Cost O(width · height).
     ///
     /// ```
-    /// let img = bfg_mesh::render::Image::new(2, 1, [1, 2, 3]);
+    /// let img = bfg_render::Image::new(2, 1, [1, 2, 3]);
     /// assert_eq!(img.rgb, vec![1, 2, 3, 1, 2, 3]);
     /// ```
     pub fn new(width: u32, height: u32, color: [u8; 3]) -> Image {
@@ -62,7 +62,7 @@ impl Image {
     /// corner), or `None` outside the image. Cost O(1).
     ///
     /// ```
-    /// let img = bfg_mesh::render::Image::new(2, 2, [9, 9, 9]);
+    /// let img = bfg_render::Image::new(2, 2, [9, 9, 9]);
     /// assert_eq!(img.pixel(1, 1), Some([9, 9, 9]));
     /// assert_eq!(img.pixel(2, 0), None);
     /// ```
@@ -78,7 +78,7 @@ impl Image {
     /// Sets the pixel at `(x, y)`; does nothing outside the image. Cost O(1).
     ///
     /// ```
-    /// let mut img = bfg_mesh::render::Image::new(2, 2, [0; 3]);
+    /// let mut img = bfg_render::Image::new(2, 2, [0; 3]);
     /// img.set_pixel(1, 0, [255, 0, 0]);
     /// img.set_pixel(-1, 5, [255, 0, 0]); // outside: ignored
     /// assert_eq!(img.pixel(1, 0), Some([255, 0, 0]));
@@ -97,7 +97,7 @@ impl Image {
     /// the image. Cost O(w · h) after clipping.
     ///
     /// ```
-    /// let mut img = bfg_mesh::render::Image::new(3, 3, [0; 3]);
+    /// let mut img = bfg_render::Image::new(3, 3, [0; 3]);
     /// img.fill_rect(-1, -1, 2, 2, [7; 3]);
     /// assert_eq!(img.pixel(0, 0), Some([7; 3]));
     /// assert_eq!(img.pixel(1, 1), Some([0; 3]));
@@ -119,7 +119,7 @@ impl Image {
     /// tile pictures into a gallery. Cost O(other's area after clipping).
     ///
     /// ```
-    /// use bfg_mesh::render::Image;
+    /// use bfg_render::Image;
     /// let mut sheet = Image::new(4, 2, [0; 3]);
     /// sheet.blit(&Image::new(2, 2, [5; 3]), 3, 0);
     /// assert_eq!(sheet.pixel(3, 1), Some([5; 3]));
@@ -158,11 +158,11 @@ impl Image {
     /// the writer.
     ///
     /// ```
-    /// let img = bfg_mesh::render::Image::new(3, 2, [0, 128, 255]);
+    /// let img = bfg_render::Image::new(3, 2, [0, 128, 255]);
     /// let mut out = Vec::new();
     /// img.write_png(&mut out).unwrap();
     /// assert_eq!(&out[..8], b"\x89PNG\r\n\x1a\n");
-    /// assert!(bfg_mesh::render::Image::new(0, 5, [0; 3]).write_png(Vec::new()).is_err());
+    /// assert!(bfg_render::Image::new(0, 5, [0; 3]).write_png(Vec::new()).is_err());
     /// ```
     pub fn write_png(&self, w: impl Write) -> io::Result<()> {
         let invalid = |m: String| io::Error::new(io::ErrorKind::InvalidInput, m);
@@ -203,7 +203,7 @@ impl Image {
     /// nothing. Cost O(text length · scale²).
     ///
     /// ```
-    /// use bfg_mesh::render::Image;
+    /// use bfg_render::Image;
     /// let mut img = Image::new(12, 7, [255; 3]);
     /// img.draw_text(0, 0, "I1", [0; 3], 1);
     /// // "I" is 01110 on its first row, "1" is 00100.
@@ -237,8 +237,8 @@ impl Image {
     /// [`Image::draw_text`] at `scale` (no trailing gap). Cost O(text length).
     ///
     /// ```
-    /// assert_eq!(bfg_mesh::render::Image::text_width("AB\nC", 2), 22);
-    /// assert_eq!(bfg_mesh::render::Image::text_width("", 2), 0);
+    /// assert_eq!(bfg_render::Image::text_width("AB\nC", 2), 22);
+    /// assert_eq!(bfg_render::Image::text_width("", 2), 0);
     /// ```
     pub fn text_width(text: &str, scale: u32) -> u32 {
         let longest = text
@@ -396,7 +396,7 @@ pub struct SkeletonOverlay<'a> {
     pub positions: &'a [[f64; 3]],
     /// Edges as pairs of node indices.
     pub edges: &'a [[u32; 2]],
-    /// One colour per node (e.g. [`crate::write::kind_color`] of its kind);
+    /// One colour per node (e.g. [`bfg_mesh::write::kind_color`] of its kind);
     /// `None` draws every node white.
     pub node_colors: Option<&'a [[u8; 3]]>,
     /// One dot radius in pixels per node (0 hides the dot), e.g. small for
@@ -406,11 +406,11 @@ pub struct SkeletonOverlay<'a> {
 }
 
 /// One colour per face from one segment label per face, with
-/// [`crate::write::segment_color`] (unlabelled `u32::MAX` is grey).
+/// [`bfg_mesh::write::segment_color`] (unlabelled `u32::MAX` is grey).
 /// Cost O(F).
 ///
 /// ```
-/// use bfg_mesh::render::face_colors_from_labels;
+/// use bfg_render::face_colors_from_labels;
 /// let c = face_colors_from_labels(&[0, 0, u32::MAX]);
 /// assert_eq!(c, vec![[230, 25, 75], [230, 25, 75], [128, 128, 128]]);
 /// ```
@@ -584,7 +584,7 @@ impl Projection {
 /// 640 × 640 (release build).
 ///
 /// ```
-/// use bfg_mesh::render::{render, SkeletonOverlay, View};
+/// use bfg_render::{render, SkeletonOverlay, View};
 /// use bfg_mesh::TriMesh;
 /// // A square in the x-z plane, seen head-on (+z up, camera on −y).
 /// let mesh = TriMesh::new(
@@ -677,7 +677,7 @@ pub fn render(
             let base = face_colors
                 .get(f)
                 .copied()
-                .unwrap_or(crate::write::UNLABELLED_COLOR);
+                .unwrap_or(bfg_mesh::write::UNLABELLED_COLOR);
             let p = |i: u32| mesh.positions.get(i as usize).copied().unwrap_or([0.0; 3]);
             let n = cross(sub(p(t[1]), p(t[0])), sub(p(t[2]), p(t[0])));
             let len = dot(n, n).sqrt();
@@ -936,7 +936,7 @@ fn draw_skeleton(
 
 /// Renders a segmented mesh with its skeleton: faces coloured by
 /// `face_labels` ([`face_colors_from_labels`]), skeleton nodes coloured by
-/// kind ([`crate::write::kind_color`]) with dots on caps, junctions and lone
+/// kind ([`bfg_mesh::write::kind_color`]) with dots on caps, junctions and lone
 /// nodes only (pipes are the lines between them).
 ///
 /// Cost: as [`render`].
@@ -946,8 +946,8 @@ fn draw_skeleton(
 /// let mesh = bfg_mesh::shapes::figure(2_000);
 /// let a = analyse(&mesh, &AnalyseOptions::default());
 /// let faces = a.face_labels(&mesh, Domain::Vertices);
-/// let view = bfg_mesh::render::View { width: 64, height: 64, ..Default::default() };
-/// let img = bfg_mesh::render::render_segmented(&mesh, &faces, &a.skeleton, &view);
+/// let view = bfg_render::View { width: 64, height: 64, ..Default::default() };
+/// let img = bfg_render::render_segmented(&mesh, &faces, &a.skeleton, &view);
 /// assert_eq!(img.rgb.len(), 64 * 64 * 3);
 /// ```
 pub fn render_segmented(
@@ -960,7 +960,7 @@ pub fn render_segmented(
     let node_colors: Vec<[u8; 3]> = skeleton
         .kinds
         .iter()
-        .map(|&k| crate::write::kind_color(k as u8))
+        .map(|&k| bfg_mesh::write::kind_color(k as u8))
         .collect();
     let node_radii: Vec<f64> = skeleton
         .kinds
@@ -1237,7 +1237,7 @@ mod tests {
 
     #[test]
     fn rendering_is_deterministic() {
-        let m = crate::shapes::figure(500);
+        let m = bfg_mesh::shapes::figure(500);
         let labels: Vec<u32> = (0..m.face_count() as u32).map(|f| f % 7).collect();
         let colors = face_colors_from_labels(&labels);
         let nodes = [[0.0, 0.0, 0.0], [5.0, 2.0, 8.0]];

@@ -3,7 +3,7 @@
 //! the `ALL` figures with the benchmark's own (SPEC §7.2).
 //!
 //! ```text
-//! BFG_PSB=/path/to/psb cargo run --release -p bfg-mesh --example psb_trivial
+//! BFG_PSB=/path/to/psb cargo run --release -p bfg-eval --example psb_trivial
 //! ```
 //!
 //! The data folder is `$BFG_PSB`, else `../shared/data/psb`, else
@@ -11,7 +11,7 @@
 //! scored in parallel (rayon); the timings printed are the thread CPU time of
 //! each phase summed over meshes, and the wall time of the whole run.
 
-use bfg_mesh::eval::{aggregate, MeshEvaluator, Scores};
+use bfg_eval::metrics::{aggregate, MeshEvaluator, Scores};
 use bfg_mesh::write::read_seg;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
@@ -80,16 +80,7 @@ struct MeshResult {
 }
 
 fn main() {
-    let root = std::env::var_os("BFG_PSB")
-        .map(PathBuf::from)
-        .into_iter()
-        .chain([
-            PathBuf::from("../shared/data/psb"),
-            PathBuf::from("target/psb"),
-        ])
-        .find(|p| p.join("classes.csv").is_file());
-    let Some(root) = root else {
-        eprintln!("psb_trivial: no benchmark data (set BFG_PSB); skipping");
+    let Some(root) = bfg_eval::data::psb_or_skip("psb_trivial") else {
         return;
     };
     let classes = std::fs::read_to_string(root.join("classes.csv")).expect("classes.csv");

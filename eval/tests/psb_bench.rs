@@ -2,40 +2,28 @@
 //! present ($BFG_PSB, else `../shared/data/psb` or `target/psb` from the
 //! workspace root); otherwise prints why and passes.
 
-use std::path::PathBuf;
-
-fn data() -> Option<PathBuf> {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
-    std::env::var_os("BFG_PSB")
-        .map(PathBuf::from)
-        .into_iter()
-        .chain([root.join("../shared/data/psb"), root.join("target/psb")])
-        .find(|p| p.join("classes.csv").is_file())
-}
-
 fn fields(line: &str) -> Vec<&str> {
     line.split(',').collect()
 }
 
 #[test]
 fn limit_one_on_three_classes() {
-    let Some(data) = data() else {
-        eprintln!("bfg-psb bench test skipped: no benchmark data (set BFG_PSB)");
+    let Some(data) = bfg_eval::data::psb_or_skip("psb_bench") else {
         return;
     };
     let out = std::env::temp_dir().join(format!("bfg_psb_bench_{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
     let classes = vec!["Ant".to_string(), "Cup".to_string(), "Glasses".to_string()];
-    let opts = bfg_psb::BenchOptions {
+    let opts = bfg_eval::psb::BenchOptions {
         limit: Some(1),
         classes: Some(classes.clone()),
         jobs: Some(2),
         topo_seeds: 2,
-        ..bfg_psb::BenchOptions::new(data, out.clone())
+        ..bfg_eval::psb::BenchOptions::new(data, out.clone())
     };
     let finished = std::sync::atomic::AtomicUsize::new(0);
-    let summary = bfg_psb::run(&opts, &|p| {
-        if let bfg_psb::Progress::Finished { error, .. } = p {
+    let summary = bfg_eval::psb::run(&opts, &|p| {
+        if let bfg_eval::psb::Progress::Finished { error, .. } = p {
             assert_eq!(error, None);
             finished.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         }

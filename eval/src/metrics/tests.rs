@@ -1,7 +1,8 @@
 //! Hand-computed values, conventions and invariances of the metrics.
 
 use super::*;
-use crate::shapes;
+use crate::inside::{sample_segment, winding_number, InsideTester};
+use bfg_mesh::shapes;
 use proptest::prelude::*;
 
 fn close(a: f64, b: f64) -> bool {

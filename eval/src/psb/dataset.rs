@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use bfg_mesh::write::read_seg;
 
-use crate::BenchError;
+use crate::psb::BenchError;
 
 /// One mesh of the benchmark: its id (the `N` of `off/N.off`) and class.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -25,43 +25,15 @@ pub struct Dataset {
     pub meshes: Vec<MeshEntry>,
 }
 
-/// Finds the data folder: `explicit` if given, else `$BFG_PSB`, else
-/// `../shared/data/psb`, else `target/psb` (relative to the working
-/// directory). A candidate counts only if it holds `classes.csv`; an
-/// explicit folder (or `$BFG_PSB`) that does not is an error naming it,
-/// rather than a silent fall-back to another folder.
+/// Finds the data folder with [`crate::data::locate_psb`]: `explicit` if
+/// given, else `$BFG_PSB`, else `../shared/data/psb`, else `target/psb`.
 ///
 /// ```
-/// let err = bfg_psb::dataset::find_data(Some(std::path::Path::new("/no/such/psb"))).unwrap_err();
+/// let err = bfg_eval::psb::dataset::find_data(Some(std::path::Path::new("/no/such/psb"))).unwrap_err();
 /// assert!(err.to_string().contains("/no/such/psb"));
 /// ```
 pub fn find_data(explicit: Option<&Path>) -> Result<PathBuf, BenchError> {
-    let check = |p: PathBuf, why: &str| {
-        if p.join("classes.csv").is_file() {
-            Ok(p)
-        } else {
-            Err(BenchError::new(format!(
-                "{} ({why}) is not a benchmark folder: no classes.csv in it",
-                p.display()
-            )))
-        }
-    };
-    if let Some(p) = explicit {
-        return check(p.to_path_buf(), "--data");
-    }
-    if let Some(p) = std::env::var_os("BFG_PSB").filter(|p| !p.is_empty()) {
-        return check(PathBuf::from(p), "$BFG_PSB");
-    }
-    for p in ["../shared/data/psb", "target/psb"] {
-        if Path::new(p).join("classes.csv").is_file() {
-            return Ok(PathBuf::from(p));
-        }
-    }
-    Err(BenchError::new(
-        "no benchmark data: pass --data DIR, set BFG_PSB, or unpack it to \
-         ../shared/data/psb or target/psb (a folder with classes.csv, off/, seg/)"
-            .to_string(),
-    ))
+    crate::data::locate_psb(explicit).map_err(BenchError::new)
 }
 
 /// Parses `classes.csv`: a header line, then `id,class` lines. Blank lines
@@ -73,9 +45,9 @@ pub fn find_data(explicit: Option<&Path>) -> Result<PathBuf, BenchError> {
 ///
 /// ```
 /// use std::path::Path;
-/// let m = bfg_psb::dataset::parse_classes("id,class\n2,Cup\n1,Ant\n", Path::new("c.csv")).unwrap();
+/// let m = bfg_eval::psb::dataset::parse_classes("id,class\n2,Cup\n1,Ant\n", Path::new("c.csv")).unwrap();
 /// assert_eq!((m[0].id, m[0].class.as_str()), (1, "Ant"));
-/// assert!(bfg_psb::dataset::parse_classes("id,class\nx,Cup\n", Path::new("c.csv")).is_err());
+/// assert!(bfg_eval::psb::dataset::parse_classes("id,class\nx,Cup\n", Path::new("c.csv")).is_err());
 /// ```
 pub fn parse_classes(text: &str, path: &Path) -> Result<Vec<MeshEntry>, BenchError> {
     let mut meshes = Vec::new();
@@ -152,7 +124,7 @@ impl Dataset {
     /// Keeps the first `n` meshes (by id) of each class.
     ///
     /// ```
-    /// use bfg_psb::dataset::{Dataset, MeshEntry};
+    /// use bfg_eval::psb::dataset::{Dataset, MeshEntry};
     /// let e = |id, c: &str| MeshEntry { id, class: c.into() };
     /// let mut d = Dataset { root: ".".into(), meshes: vec![e(1, "A"), e(2, "B"), e(3, "A")] };
     /// d.limit_per_class(1);

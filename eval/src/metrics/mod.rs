@@ -33,16 +33,16 @@
 mod consistency_error;
 mod cut_discrepancy;
 mod hamming;
-mod inside;
+
 mod rand_index;
 
 pub use consistency_error::{consistency_error, ConsistencyError};
 pub use cut_discrepancy::{cut_discrepancy, mean_radius};
 pub use hamming::{hamming, Hamming};
-pub use inside::{sample_segment, winding_number, InsideTester};
+
 pub use rand_index::one_minus_rand_index;
 
-use crate::TriMesh;
+use bfg_mesh::TriMesh;
 use cut_discrepancy::{cut_vertices, distances_to, EdgeGraph};
 
 /// Relabels arbitrary segment ids to `0..k−1`, keeping their order: the
@@ -57,7 +57,7 @@ use cut_discrepancy::{cut_vertices, distances_to, EdgeGraph};
 /// If there are more than `u32::MAX` distinct ids.
 ///
 /// ```
-/// let (labels, k) = bfg_mesh::eval::relabel(&[7i64, -1, 7, 40]);
+/// let (labels, k) = bfg_eval::metrics::relabel(&[7i64, -1, 7, 40]);
 /// assert_eq!(labels, vec![1, 0, 1, 2]);
 /// assert_eq!(k, 3);
 /// ```
@@ -229,7 +229,7 @@ impl Scores {
     /// slice gives NaN in every other field.
     ///
     /// ```
-    /// use bfg_mesh::eval::Scores;
+    /// use bfg_eval::metrics::Scores;
     /// let a = Scores { cd: Some(1.0), hd: 0.2, rm: 0.1, rf: 0.3, ri: 0.4, gce: 0.1, lce: 0.0 };
     /// let b = Scores { cd: None, hd: 0.4, ..a };
     /// let m = Scores::mean(&[a, b]);
@@ -263,7 +263,7 @@ impl Scores {
 /// If `computed` or `human` does not have one label per face.
 ///
 /// ```
-/// use bfg_mesh::eval::score;
+/// use bfg_eval::metrics::score;
 /// let mesh = bfg_mesh::shapes::tetrahedron();
 /// let s = score(&mesh, &[0, 0, 1, 1], &[0, 0, 1, 1]);
 /// assert_eq!(s.cd, Some(0.0));
@@ -300,7 +300,7 @@ struct Prepared {
 /// prepared reference.
 ///
 /// ```
-/// use bfg_mesh::eval::MeshEvaluator;
+/// use bfg_eval::metrics::MeshEvaluator;
 /// let mesh = bfg_mesh::shapes::tetrahedron();
 /// let humans = vec![vec![0, 0, 1, 1], vec![0, 1, 1, 1]];
 /// let ev = MeshEvaluator::with_humans(&mesh, &humans);
@@ -380,7 +380,7 @@ impl MeshEvaluator {
     ///
     /// ```
     /// let mesh = bfg_mesh::shapes::tetrahedron();
-    /// let ev = bfg_mesh::eval::MeshEvaluator::new(&mesh);
+    /// let ev = bfg_eval::metrics::MeshEvaluator::new(&mesh);
     /// let s = ev.score(&[0, 0, 0, 0], &[0, 0, 1, 1]);
     /// assert_eq!((s.cd, s.rm), (None, 0.0)); // one segment: nothing is missed, no cut
     /// ```
@@ -403,7 +403,7 @@ impl MeshEvaluator {
     /// If a slice does not have one label per face.
     ///
     /// ```
-    /// use bfg_mesh::eval::MeshEvaluator;
+    /// use bfg_eval::metrics::MeshEvaluator;
     /// let mesh = bfg_mesh::shapes::tetrahedron();
     /// let humans = vec![vec![0, 0, 1, 1]];
     /// let ev = MeshEvaluator::with_humans(&mesh, &humans);
@@ -471,7 +471,7 @@ pub struct Aggregate {
 /// are over defined values only. Cost O(m log m) for `m` meshes.
 ///
 /// ```
-/// use bfg_mesh::eval::{aggregate, Scores};
+/// use bfg_eval::metrics::{aggregate, Scores};
 /// let s = |hd| Scores { cd: None, hd, rm: 0.0, rf: 0.0, ri: 0.0, gce: 0.0, lce: 0.0 };
 /// let agg = aggregate(&[("Cup", s(0.2)), ("Ant", s(0.4)), ("Ant", s(0.6))]);
 /// assert_eq!(agg.classes[0].class, "Ant");

@@ -1,0 +1,19 @@
+//! Benchmarks of [`bfg`]: everything that scores the library rather than
+//! serves its users.
+//!
+//! - [`metrics`]: the Princeton benchmark's segmentation metrics (Cut
+//!   Discrepancy, Hamming, Rand index, GCE/LCE) and their aggregation.
+//! - [`inside`]: the exact inside test of closed meshes that scores
+//!   curve-skeletons (Table 6.1).
+//! - [`psb`]: the Princeton segmentation benchmark run of the dissertation's
+//!   Chapter 6 (`bfg psb-bench`): data layout, variants, tables, skeleton
+//!   measures, gallery.
+//! - [`charts`]: dependency-free SVG bar charts.
+//! - [`data`]: where benchmark data is found.
+#![deny(missing_docs)]
+
+pub mod charts;
+pub mod data;
+pub mod inside;
+pub mod metrics;
+pub mod psb;
