@@ -503,10 +503,10 @@ proptest! {
             prop_assert!((0.0..=1.0).contains(&x));
         }
         prop_assert!(s.lce <= s.gce + 1e-12);
-        prop_assert!(s.cd.map_or(true, |c| c >= 0.0));
+        prop_assert!(s.cd.is_none_or(|c| c >= 0.0));
         let same = score(&mesh, &s1, &s1);
         prop_assert_eq!((same.hd, same.ri, same.gce, same.lce), (0.0, 0.0, 0.0, 0.0));
-        prop_assert!(same.cd.map_or(true, |c| c == 0.0));
+        prop_assert!(same.cd.is_none_or(|c| c == 0.0));
     }
 
     #[test]
