@@ -74,14 +74,8 @@ fn bench_read(c: &mut Criterion) {
     std::fs::write(&off, off_text(&mesh)).unwrap();
     std::fs::write(&ply, ply_bytes(&mesh)).unwrap();
     // The files must read back to the generated mesh.
-    assert!(
-        read_off(open(&off), &off).unwrap() == mesh,
-        "OFF round trip"
-    );
-    assert!(
-        read_ply(open(&ply), &ply).unwrap() == mesh,
-        "PLY round trip"
-    );
+    assert!(read_off(open(&off)).unwrap() == mesh, "OFF round trip");
+    assert!(read_ply(open(&ply)).unwrap() == mesh, "PLY round trip");
 
     let mut g = c.benchmark_group("read_1M_vertex_torus");
     g.sample_size(10)
@@ -89,10 +83,10 @@ fn bench_read(c: &mut Criterion) {
         .measurement_time(Duration::from_secs(6))
         .throughput(Throughput::Elements(elements));
     g.bench_function("off_ascii", |b| {
-        b.iter(|| black_box(read_off(open(&off), &off).unwrap()))
+        b.iter(|| black_box(read_off(open(&off)).unwrap()))
     });
     g.bench_function("ply_binary_le", |b| {
-        b.iter(|| black_box(read_ply(open(&ply), &ply).unwrap()))
+        b.iter(|| black_box(read_ply(open(&ply)).unwrap()))
     });
     g.finish();
     // Criterion measures wall time, which on a loaded machine includes time
@@ -100,9 +94,9 @@ fn bench_read(c: &mut Criterion) {
     for (name, read) in [
         (
             "off_ascii",
-            &(|| read_off(open(&off), &off).unwrap()) as &dyn Fn() -> TriMesh,
+            &(|| read_off(open(&off)).unwrap()) as &dyn Fn() -> TriMesh,
         ),
-        ("ply_binary_le", &|| read_ply(open(&ply), &ply).unwrap()),
+        ("ply_binary_le", &|| read_ply(open(&ply)).unwrap()),
     ] {
         let runs = 5;
         if let Some(t0) = thread_cpu_ns() {

@@ -34,7 +34,8 @@ fn read_humans(root: &Path, id: u32, faces: usize) -> Result<Vec<Vec<u32>>, Stri
         .iter()
         .map(|(_, p)| {
             let f = std::fs::File::open(p).map_err(|e| format!("{}: {e}", p.display()))?;
-            read_seg(std::io::BufReader::new(f), p, Some(faces)).map_err(|e| e.to_string())
+            read_seg(std::io::BufReader::new(f), Some(faces))
+                .map_err(|e| e.with_path(p).to_string())
         })
         .collect()
 }

@@ -55,11 +55,11 @@ fn human_segmentations_read_and_round_trip() {
         for seg in std::fs::read_dir(&dir).unwrap() {
             let path = seg.unwrap().path();
             let f = std::fs::File::open(&path).unwrap();
-            let labels = read_seg(io::BufReader::new(f), &path, Some(faces))
-                .unwrap_or_else(|e| panic!("{e}"));
+            let labels = read_seg(io::BufReader::new(f), Some(faces))
+                .unwrap_or_else(|e| panic!("{}", e.with_path(&path)));
             let mut out = Vec::new();
             write_seg(&mut out, &labels).unwrap();
-            assert_eq!(read_seg(&out[..], &path, Some(faces)).unwrap(), labels);
+            assert_eq!(read_seg(&out[..], Some(faces)).unwrap(), labels);
             files += 1;
         }
     }

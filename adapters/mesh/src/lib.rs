@@ -16,7 +16,7 @@ pub mod shapes;
 pub mod write;
 
 pub use dual::{dual_graph, DualKind};
-pub use error::{Location, MeshError};
+pub use error::{Location, MeshError, MeshErrorKind};
 pub use mesh::TriMesh;
 pub use read::{read_mesh, ReadOptions};
 pub use report::{report, MeshReport};

@@ -2,6 +2,8 @@
 
 use bfg::{Csr, Geometry, Graph};
 
+use crate::{MeshError, MeshErrorKind};
+
 /// A triangle mesh: `f64` positions and `u32` corner indices.
 ///
 /// Any triangle soup is accepted; [`crate::report::MeshReport`] says what it is
@@ -18,36 +20,39 @@ pub struct TriMesh {
 }
 
 impl TriMesh {
-    /// A mesh from positions and triangles, checking that every index is in
-    /// range and every coordinate finite.
+    /// The most vertices a mesh may have: `u32::MAX - 1`, so that every
+    /// vertex id fits in a `u32` and `u32::MAX` stays free as
+    /// [`bfg::NONE`] in the graphs built from the mesh.
+    pub const MAX_VERTICES: usize = u32::MAX as usize - 1;
+
+    /// The most triangles a mesh may have: `u32::MAX - 1`, so that face ids
+    /// fit in a `u32` (the vertices of the [`crate::dual_graph`]).
+    pub const MAX_FACES: usize = u32::MAX as usize - 1;
+
+    /// A mesh from positions and triangles, checking that every coordinate
+    /// is finite, every index is in range and the counts are at most
+    /// [`TriMesh::MAX_VERTICES`] and [`TriMesh::MAX_FACES`]. Cost O(V + F).
     ///
     /// # Errors
-    /// A message naming the first bad triangle or vertex.
+    /// A [`MeshError`] without a path or location naming the first bad
+    /// vertex ([`MeshErrorKind::NonFiniteCoordinate`]) or triangle
+    /// ([`MeshErrorKind::IndexOutOfRange`]), or the count that is too large
+    /// ([`MeshErrorKind::TooLarge`]).
     ///
     /// ```
-    /// let m = bfg_mesh::TriMesh::new(
+    /// use bfg_mesh::{MeshErrorKind, TriMesh};
+    /// let m = TriMesh::new(
     ///     vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
     ///     vec![[0, 1, 2]],
     /// ).unwrap();
     /// assert_eq!(m.vertex_count(), 3);
-    /// assert!(bfg_mesh::TriMesh::new(vec![[0.0; 3]], vec![[0, 1, 2]]).is_err());
+    /// let err = TriMesh::new(vec![[0.0; 3]], vec![[0, 1, 2]]).unwrap_err();
+    /// assert_eq!(err.kind(), MeshErrorKind::IndexOutOfRange);
+    /// let err = TriMesh::new(vec![[f64::NAN, 0.0, 0.0]], vec![]).unwrap_err();
+    /// assert_eq!(err.to_string(), "vertex 0 has a non-finite coordinate");
     /// ```
-    pub fn new(positions: Vec<[f64; 3]>, triangles: Vec<[u32; 3]>) -> Result<TriMesh, String> {
-        if let Some(v) = positions
-            .iter()
-            .position(|p| p.iter().any(|c| !c.is_finite()))
-        {
-            return Err(format!("vertex {v} has a non-finite coordinate"));
-        }
-        let n = positions.len();
-        if let Some(f) = triangles
-            .iter()
-            .position(|t| t.iter().any(|&i| i as usize >= n))
-        {
-            return Err(format!(
-                "triangle {f} has a corner index out of range (the mesh has {n} vertices)"
-            ));
-        }
+    pub fn new(positions: Vec<[f64; 3]>, triangles: Vec<[u32; 3]>) -> Result<TriMesh, MeshError> {
+        check(&positions, &triangles)?;
         Ok(TriMesh {
             positions,
             triangles,
@@ -134,6 +139,52 @@ impl TriMesh {
             None => 0.0,
         }
     }
+}
+
+/// Checks the [`TriMesh`] invariants: counts within the limits, finite
+/// coordinates, indices in range. O(V + F).
+fn check(positions: &[[f64; 3]], triangles: &[[u32; 3]]) -> Result<(), MeshError> {
+    let err = |kind, msg: String| Err(MeshError::new(kind, None, msg));
+    if positions.len() > TriMesh::MAX_VERTICES {
+        return err(
+            MeshErrorKind::TooLarge,
+            format!(
+                "{} vertices: at most {} are supported",
+                positions.len(),
+                TriMesh::MAX_VERTICES
+            ),
+        );
+    }
+    if triangles.len() > TriMesh::MAX_FACES {
+        return err(
+            MeshErrorKind::TooLarge,
+            format!(
+                "{} triangles: at most {} are supported",
+                triangles.len(),
+                TriMesh::MAX_FACES
+            ),
+        );
+    }
+    if let Some(v) = positions
+        .iter()
+        .position(|p| p.iter().any(|c| !c.is_finite()))
+    {
+        return err(
+            MeshErrorKind::NonFiniteCoordinate,
+            format!("vertex {v} has a non-finite coordinate"),
+        );
+    }
+    let n = positions.len();
+    if let Some(f) = triangles
+        .iter()
+        .position(|t| t.iter().any(|&i| i as usize >= n))
+    {
+        return err(
+            MeshErrorKind::IndexOutOfRange,
+            format!("triangle {f} has a corner index out of range (the mesh has {n} vertices)"),
+        );
+    }
+    Ok(())
 }
 
 impl Geometry for TriMesh {

@@ -207,7 +207,7 @@ impl Dataset {
                 let f = std::fs::File::open(p)
                     .map_err(|e| BenchError::new(format!("{}: cannot open: {e}", p.display())))?;
                 let r = std::io::BufReader::with_capacity(1 << 16, f);
-                Ok(read_seg(r, p, Some(faces))?)
+                Ok(read_seg(r, Some(faces)).map_err(|e| e.with_path(p))?)
             })
             .collect()
     }

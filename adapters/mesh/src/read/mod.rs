@@ -2,14 +2,16 @@
 //!
 //! [`read_mesh`] picks the reader from the file extension; the per-format
 //! functions ([`read_off`], [`read_obj`], [`read_ply`], [`read_stl`]) read from
-//! any [`BufRead`] (the `path` they take is only used in error messages).
+//! any [`BufRead`] and know no path: their errors name the line or byte, and
+//! [`read_mesh`] adds the path (callers that open files themselves can do the
+//! same with [`MeshError::with_path`]).
 //!
 //! Every reader guarantees the [`TriMesh`] invariants (indices in range,
 //! finite coordinates), fan-triangulates polygons `(v0, v1, v2, v3, …)` into
 //! `(v0, v1, v2), (v0, v2, v3), …`, keeps the file's vertex order, and returns
-//! a [`MeshError`] — naming the file, the line (text formats) or byte offset
-//! (binary formats) and what was expected — for any malformed input, instead
-//! of panicking. Counts from file headers are never trusted for allocation:
+//! a [`MeshError`] — its [`kind`](MeshError::kind), the line (text formats)
+//! or byte offset (binary formats) and what was expected — for any malformed
+//! input, instead of panicking. Counts from file headers are never trusted for allocation:
 //! capacities taken from headers are capped at 2^16 elements, so a header
 //! claiming 10^12 vertices fails quickly with "file ends after N of
 //! 1000000000000 vertices" instead of allocating.
@@ -18,7 +20,7 @@ use std::fs::File;
 use std::io::{self, BufRead, BufReader};
 use std::path::Path;
 
-use crate::{Location, MeshError, TriMesh};
+use crate::{Location, MeshError, MeshErrorKind, TriMesh};
 
 mod obj;
 mod off;
@@ -53,9 +55,10 @@ pub const SUPPORTED_EXTENSIONS: [&str; 4] = ["off", "obj", "ply", "stl"];
 /// O(V log V) when welding).
 ///
 /// # Errors
-/// A [`MeshError`] if the file cannot be opened, its extension is not one of
-/// the supported ones (the message lists them), or the contents are malformed
-/// (see the format readers).
+/// A [`MeshError`] naming `path`: of kind [`MeshErrorKind::Io`] if the file
+/// cannot be opened or read, [`MeshErrorKind::UnsupportedFormat`] if its
+/// extension is not one of the supported ones (the message lists them), or
+/// the kind the format reader reports for malformed contents.
 ///
 /// ```
 /// use bfg_mesh::read::{read_mesh, ReadOptions};
@@ -64,6 +67,8 @@ pub const SUPPORTED_EXTENSIONS: [&str; 4] = ["off", "obj", "ply", "stl"];
 /// let mesh = read_mesh(&path, &ReadOptions::default()).unwrap();
 /// assert_eq!(mesh.triangles, vec![[0, 1, 2], [0, 2, 3]]);
 /// let err = read_mesh(Path::new("shape.xyz"), &ReadOptions::default()).unwrap_err();
+/// assert_eq!(err.kind(), bfg_mesh::MeshErrorKind::UnsupportedFormat);
+/// assert!(err.to_string().starts_with("shape.xyz: "));
 /// assert!(err.to_string().contains(".off, .obj, .ply, .stl"));
 /// # use std::path::Path;
 /// # std::fs::remove_file(&path).ok();
@@ -81,20 +86,27 @@ pub fn read_mesh(path: &Path, opts: &ReadOptions) -> Result<TriMesh, MeshError> 
             format!("extension '.{ext}'")
         };
         return Err(MeshError::new(
-            path,
-            Location::File,
+            MeshErrorKind::UnsupportedFormat,
+            None,
             format!("cannot read a mesh from a file with {found}: expected one of .off, .obj, .ply, .stl"),
-        ));
+        )
+        .with_path(path));
     }
-    let file = File::open(path).map_err(|e| MeshError::io(path, e))?;
+    let file = File::open(path).map_err(|e| MeshError::io(e).with_path(path))?;
     let reader = BufReader::with_capacity(1 << 16, file);
     let mesh = match ext.as_str() {
-        "off" => read_off(reader, path)?,
-        "obj" => read_obj(reader, path)?,
-        "ply" => read_ply(reader, path)?,
-        _ => return read_stl(reader, path),
-    };
-    Ok(if opts.weld { weld(&mesh).0 } else { mesh })
+        "off" => read_off(reader),
+        "obj" => read_obj(reader),
+        "ply" => read_ply(reader),
+        _ => read_stl(reader),
+    }
+    .map_err(|e| e.with_path(path))?;
+    // STL is welded by its reader already.
+    Ok(if opts.weld && ext != "stl" {
+        weld(&mesh).0
+    } else {
+        mesh
+    })
 }
 
 /// Largest capacity reserved from a count found in a file header.
@@ -116,14 +128,26 @@ pub(crate) fn show(token: &[u8]) -> String {
     }
 }
 
-/// An I/O error at a known place in the file.
-pub(crate) fn io_error(path: &Path, location: Location, err: io::Error) -> MeshError {
-    MeshError {
-        path: path.to_path_buf(),
-        location,
-        message: format!("read error: {err}"),
-        source: Some(err),
-    }
+/// An I/O error while reading, at a known place in the file: "read error:
+/// …", with `err` as the source.
+pub(crate) fn read_error(location: Location, err: io::Error) -> MeshError {
+    MeshError::new(
+        MeshErrorKind::Io,
+        Some(location),
+        format!("read error: {err}"),
+    )
+    .with_source(err)
+}
+
+/// The error for a vertex beyond [`TriMesh::MAX_VERTICES`]: kind and message.
+pub(crate) fn too_many_vertices() -> (MeshErrorKind, String) {
+    (
+        MeshErrorKind::TooLarge,
+        format!(
+            "more than {} vertices are not supported",
+            TriMesh::MAX_VERTICES
+        ),
+    )
 }
 
 /// Whitespace-separated tokens of a line.
@@ -289,11 +313,13 @@ mod tests {
     #[test]
     fn unknown_extension_lists_supported_ones() {
         let e = read_mesh(Path::new("x/mesh.3ds"), &ReadOptions::default()).unwrap_err();
-        assert_eq!(e.location, Location::File);
-        assert!(e.message.contains("'.3ds'"), "{e}");
-        assert!(e.message.contains(".off, .obj, .ply, .stl"), "{e}");
+        assert_eq!(e.location(), None);
+        assert_eq!(e.kind(), MeshErrorKind::UnsupportedFormat);
+        assert_eq!(e.path(), Some(Path::new("x/mesh.3ds")));
+        assert!(e.message().contains("'.3ds'"), "{e}");
+        assert!(e.message().contains(".off, .obj, .ply, .stl"), "{e}");
         let e = read_mesh(Path::new("x/mesh"), &ReadOptions::default()).unwrap_err();
-        assert!(e.message.contains("no extension"), "{e}");
+        assert!(e.message().contains("no extension"), "{e}");
     }
 
     #[test]
@@ -313,7 +339,27 @@ mod tests {
         assert_eq!(welded.vertex_count(), 4);
         assert_eq!(welded.triangles, vec![[0, 1, 2], [1, 3, 2]]);
         let e = read_mesh(&dir.join("missing.ply"), &ReadOptions::default()).unwrap_err();
-        assert!(e.source.is_some());
+        assert_eq!(e.kind(), MeshErrorKind::Io);
+        assert!(std::error::Error::source(&e).is_some());
+        // Errors of the format readers get the path, once.
+        let bad = dir.join("bad.obj");
+        std::fs::write(&bad, "v 0 0 0\nf 1 2 3\n").unwrap();
+        let e = read_mesh(&bad, &ReadOptions::default()).unwrap_err();
+        assert_eq!(e.path(), Some(bad.as_path()));
+        assert_eq!(
+            e.to_string(),
+            format!(
+                "{}:line 2: face 0: vertex index 3 is out of range (the file has 1 vertices)",
+                bad.display()
+            )
+        );
+        let bad = dir.join("bad.stl");
+        std::fs::write(&bad, "").unwrap();
+        let e = read_mesh(&bad, &ReadOptions::default()).unwrap_err();
+        assert_eq!(
+            (e.kind(), e.path()),
+            (MeshErrorKind::Empty, Some(bad.as_path()))
+        );
         std::fs::remove_dir_all(&dir).ok();
     }
 
@@ -322,9 +368,8 @@ mod tests {
         use proptest::prelude::*;
 
         fn all_readers(bytes: &[u8]) {
-            let p = Path::new("fuzz");
             for r in [read_off, read_obj, read_ply, read_stl] {
-                if let Ok(m) = r(bytes, p) {
+                if let Ok(m) = r(bytes) {
                     // Whatever is accepted keeps the TriMesh invariants.
                     let n = m.positions.len();
                     assert!(m.triangles.iter().flatten().all(|&i| (i as usize) < n));
@@ -350,12 +395,11 @@ mod tests {
 
         #[test]
         fn valid_files_are_valid() {
-            let p = Path::new("v");
             let f = valid_files();
-            assert_eq!(read_off(&f[0][..], p).unwrap().face_count(), 3);
-            assert_eq!(read_ply(&f[1][..], p).unwrap().face_count(), 1);
-            assert_eq!(read_ply(&f[2][..], p).unwrap().face_count(), 1);
-            assert_eq!(read_obj(&f[3][..], p).unwrap().face_count(), 2);
+            assert_eq!(read_off(&f[0][..]).unwrap().face_count(), 3);
+            assert_eq!(read_ply(&f[1][..]).unwrap().face_count(), 1);
+            assert_eq!(read_ply(&f[2][..]).unwrap().face_count(), 1);
+            assert_eq!(read_obj(&f[3][..]).unwrap().face_count(), 2);
         }
 
         proptest! {

@@ -15,10 +15,9 @@
 //! it against `tobj` on a file where `tobj` keeps the numbering.
 
 use std::io::BufRead;
-use std::path::Path;
 
-use super::{fan, io_error, parse_f64, show, tokens, Lines};
-use crate::{Location, MeshError, TriMesh};
+use super::{fan, parse_f64, read_error, show, tokens, too_many_vertices, Lines};
+use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 
 /// Reads the vertices (`v`) and faces (`f`) of a Wavefront OBJ file.
 ///
@@ -41,19 +40,21 @@ use crate::{Location, MeshError, TriMesh};
 /// or a malformed, zero or out-of-range index. A positive index that points
 /// past the vertices read so far is allowed if the file defines that vertex
 /// later; if it never does, the error names the face's line. I/O errors
-/// are passed on with their line.
+/// are passed on with their line. [`MeshError::kind`] tells the causes
+/// apart; the error has no path (see [`MeshError::with_path`]).
 ///
 /// ```
-/// use std::path::Path;
 /// let text = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1/1/1 2/2/1 3/3/1 4/4/1\nf -4 -2 -1\n";
-/// let m = bfg_mesh::read::read_obj(text.as_bytes(), Path::new("q.obj")).unwrap();
+/// let m = bfg_mesh::read::read_obj(text.as_bytes()).unwrap();
 /// assert_eq!(m.triangles, vec![[0, 1, 2], [0, 2, 3], [0, 2, 3]]);
-/// let e = bfg_mesh::read::read_obj("v 0 0 0\nf 1 2 3\n".as_bytes(), Path::new("q.obj")).unwrap_err();
-/// assert_eq!(e.to_string(), "q.obj:line 2: face 0: vertex index 3 is out of range (the file has 1 vertices)");
+/// let e = bfg_mesh::read::read_obj("v 0 0 0\nf 1 2 3\n".as_bytes()).unwrap_err();
+/// assert_eq!(e.kind(), bfg_mesh::MeshErrorKind::IndexOutOfRange);
+/// assert_eq!(e.to_string(), "line 2: face 0: vertex index 3 is out of range (the file has 1 vertices)");
 /// ```
-pub fn read_obj(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError> {
+pub fn read_obj(reader: impl BufRead) -> Result<TriMesh, MeshError> {
     let mut lines = Lines::new(reader);
-    let err = |line: usize, msg: String| MeshError::new(path, Location::Line(line), msg);
+    let err =
+        |kind, line: usize, msg: String| MeshError::new(kind, Some(Location::Line(line)), msg);
     let mut positions: Vec<[f64; 3]> = Vec::new();
     let mut triangles: Vec<[u32; 3]> = Vec::new();
     let mut poly: Vec<u32> = Vec::new();
@@ -64,7 +65,7 @@ pub fn read_obj(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
         let before = lines.line;
         let Some((ln, l)) = lines
             .next_content(b'#')
-            .map_err(|e| io_error(path, Location::Line(before + 1), e))?
+            .map_err(|e| read_error(Location::Line(before + 1), e))?
         else {
             break;
         };
@@ -76,6 +77,7 @@ pub fn read_obj(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
                 for (k, c) in p.iter_mut().enumerate() {
                     let Some(tok) = t.next() else {
                         return Err(err(
+                            Kind::CountMismatch,
                             ln,
                             format!("vertex {i}: expected 3 coordinates, found {k}"),
                         ));
@@ -84,6 +86,7 @@ pub fn read_obj(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
                         Some(x) if x.is_finite() => x,
                         Some(_) => {
                             return Err(err(
+                                Kind::NonFiniteCoordinate,
                                 ln,
                                 format!(
                                     "vertex {i}: coordinate '{}' is not finite (expected a finite number)",
@@ -93,17 +96,16 @@ pub fn read_obj(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
                         }
                         None => {
                             return Err(err(
+                                Kind::InvalidNumber,
                                 ln,
                                 format!("vertex {i}: expected a number, found '{}'", show(tok)),
                             ))
                         }
                     };
                 }
-                if i == u32::MAX as usize {
-                    return Err(err(
-                        ln,
-                        format!("more than {} vertices are not supported", u32::MAX),
-                    ));
+                if i == TriMesh::MAX_VERTICES {
+                    let (kind, msg) = too_many_vertices();
+                    return Err(err(kind, ln, msg));
                 }
                 positions.push(p);
             }
@@ -114,13 +116,18 @@ pub fn read_obj(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
                 for corner in t {
                     let v = corner.split(|&b| b == b'/').next().unwrap_or_default();
                     let bad = |what: &str| {
-                        err(ln, format!("face {face}: vertex index {} {what}", show(v)))
+                        err(
+                            Kind::IndexOutOfRange,
+                            ln,
+                            format!("face {face}: vertex index {} {what}", show(v)),
+                        )
                     };
                     let Some(k) = std::str::from_utf8(v)
                         .ok()
                         .and_then(|s| s.parse::<i64>().ok())
                     else {
                         return Err(err(
+                            Kind::InvalidNumber,
                             ln,
                             format!(
                                 "face {face}: expected a vertex index ('v', 'v/vt', 'v//vn' or 'v/vt/vn'), found '{}'",
@@ -150,6 +157,7 @@ pub fn read_obj(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
                 }
                 if poly.len() < 3 {
                     return Err(err(
+                        Kind::CountMismatch,
                         ln,
                         format!(
                             "face {face} has {} vertices: expected at least 3",
@@ -169,12 +177,14 @@ pub fn read_obj(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
     let nv = positions.len() as u64;
     if nv == 0 {
         return Err(err(
+            Kind::Empty,
             lines.line,
             "no vertices: expected 'v x y z' lines in an OBJ file".into(),
         ));
     }
     if let Some(&(ln, f, max)) = forward.iter().find(|x| x.2 >= nv) {
         return Err(err(
+            Kind::IndexOutOfRange,
             ln,
             format!(
                 "face {f}: vertex index {} is out of range (the file has {nv} vertices)",
@@ -193,12 +203,33 @@ mod tests {
     use super::*;
 
     fn obj(text: &str) -> Result<TriMesh, MeshError> {
-        read_obj(text.as_bytes(), Path::new("m.obj"))
+        read_obj(text.as_bytes())
     }
 
     fn obj_err(text: &str) -> (Location, String) {
         let e = obj(text).expect_err("should fail");
-        (e.location, e.message)
+        assert_eq!(e.path(), None);
+        (e.location().expect("a line"), e.message().to_string())
+    }
+
+    #[test]
+    fn error_kinds() {
+        let v3 = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+        for (text, k) in [
+            ("", Kind::Empty),
+            ("vt 0 0\n", Kind::Empty),
+            ("v 0 0\n", Kind::CountMismatch),
+            ("v 0 x 0\n", Kind::InvalidNumber),
+            ("v 0 nan 0\n", Kind::NonFiniteCoordinate),
+            (&format!("{v3}f 1 2\n"), Kind::CountMismatch),
+            (&format!("{v3}f 1 a 3\n"), Kind::InvalidNumber),
+            (&format!("{v3}f 0 1 2\n"), Kind::IndexOutOfRange),
+            (&format!("{v3}f 1 2 -4\n"), Kind::IndexOutOfRange),
+            (&format!("{v3}f 1 2 4\n"), Kind::IndexOutOfRange),
+            (&format!("{v3}f 1 2 99999999999\n"), Kind::IndexOutOfRange),
+        ] {
+            assert_eq!(obj(text).unwrap_err().kind(), k, "{text:?}");
+        }
     }
 
     #[test]
@@ -298,7 +329,7 @@ mod tests {
             "no vertices: expected 'v x y z' lines in an OBJ file"
         );
         let bytes: Vec<u8> = (0..=255u8).rev().cycle().take(3000).collect();
-        let e = read_obj(&bytes[..], Path::new("g.obj")).unwrap_err();
-        assert!(e.message.contains("no vertices"), "{e}");
+        let e = read_obj(&bytes[..]).unwrap_err();
+        assert!(e.message().contains("no vertices"), "{e}");
     }
 }

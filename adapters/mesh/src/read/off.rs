@@ -1,10 +1,11 @@
 //! The OFF (Object File Format) reader.
 
 use std::io::BufRead;
-use std::path::Path;
 
-use super::{cap, fan, io_error, parse_f64, parse_int, show, tokens, Int, Lines};
-use crate::{Location, MeshError, TriMesh};
+use super::{
+    cap, fan, parse_f64, parse_int, read_error, show, tokens, too_many_vertices, Int, Lines,
+};
+use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 
 /// Reads an OFF mesh.
 ///
@@ -27,45 +28,49 @@ use crate::{Location, MeshError, TriMesh};
 /// three numbers or a non-finite coordinate, a face with fewer than three
 /// vertices, a non-numeric, negative or out-of-range index, or a file that
 /// ends early ("file ends after N of M vertices/faces"). I/O errors are
-/// passed on with their line.
+/// passed on with their line. [`MeshError::kind`] tells the causes apart;
+/// the error has no path (see [`MeshError::with_path`]).
 ///
 /// ```
-/// use std::path::Path;
 /// let text = "COFF # coloured\n4 1 0\n0 0 0 255 0 0\n1 0 0 255 0 0\n1 1 0 0 255 0\n0 1 0 0 0 255\n4 0 1 2 3\n";
-/// let m = bfg_mesh::read::read_off(text.as_bytes(), Path::new("quad.off")).unwrap();
+/// let m = bfg_mesh::read::read_off(text.as_bytes()).unwrap();
 /// assert_eq!(m.positions[2], [1.0, 1.0, 0.0]);
 /// assert_eq!(m.triangles, vec![[0, 1, 2], [0, 2, 3]]);
-/// let err = bfg_mesh::read::read_off("OFF\n3 1 0\n0 0 0\n".as_bytes(), Path::new("t.off")).unwrap_err();
-/// assert_eq!(err.to_string(), "t.off:line 3: file ends after 1 of 3 vertices");
+/// let err = bfg_mesh::read::read_off("OFF\n3 1 0\n0 0 0\n".as_bytes()).unwrap_err();
+/// assert_eq!(err.kind(), bfg_mesh::MeshErrorKind::UnexpectedEof);
+/// assert_eq!(err.to_string(), "line 3: file ends after 1 of 3 vertices");
 /// ```
-pub fn read_off(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError> {
+pub fn read_off(reader: impl BufRead) -> Result<TriMesh, MeshError> {
     let mut lines = Lines::new(reader);
-    let err = |line: usize, msg: String| MeshError::new(path, Location::Line(line), msg);
+    let err =
+        |kind, line: usize, msg: String| MeshError::new(kind, Some(Location::Line(line)), msg);
     macro_rules! next {
         () => {{
             let line = lines.line;
             lines
                 .next_content(b'#')
-                .map_err(|e| io_error(path, Location::Line(line + 1), e))?
+                .map_err(|e| read_error(Location::Line(line + 1), e))?
         }};
     }
 
     // Header keyword, maybe followed by the counts.
     let Some((ln, first)) = next!() else {
         return Err(err(
+            Kind::Empty,
             0,
             "empty file: expected an OFF header ('OFF', 'COFF', 'NOFF', …)".into(),
         ));
     };
     let mut toks = tokens(first);
     let keyword = toks.next().unwrap_or_default();
-    let dims_follow = parse_keyword(keyword).map_err(|m| err(ln, m))?;
+    let dims_follow = parse_keyword(keyword).map_err(|(kind, m)| err(kind, ln, m))?;
     let mut counts: Vec<Vec<u8>> = toks.map(<[u8]>::to_vec).collect();
     if counts
         .first()
         .is_some_and(|t| t.eq_ignore_ascii_case(b"BINARY"))
     {
         return Err(err(
+            Kind::UnsupportedFormat,
             ln,
             "binary OFF is not supported: expected an ASCII OFF file".into(),
         ));
@@ -78,6 +83,7 @@ pub fn read_off(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
             let d = counts.remove(0);
             if !matches!(parse_int(&d), Int::Ok(3)) {
                 return Err(err(
+                    Kind::UnsupportedFormat,
                     count_line,
                     format!("nOFF dimension must be 3, found '{}'", show(&d)),
                 ));
@@ -89,6 +95,7 @@ pub fn read_off(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
         }
         let Some((ln, l)) = next!() else {
             return Err(err(
+                Kind::UnexpectedEof,
                 lines.line,
                 "file ends in the header: expected the counts 'V F E'".into(),
             ));
@@ -98,6 +105,7 @@ pub fn read_off(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
     }
     if counts.len() < 2 {
         return Err(err(
+            Kind::InvalidHeader,
             count_line,
             format!(
                 "expected the counts 'V F E' (vertices, faces, edges), found {} value(s)",
@@ -108,6 +116,7 @@ pub fn read_off(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
     let count = |k: usize, what: &str| match parse_int(&counts[k]) {
         Int::Ok(n) => Ok(n),
         _ => Err(err(
+            Kind::InvalidHeader,
             count_line,
             format!(
                 "the {what} count must be a non-negative integer, found '{}'",
@@ -125,6 +134,7 @@ pub fn read_off(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
     for i in 0..nv {
         let Some((ln, l)) = next!() else {
             return Err(err(
+                Kind::UnexpectedEof,
                 lines.line,
                 format!("file ends after {i} of {nv} vertices"),
             ));
@@ -134,18 +144,21 @@ pub fn read_off(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
         for (k, c) in p.iter_mut().enumerate() {
             let Some(tok) = t.next() else {
                 return Err(err(
+                    Kind::CountMismatch,
                     ln,
                     format!("vertex {i}: expected 3 coordinates, found {k}"),
                 ));
             };
             let Some(x) = parse_f64(tok) else {
                 return Err(err(
+                    Kind::InvalidNumber,
                     ln,
                     format!("vertex {i}: expected a number, found '{}'", show(tok)),
                 ));
             };
             if !x.is_finite() {
                 return Err(err(
+                    Kind::NonFiniteCoordinate,
                     ln,
                     format!(
                         "vertex {i}: coordinate '{}' is not finite (expected a finite number)",
@@ -155,11 +168,9 @@ pub fn read_off(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
             }
             *c = x;
         }
-        if positions.len() == u32::MAX as usize {
-            return Err(err(
-                ln,
-                format!("more than {} vertices are not supported", u32::MAX),
-            ));
+        if positions.len() == TriMesh::MAX_VERTICES {
+            let (kind, msg) = too_many_vertices();
+            return Err(err(kind, ln, msg));
         }
         positions.push(p);
     }
@@ -169,6 +180,7 @@ pub fn read_off(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
     for j in 0..nf {
         let Some((ln, l)) = next!() else {
             return Err(err(
+                Kind::UnexpectedEof,
                 lines.line,
                 format!("file ends after {j} of {nf} faces"),
             ));
@@ -179,12 +191,14 @@ pub fn read_off(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
             Int::Ok(n) if n >= 3 => n,
             Int::Ok(n) => {
                 return Err(err(
+                    Kind::CountMismatch,
                     ln,
                     format!("face {j} has {n} vertices: expected at least 3"),
                 ))
             }
             _ => {
                 return Err(err(
+                    Kind::InvalidNumber,
                     ln,
                     format!(
                         "face {j}: expected the number of its vertices, found '{}'",
@@ -197,6 +211,7 @@ pub fn read_off(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
         for k in 0..n {
             let Some(tok) = t.next() else {
                 return Err(err(
+                    Kind::CountMismatch,
                     ln,
                     format!("face {j}: expected {n} vertex indices, found {k}"),
                 ));
@@ -205,6 +220,7 @@ pub fn read_off(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
                 Int::Ok(v) if v < nv => v as u32,
                 Int::Ok(_) | Int::Negative => {
                     return Err(err(
+                        Kind::IndexOutOfRange,
                         ln,
                         format!(
                             "face {j}: vertex index {} is out of range (expected 0..{nv})",
@@ -214,6 +230,7 @@ pub fn read_off(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
                 }
                 Int::Bad => {
                     return Err(err(
+                        Kind::InvalidNumber,
                         ln,
                         format!("face {j}: expected a vertex index, found '{}'", show(tok)),
                     ))
@@ -231,12 +248,13 @@ pub fn read_off(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
 
 /// Checks an OFF header keyword `[ST][C][N][4][n]OFF`; returns whether a
 /// dimension value follows (`nOFF`).
-fn parse_keyword(kw: &[u8]) -> Result<bool, String> {
+fn parse_keyword(kw: &[u8]) -> Result<bool, (Kind, String)> {
     let bad = || {
-        format!(
+        let m = format!(
             "expected an OFF header keyword ('OFF', 'COFF', 'NOFF', 'CNOFF', 'STOFF', …), found '{}'",
             show(kw)
-        )
+        );
+        (Kind::InvalidHeader, m)
     };
     let Some(mut rest) = kw.strip_suffix(b"OFF") else {
         return Err(bad());
@@ -247,9 +265,10 @@ fn parse_keyword(kw: &[u8]) -> Result<bool, String> {
     match rest {
         b"" => Ok(false),
         b"n" => Ok(true),
-        b"4" | b"4n" => {
-            Err("4-dimensional OFF (4OFF) is not supported: expected 3D vertices".into())
-        }
+        b"4" | b"4n" => Err((
+            Kind::UnsupportedFormat,
+            "4-dimensional OFF (4OFF) is not supported: expected 3D vertices".into(),
+        )),
         _ => Err(bad()),
     }
 }
@@ -259,12 +278,45 @@ mod tests {
     use super::*;
 
     fn off(text: &str) -> Result<TriMesh, MeshError> {
-        read_off(text.as_bytes(), Path::new("m.off"))
+        read_off(text.as_bytes())
     }
 
     fn off_err(text: &str) -> (Location, String) {
         let e = off(text).expect_err("should fail");
-        (e.location, e.message)
+        assert_eq!(e.path(), None);
+        (e.location().expect("a line"), e.message().to_string())
+    }
+
+    fn kind(text: &str) -> Kind {
+        off(text).expect_err("should fail").kind()
+    }
+
+    #[test]
+    fn error_kinds() {
+        let v3 = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n";
+        for (text, k) in [
+            ("", Kind::Empty),
+            ("PLY\n", Kind::InvalidHeader),
+            ("OFF\n3\n", Kind::InvalidHeader),
+            ("OFF\n-3 1 0\n", Kind::InvalidHeader),
+            ("4OFF\n", Kind::UnsupportedFormat),
+            ("OFF BINARY\n", Kind::UnsupportedFormat),
+            ("nOFF 4 3 1 0\n", Kind::UnsupportedFormat),
+            ("OFF\n", Kind::UnexpectedEof),
+            ("OFF\n3 1 0\n0 0 0\n", Kind::UnexpectedEof),
+            ("OFF\n3 1 0\n0 0 0\n1 0\n", Kind::CountMismatch),
+            ("OFF\n3 1 0\n0 zz 0\n", Kind::InvalidNumber),
+            ("OFF\n3 1 0\n0 inf 0\n", Kind::NonFiniteCoordinate),
+            (v3, Kind::UnexpectedEof),
+            (&format!("{v3}2 0 1\n"), Kind::CountMismatch),
+            (&format!("{v3}3 0 1\n"), Kind::CountMismatch),
+            (&format!("{v3}x 0 1 2\n"), Kind::InvalidNumber),
+            (&format!("{v3}3 0 a 2\n"), Kind::InvalidNumber),
+            (&format!("{v3}3 0 1 3\n"), Kind::IndexOutOfRange),
+            (&format!("{v3}3 0 -1 2\n"), Kind::IndexOutOfRange),
+        ] {
+            assert_eq!(kind(text), k, "{text:?}");
+        }
     }
 
     #[test]
@@ -399,9 +451,12 @@ mod tests {
     #[test]
     fn garbage_bytes() {
         let bytes: Vec<u8> = (0..=255u8).cycle().take(2000).collect();
-        let e = read_off(&bytes[..], Path::new("g.off")).unwrap_err();
-        assert!(e.message.contains("expected an OFF header keyword"), "{e}");
-        let e = read_off(&b"OFF\n3 1 0\n\xff\xfe 0 0\n"[..], Path::new("g.off")).unwrap_err();
-        assert_eq!(e.location, Location::Line(3));
+        let e = read_off(&bytes[..]).unwrap_err();
+        assert!(
+            e.message().contains("expected an OFF header keyword"),
+            "{e}"
+        );
+        let e = read_off(&b"OFF\n3 1 0\n\xff\xfe 0 0\n"[..]).unwrap_err();
+        assert_eq!(e.location(), Some(Location::Line(3)));
     }
 }

@@ -23,7 +23,6 @@
 //! where parsing the text dominates anyway.
 
 use std::io::{self, BufRead, Read};
-use std::path::Path;
 
 use ply_rs_bw::parser::{Parser, Reader};
 use ply_rs_bw::ply::{
@@ -31,8 +30,8 @@ use ply_rs_bw::ply::{
     ScalarType,
 };
 
-use super::{cap, fan, io_error, Lines};
-use crate::{Location, MeshError, TriMesh};
+use super::{cap, fan, read_error, too_many_vertices, Lines};
+use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 
 /// Reads a PLY mesh (ASCII, binary little endian or binary big endian).
 ///
@@ -54,18 +53,20 @@ use crate::{Location, MeshError, TriMesh};
 /// non-finite coordinate, or a file that ends early ("file ends after N of M
 /// vertices/faces"). Positions are [`Location::Line`] for the header and
 /// ASCII payloads and [`Location::Byte`] (offset of the record, or of the end
-/// of the file when it is truncated) for binary payloads.
+/// of the file when it is truncated) for binary payloads; errors about the
+/// header as a whole (a missing element or property) have no location.
+/// [`MeshError::kind`] tells the causes apart; the error has no path (see
+/// [`MeshError::with_path`]).
 ///
 /// ```
-/// use std::path::Path;
 /// let text = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n\
 ///             property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n\
 ///             0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n";
-/// let m = bfg_mesh::read::read_ply(text.as_bytes(), Path::new("quad.ply")).unwrap();
+/// let m = bfg_mesh::read::read_ply(text.as_bytes()).unwrap();
 /// assert_eq!(m.positions[1], [1.0, 0.0, 0.0]);
 /// assert_eq!(m.triangles, vec![[0, 1, 2], [0, 2, 3]]);
 /// ```
-pub fn read_ply(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError> {
+pub fn read_ply(reader: impl BufRead) -> Result<TriMesh, MeshError> {
     let mut counted = Counting {
         inner: reader,
         pos: 0,
@@ -74,10 +75,10 @@ pub fn read_ply(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
         let mut pr = Reader::new(&mut counted);
         let header = Parser::<Skip>::new()
             .read_header(&mut pr)
-            .map_err(|e| header_error(path, &e))?;
+            .map_err(|e| header_error(&e))?;
         (header, pr.line())
     };
-    let layout = Layout::new(&header).map_err(|m| MeshError::new(path, Location::File, m))?;
+    let layout = Layout::new(&header).map_err(|m| MeshError::new(Kind::InvalidHeader, None, m))?;
     let mut mesh = TriMesh {
         positions: Vec::new(),
         triangles: Vec::new(),
@@ -86,7 +87,6 @@ pub fn read_ply(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
     match header.encoding {
         Encoding::Ascii => read_ascii(
             &mut counted,
-            path,
             &header,
             &layout,
             first_payload_line,
@@ -97,7 +97,6 @@ pub fn read_ply(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
             let big = header.encoding == Encoding::BinaryBigEndian;
             read_binary(
                 &mut counted,
-                path,
                 &header,
                 &layout,
                 big,
@@ -115,8 +114,8 @@ pub fn read_ply(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
             .position(|t| t.iter().any(|&c| c as usize >= n))
         {
             return Err(MeshError::new(
-                path,
-                Location::File,
+                Kind::IndexOutOfRange,
+                None,
                 format!("triangle {j} has a vertex index out of range (expected 0..{n})"),
             ));
         }
@@ -125,19 +124,23 @@ pub fn read_ply(reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError>
 }
 
 /// A `ply-rs-bw` header error as a [`MeshError`] at its line.
-fn header_error(path: &Path, e: &ply_rs_bw::parser::ParseError) -> MeshError {
+fn header_error(e: &ply_rs_bw::parser::ParseError) -> MeshError {
     let text = e.to_string();
     match e.line() {
         Some(l) => {
             let prefix = format!("Line {l}: ");
             let msg = text.strip_prefix(&prefix).unwrap_or(&text);
             MeshError::new(
-                path,
-                Location::Line(l),
+                Kind::InvalidHeader,
+                Some(Location::Line(l)),
                 format!("invalid PLY header: {msg}"),
             )
         }
-        None => MeshError::new(path, Location::File, format!("invalid PLY header: {text}")),
+        None => MeshError::new(
+            Kind::InvalidHeader,
+            None,
+            format!("invalid PLY header: {text}"),
+        ),
     }
 }
 
@@ -317,17 +320,21 @@ impl PropertyAccess for PlyFace {
     }
 }
 
-/// Checks a face and appends its fan triangulation; the error message.
+/// Checks a face and appends its fan triangulation; the error's kind and
+/// message.
 fn add_face(
     j: u64,
     indices: impl ExactSizeIterator<Item = i64>,
     nv: Option<usize>,
     poly: &mut Vec<u32>,
     out: &mut Vec<[u32; 3]>,
-) -> Result<(), String> {
+) -> Result<(), (Kind, String)> {
     let n = indices.len();
     if n < 3 {
-        return Err(format!("face {j} has {n} vertices: expected at least 3"));
+        return Err((
+            Kind::CountMismatch,
+            format!("face {j} has {n} vertices: expected at least 3"),
+        ));
     }
     poly.clear();
     for i in indices {
@@ -337,8 +344,9 @@ fn add_face(
         };
         if !ok {
             let range = nv.map_or_else(|| "a u32".into(), |nv| format!("0..{nv}"));
-            return Err(format!(
-                "face {j}: vertex index {i} is out of range (expected {range})"
+            return Err((
+                Kind::IndexOutOfRange,
+                format!("face {j}: vertex index {i} is out of range (expected {range})"),
             ));
         }
         poly.push(i as u32);
@@ -347,13 +355,17 @@ fn add_face(
     Ok(())
 }
 
-fn check_vertex(i: u64, p: &[f64; 3]) -> Result<(), String> {
+/// Checks that vertex `i` is finite; the error's kind and message.
+fn check_vertex(i: u64, p: &[f64; 3]) -> Result<(), (Kind, String)> {
     match p.iter().position(|c| !c.is_finite()) {
         None => Ok(()),
-        Some(k) => Err(format!(
-            "vertex {i}: coordinate {} = {} is not finite (expected a finite number)",
-            ["x", "y", "z"][k],
-            p[k]
+        Some(k) => Err((
+            Kind::NonFiniteCoordinate,
+            format!(
+                "vertex {i}: coordinate {} = {} is not finite (expected a finite number)",
+                ["x", "y", "z"][k],
+                p[k]
+            ),
         )),
     }
 }
@@ -361,7 +373,6 @@ fn check_vertex(i: u64, p: &[f64; 3]) -> Result<(), String> {
 /// ASCII payload: one line per element, decoded by `ply-rs-bw`.
 fn read_ascii<R: BufRead>(
     reader: R,
-    path: &Path,
     header: &Header,
     layout: &Layout,
     first_line: usize,
@@ -370,7 +381,9 @@ fn read_ascii<R: BufRead>(
 ) -> Result<(), MeshError> {
     let mut lines = Lines::new(reader);
     lines.line = first_line.saturating_sub(1);
-    let err = |line: usize, msg: String| MeshError::new(path, Location::Line(line), msg);
+    let err = |(kind, msg): (Kind, String), line: usize| {
+        MeshError::new(kind, Some(Location::Line(line)), msg)
+    };
     let pv = Parser::<PlyVertex>::new();
     let pf = Parser::<PlyFace>::new();
     let ps = Parser::<Skip>::new();
@@ -390,11 +403,14 @@ fn read_ascii<R: BufRead>(
             let before = lines.line;
             let (ln, bytes) = loop {
                 match lines.next_line() {
-                    Err(e) => return Err(io_error(path, Location::Line(before + 1), e)),
+                    Err(e) => return Err(read_error(Location::Line(before + 1), e)),
                     Ok(None) => {
                         return Err(err(
+                            (
+                                Kind::UnexpectedEof,
+                                format!("file ends after {i} of {total} {}", plural(def)),
+                            ),
                             before,
-                            format!("file ends after {i} of {total} {}", plural(def)),
                         ))
                     }
                     Ok(Some((ln, b))) if b.iter().all(u8::is_ascii_whitespace) => {
@@ -405,27 +421,31 @@ fn read_ascii<R: BufRead>(
                 }
             };
             let Ok(text) = std::str::from_utf8(bytes) else {
-                return Err(err(ln, "expected ASCII text, found invalid UTF-8".into()));
+                return Err(err(
+                    (
+                        Kind::Syntax,
+                        "expected ASCII text, found invalid UTF-8".into(),
+                    ),
+                    ln,
+                ));
             };
             let decode_err = |e: ply_rs_bw::parser::ParseError| {
-                err(
-                    ln,
-                    format!(
-                        "cannot read {} {i}: {}",
-                        singular(def),
-                        e.to_string().replace("\n\t", "; ").trim_end()
-                    ),
-                )
+                let msg = format!(
+                    "cannot read {} {i}: {}",
+                    singular(def),
+                    e.to_string().replace("\n\t", "; ").trim_end()
+                );
+                err((Kind::Syntax, msg), ln)
             };
             if is_vertex {
                 let v = pv.read_ascii_element(text, def).map_err(decode_err)?;
-                check_vertex(i, &v.p).map_err(|m| err(ln, m))?;
+                check_vertex(i, &v.p).map_err(|e| err(e, ln))?;
                 mesh.positions.push(v.p);
             } else if is_face {
                 let f = pf.read_ascii_element(text, def).map_err(decode_err)?;
                 let nv = vertices_done.then_some(mesh.positions.len());
                 add_face(i, f.indices.into_iter(), nv, &mut poly, &mut mesh.triangles)
-                    .map_err(|m| err(ln, m))?;
+                    .map_err(|e| err(e, ln))?;
             } else {
                 ps.read_ascii_element(text, def).map_err(decode_err)?;
             }
@@ -509,7 +529,6 @@ fn decode_int(t: &ScalarType, b: &[u8], big: bool) -> i64 {
 /// whatever the header claims), then records are decoded from the slice.
 fn read_binary<R: BufRead>(
     reader: &mut Counting<R>,
-    path: &Path,
     header: &Header,
     layout: &Layout,
     big: bool,
@@ -523,10 +542,12 @@ fn read_binary<R: BufRead>(
     reader
         .inner
         .read_to_end(&mut data)
-        .map_err(|e| io_error(path, Location::Byte(base + data.len() as u64), e))?;
+        .map_err(|e| read_error(Location::Byte(base + data.len() as u64), e))?;
     let data = &data[..];
     let len = data.len();
-    let err = |at: usize, msg: String| MeshError::new(path, Location::Byte(base + at as u64), msg);
+    let err = |at: usize, (kind, msg): (Kind, String)| {
+        MeshError::new(kind, Some(Location::Byte(base + at as u64)), msg)
+    };
     let mut at = 0usize;
     let mut poly = Vec::new();
     let mut idx: Vec<i64> = Vec::new();
@@ -539,7 +560,10 @@ fn read_binary<R: BufRead>(
         let ends = |i: u64| {
             err(
                 len,
-                format!("file ends after {i} of {total} {}", plural(def)),
+                (
+                    Kind::UnexpectedEof,
+                    format!("file ends after {i} of {total} {}", plural(def)),
+                ),
             )
         };
         let fixed: Option<usize> = props
@@ -600,11 +624,8 @@ fn read_binary<R: BufRead>(
                             check_vertex(r as u64, &p).unwrap_err(),
                         ));
                     }
-                    if mesh.positions.len() == u32::MAX as usize {
-                        return Err(err(
-                            at + r * stride,
-                            format!("more than {} vertices are not supported", u32::MAX),
-                        ));
+                    if mesh.positions.len() == TriMesh::MAX_VERTICES {
+                        return Err(err(at + r * stride, too_many_vertices()));
                     }
                     mesh.positions.push(p);
                 }
@@ -691,9 +712,12 @@ fn read_binary<R: BufRead>(
                             if count < 0 {
                                 return Err(err(
                                     start,
-                                    format!(
-                                        "{} {i}: list length {count} is negative",
-                                        singular(def)
+                                    (
+                                        Kind::InvalidNumber,
+                                        format!(
+                                            "{} {i}: list length {count} is negative",
+                                            singular(def)
+                                        ),
                                     ),
                                 ));
                             }
@@ -721,11 +745,8 @@ fn read_binary<R: BufRead>(
                 }
                 if is_vertex {
                     check_vertex(i, &p3).map_err(|m| err(start, m))?;
-                    if mesh.positions.len() == u32::MAX as usize {
-                        return Err(err(
-                            start,
-                            format!("more than {} vertices are not supported", u32::MAX),
-                        ));
+                    if mesh.positions.len() == TriMesh::MAX_VERTICES {
+                        return Err(err(start, too_many_vertices()));
                     }
                     mesh.positions.push(p3);
                 }
@@ -767,12 +788,17 @@ pub(crate) mod tests {
     use super::*;
 
     fn ply(bytes: &[u8]) -> Result<TriMesh, MeshError> {
-        read_ply(bytes, Path::new("m.ply"))
+        read_ply(bytes)
     }
 
-    fn ply_err(bytes: &[u8]) -> (Location, String) {
+    fn ply_err(bytes: &[u8]) -> (Option<Location>, String) {
         let e = ply(bytes).expect_err("should fail");
-        (e.location, e.message)
+        assert_eq!(e.path(), None);
+        (e.location(), e.message().to_string())
+    }
+
+    fn kind(bytes: &[u8]) -> Kind {
+        ply(bytes).expect_err("should fail").kind()
     }
 
     const ASCII: &str = "ply\nformat ascii 1.0\ncomment a square and a triangle\n\
@@ -907,16 +933,19 @@ element edge 1\nproperty int vertex1\nproperty int vertex2\nend_header\n\
         let (l, m) = ply_err(&good[..(h + 20) as usize]);
         assert_eq!(
             (l, m.as_str()),
-            (Location::Byte(h + 20), "file ends after 1 of 4 vertices")
+            (
+                Some(Location::Byte(h + 20)),
+                "file ends after 1 of 4 vertices"
+            )
         );
         let (l, m) = ply_err(&good[..(h + 52 + 5) as usize]);
         assert_eq!(
             (l, m.as_str()),
-            (Location::Byte(h + 57), "file ends after 0 of 1 faces")
+            (Some(Location::Byte(h + 57)), "file ends after 0 of 1 faces")
         );
         let bad = binary(false, &P, &[vec![0, 1, 4]], false);
         let (l, m) = ply_err(&bad);
-        assert_eq!(l, Location::Byte(h + 52));
+        assert_eq!(l, Some(Location::Byte(h + 52)));
         assert_eq!(m, "face 0: vertex index 4 is out of range (expected 0..4)");
         let bad = binary(false, &P, &[vec![0, -1, 2]], false);
         assert!(ply_err(&bad).1.contains("vertex index -1 is out of range"));
@@ -929,7 +958,7 @@ element edge 1\nproperty int vertex1\nproperty int vertex2\nend_header\n\
         nan[2][1] = f64::NAN;
         let b = binary(true, &nan, &[], false);
         let (l, m) = ply_err(&b);
-        assert_eq!(l, Location::Byte(header_len(&b) + 26));
+        assert_eq!(l, Some(Location::Byte(header_len(&b) + 26)));
         assert!(
             m.contains("vertex 2: coordinate y = NaN is not finite"),
             "{m}"
@@ -949,7 +978,7 @@ element edge 1\nproperty int vertex1\nproperty int vertex2\nend_header\n\
         assert_eq!(
             (l, m.as_str()),
             (
-                Location::Line(23),
+                Some(Location::Line(23)),
                 "file ends after 2 of 1000000000000 faces"
             )
         );
@@ -966,7 +995,7 @@ element edge 1\nproperty int vertex1\nproperty int vertex2\nend_header\n\
     fn ascii_errors_name_the_line() {
         // ply-rs-bw's grammar rejects "nan" and "inf" itself.
         let (l, m) = ply_err(ASCII.replace("1.5 0 0 0", "1.5 nan 0 0").as_bytes());
-        assert_eq!(l, Location::Line(17));
+        assert_eq!(l, Some(Location::Line(17)));
         assert!(
             m.starts_with("cannot read vertex 1: ") && m.contains("'1.5 nan 0 0'"),
             "{m}"
@@ -974,22 +1003,22 @@ element edge 1\nproperty int vertex1\nproperty int vertex2\nend_header\n\
         assert!(!m.contains('\n'), "{m}");
         // Out of f32 range: parses to infinity.
         let (l, m) = ply_err(ASCII.replace("1.5 0 0 0", "1.5 1e99 0 0").as_bytes());
-        assert_eq!(l, Location::Line(17));
+        assert_eq!(l, Some(Location::Line(17)));
         assert!(
             m.contains("vertex 1: coordinate y = inf is not finite"),
             "{m}"
         );
         let (l, m) = ply_err(ASCII.replace("3 4 0 1 1", "3 4 0 5 1").as_bytes());
-        assert_eq!(l, Location::Line(23));
+        assert_eq!(l, Some(Location::Line(23)));
         assert_eq!(m, "face 1: vertex index 5 is out of range (expected 0..5)");
         let (l, m) = ply_err(ASCII.replace("1.5 0 0 0", "1.5 zero 0 0").as_bytes());
-        assert_eq!(l, Location::Line(17));
+        assert_eq!(l, Some(Location::Line(17)));
         assert!(m.contains("cannot read vertex 1"), "{m}");
         let (l, m) = ply_err(ASCII.replace("3 4 0 1 1", "2 4 0 1").as_bytes());
         assert_eq!(
             (l, m.as_str()),
             (
-                Location::Line(23),
+                Some(Location::Line(23)),
                 "face 1 has 2 vertices: expected at least 3"
             )
         );
@@ -997,21 +1026,21 @@ element edge 1\nproperty int vertex1\nproperty int vertex2\nend_header\n\
         let (l, m) = ply_err(cut.as_bytes());
         assert_eq!(
             (l, m.as_str()),
-            (Location::Line(17), "file ends after 2 of 5 vertices")
+            (Some(Location::Line(17)), "file ends after 2 of 5 vertices")
         );
     }
 
     #[test]
     fn bad_headers() {
         let (l, m) = ply_err(b"");
-        assert_eq!(l, Location::File);
+        assert_eq!(l, None);
         assert!(m.contains("invalid PLY header"), "{m}");
         let (l, m) = ply_err(
             ASCII
                 .replace("element vertex 5", "element vertex -5")
                 .as_bytes(),
         );
-        assert_eq!(l, Location::Line(4));
+        assert_eq!(l, Some(Location::Line(4)));
         assert!(m.contains("invalid PLY header"), "{m}");
         let (_, m) = ply_err(ASCII.replace("property int z", "property int w").as_bytes());
         assert_eq!(m, "the 'vertex' element has no property 'z'");
@@ -1028,7 +1057,47 @@ element edge 1\nproperty int vertex1\nproperty int vertex2\nend_header\n\
         let garbage: Vec<u8> = (0..=255u8).rev().cycle().take(3000).collect();
         assert!(ply_err(&garbage).1.contains("invalid PLY header"));
         let (l, _) = ply_err(b"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n");
-        assert!(matches!(l, Location::Line(_)), "{l:?}");
+        assert!(matches!(l, Some(Location::Line(_))), "{l:?}");
+    }
+
+    #[test]
+    fn error_kinds() {
+        let good = binary(false, &P, &[vec![0, 1, 2]], false);
+        let h = header_len(&good) as usize;
+        let mut nan = P;
+        nan[1][0] = f64::NAN;
+        let vertex_list = b"ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty list char float n\nproperty float x\nproperty float y\nproperty float z\nend_header\n\xff";
+        for (bytes, k) in [
+            (b"".to_vec(), Kind::InvalidHeader),
+            (
+                ASCII
+                    .replace("element vertex", "element point")
+                    .into_bytes(),
+                Kind::InvalidHeader,
+            ),
+            (good[..h + 20].to_vec(), Kind::UnexpectedEof),
+            (
+                ASCII.replace("1.5 0 0 0", "1.5 zero 0 0").into_bytes(),
+                Kind::Syntax,
+            ),
+            (
+                ASCII.replace("1.5 0 0 0", "1.5 1e99 0 0").into_bytes(),
+                Kind::NonFiniteCoordinate,
+            ),
+            (binary(false, &nan, &[], true), Kind::NonFiniteCoordinate),
+            (
+                binary(false, &P, &[vec![0, 1, 4]], false),
+                Kind::IndexOutOfRange,
+            ),
+            (
+                ASCII.replace("3 4 0 1 1", "3 4 0 5 1").into_bytes(),
+                Kind::IndexOutOfRange,
+            ),
+            (binary(true, &P, &[vec![0, 1]], false), Kind::CountMismatch),
+            (vertex_list.to_vec(), Kind::InvalidNumber),
+        ] {
+            assert_eq!(kind(&bytes), k, "{}", String::from_utf8_lossy(&bytes));
+        }
     }
 
     #[test]
@@ -1037,9 +1106,10 @@ element edge 1\nproperty int vertex1\nproperty int vertex2\nend_header\n\
         assert_eq!(ply(a.as_bytes()).unwrap().triangles, vec![[0, 1, 2]]);
         let e = ply(a.replace("3 0 1 2", "3 0 1 3").as_bytes()).unwrap_err();
         assert!(
-            e.message
+            e.message()
                 .contains("triangle 0 has a vertex index out of range"),
             "{e}"
         );
+        assert_eq!(e.kind(), Kind::IndexOutOfRange);
     }
 }

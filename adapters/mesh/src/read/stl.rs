@@ -1,10 +1,9 @@
 //! The STL reader (ASCII and binary, through `stl_io`).
 
 use std::io::{BufRead, Cursor};
-use std::path::Path;
 
-use super::{cap, io_error, weld};
-use crate::{Location, MeshError, TriMesh};
+use super::{cap, read_error, weld};
+use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 
 /// Reads an STL mesh, ASCII (`solid … endsolid`) or binary (80-byte header,
 /// `u32` triangle count, 50 bytes per triangle), and welds it: STL stores
@@ -26,27 +25,28 @@ use crate::{Location, MeshError, TriMesh};
 /// says ("file ends after N of M faces", at the byte where it ends), a
 /// non-finite coordinate (binary: at the byte of the vertex), or an ASCII
 /// syntax error reported by `stl_io` (at the line of the facet it was
-/// reading; its messages say what it expected).
+/// reading; its messages say what it expected). [`MeshError::kind`] tells
+/// the causes apart; the error has no path (see [`MeshError::with_path`]).
 ///
 /// ```
-/// use std::path::Path;
 /// let text = "solid two\n\
 ///   facet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n  vertex 0 1 0\n endloop\n endfacet\n\
 ///   facet normal 0 0 1\n outer loop\n  vertex 1 0 0\n  vertex 1 1 0\n  vertex 0 1 0\n endloop\n endfacet\n\
 ///   endsolid two\n";
-/// let m = bfg_mesh::read::read_stl(text.as_bytes(), Path::new("two.stl")).unwrap();
+/// let m = bfg_mesh::read::read_stl(text.as_bytes()).unwrap();
 /// assert_eq!(m.vertex_count(), 4);
 /// assert_eq!(m.triangles, vec![[0, 1, 2], [1, 3, 2]]);
 /// ```
-pub fn read_stl(mut reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshError> {
+pub fn read_stl(mut reader: impl BufRead) -> Result<TriMesh, MeshError> {
     let mut data = Vec::new();
     reader
         .read_to_end(&mut data)
-        .map_err(|e| io_error(path, Location::Byte(data.len() as u64), e))?;
-    let err = |loc: Location, msg: String| MeshError::new(path, loc, msg);
+        .map_err(|e| read_error(Location::Byte(data.len() as u64), e))?;
+    let err = |kind, loc: Option<Location>, msg: String| MeshError::new(kind, loc, msg);
     if data.is_empty() {
         return Err(err(
-            Location::File,
+            Kind::Empty,
+            None,
             "empty file: expected an ASCII ('solid …') or binary STL".into(),
         ));
     }
@@ -59,12 +59,18 @@ pub fn read_stl(mut reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshEr
     let mut positions: Vec<[f64; 3]> = Vec::new();
     if ascii {
         let mut cur = Cursor::new(&data[..]);
-        let iter = stl_io::create_stl_reader(&mut cur)
-            .map_err(|e| err(Location::Line(1), format!("invalid ASCII STL: {e}")))?;
+        let iter = stl_io::create_stl_reader(&mut cur).map_err(|e| {
+            err(
+                Kind::Syntax,
+                Some(Location::Line(1)),
+                format!("invalid ASCII STL: {e}"),
+            )
+        })?;
         for (k, t) in iter.enumerate() {
             let t = t.map_err(|e| {
                 err(
-                    Location::Line(facet_line(&data, k)),
+                    Kind::Syntax,
+                    Some(Location::Line(facet_line(&data, k))),
                     format!("facet {k}: {e}"),
                 )
             })?;
@@ -73,14 +79,16 @@ pub fn read_stl(mut reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshEr
     } else {
         let Some(n) = count else {
             return Err(err(
-                Location::Byte(len),
+                Kind::UnexpectedEof,
+                Some(Location::Byte(len)),
                 format!("file ends after {len} of the 84 bytes of a binary STL header"),
             ));
         };
         let whole = (len - 84) / 50;
         if whole < u64::from(n) {
             return Err(err(
-                Location::Byte(len),
+                Kind::UnexpectedEof,
+                Some(Location::Byte(len)),
                 format!("file ends after {whole} of {n} faces"),
             ));
         }
@@ -90,15 +98,27 @@ pub fn read_stl(mut reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshEr
             data[0] = b'S';
         }
         let mut cur = Cursor::new(&data[..]);
-        let iter = stl_io::create_stl_reader(&mut cur)
-            .map_err(|e| err(Location::Byte(0), format!("invalid binary STL: {e}")))?;
+        let iter = stl_io::create_stl_reader(&mut cur).map_err(|e| {
+            err(
+                Kind::Syntax,
+                Some(Location::Byte(0)),
+                format!("invalid binary STL: {e}"),
+            )
+        })?;
         for (k, t) in iter.enumerate() {
             let at = 84 + 50 * k as u64;
-            let t = t.map_err(|e| err(Location::Byte(at), format!("face {k}: {e}")))?;
+            let t = t.map_err(|e| {
+                err(
+                    Kind::Syntax,
+                    Some(Location::Byte(at)),
+                    format!("face {k}: {e}"),
+                )
+            })?;
             for (c, v) in t.vertices.iter().enumerate() {
                 if let Some(axis) = v.0.iter().position(|x| !x.is_finite()) {
                     return Err(err(
-                        Location::Byte(at + 12 + 12 * c as u64 + 4 * axis as u64),
+                        Kind::NonFiniteCoordinate,
+                        Some(Location::Byte(at + 12 + 12 * c as u64 + 4 * axis as u64)),
                         format!(
                             "face {k}, corner {c}: coordinate {} = {} is not finite (expected a finite number)",
                             ["x", "y", "z"][axis],
@@ -110,9 +130,10 @@ pub fn read_stl(mut reader: impl BufRead, path: &Path) -> Result<TriMesh, MeshEr
             }
         }
     }
-    if positions.len() / 3 > u32::MAX as usize / 3 {
+    if positions.len() > TriMesh::MAX_VERTICES {
         return Err(err(
-            Location::File,
+            Kind::TooLarge,
+            None,
             "too many triangles for u32 vertex indices".into(),
         ));
     }
@@ -172,7 +193,7 @@ mod tests {
     ];
 
     fn stl(b: &[u8]) -> Result<TriMesh, MeshError> {
-        read_stl(b, Path::new("m.stl"))
+        read_stl(b)
     }
 
     #[test]
@@ -206,32 +227,35 @@ mod tests {
     #[test]
     fn malformed_binary() {
         let e = stl(b"").unwrap_err();
-        assert!(e.message.contains("empty file"), "{e}");
+        assert!(e.message().contains("empty file"), "{e}");
+        assert_eq!((e.kind(), e.location()), (Kind::Empty, None));
         let e = stl(&[7u8; 40]).unwrap_err();
-        assert_eq!(e.location, Location::Byte(40));
+        assert_eq!(e.location(), Some(Location::Byte(40)));
+        assert_eq!(e.kind(), Kind::UnexpectedEof);
         assert!(
-            e.message.contains("file ends after 40 of the 84 bytes"),
+            e.message().contains("file ends after 40 of the 84 bytes"),
             "{e}"
         );
         let mut b = binary(b"x", &QUAD, 2);
         b.truncate(84 + 50 + 20);
         let e = stl(&b).unwrap_err();
         assert_eq!(
-            (e.location, e.message.as_str()),
-            (Location::Byte(154), "file ends after 1 of 2 faces")
+            (e.location(), e.message()),
+            (Some(Location::Byte(154)), "file ends after 1 of 2 faces")
         );
         // A huge count fails at once.
         let e = stl(&binary(b"x", &QUAD, u32::MAX)).unwrap_err();
         assert_eq!(
-            e.message,
+            e.message(),
             format!("file ends after 2 of {} faces", u32::MAX)
         );
         let mut q = QUAD;
         q[1][2][1] = f32::NAN;
         let e = stl(&binary(b"x", &q, 2)).unwrap_err();
-        assert_eq!(e.location, Location::Byte(84 + 50 + 12 + 24 + 4));
+        assert_eq!(e.location(), Some(Location::Byte(84 + 50 + 12 + 24 + 4)));
+        assert_eq!(e.kind(), Kind::NonFiniteCoordinate);
         assert!(
-            e.message
+            e.message()
                 .contains("face 1, corner 2: coordinate y = NaN is not finite"),
             "{e}"
         );
@@ -241,11 +265,12 @@ mod tests {
     fn malformed_ascii() {
         let text = "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 zz 0\n";
         let e = stl(text.as_bytes()).unwrap_err();
-        assert_eq!(e.location, Location::Line(9));
-        assert!(e.message.starts_with("facet 1: "), "{e}");
+        assert_eq!(e.location(), Some(Location::Line(9)));
+        assert_eq!(e.kind(), Kind::Syntax);
+        assert!(e.message().starts_with("facet 1: "), "{e}");
         let e = stl("solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 inf 0\n".as_bytes())
             .unwrap_err();
-        assert_eq!(e.location, Location::Line(2));
-        assert!(e.message.contains("finite"), "{e}");
+        assert_eq!(e.location(), Some(Location::Line(2)));
+        assert!(e.message().contains("finite"), "{e}");
     }
 }

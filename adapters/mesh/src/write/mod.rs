@@ -42,7 +42,7 @@ use std::fs::File;
 use std::io::{self, BufWriter, Write};
 use std::path::Path;
 
-use crate::{Location, MeshError, TriMesh};
+use crate::{MeshError, MeshErrorKind, TriMesh};
 
 /// Face labels from vertex labels: each face takes the label held by at least
 /// two of its three corners; when all three differ, the smallest
@@ -112,8 +112,9 @@ pub fn write_json_summary(w: impl Write, value: &serde_json::Value) -> io::Resul
 /// `BufWriter` dropped unflushed loses its error.
 ///
 /// # Errors
-/// A [`MeshError`] naming `path`, with [`Location::File`] and the I/O error as
-/// its source, e.g. when the directory does not exist.
+/// A [`MeshError`] of kind [`MeshErrorKind::Io`] naming `path`, without a
+/// location, with the I/O error as its source, e.g. when the directory does
+/// not exist.
 ///
 /// ```
 /// let dir = std::env::temp_dir();
@@ -131,12 +132,13 @@ pub fn write_json_summary(w: impl Write, value: &serde_json::Value) -> io::Resul
 pub fn create(path: &Path) -> Result<BufWriter<File>, MeshError> {
     match File::create(path) {
         Ok(f) => Ok(BufWriter::new(f)),
-        Err(e) => Err(MeshError {
-            path: path.to_path_buf(),
-            location: Location::File,
-            message: format!("cannot create the file: {e}"),
-            source: Some(e),
-        }),
+        Err(e) => Err(MeshError::new(
+            MeshErrorKind::Io,
+            None,
+            format!("cannot create the file: {e}"),
+        )
+        .with_source(e)
+        .with_path(path)),
     }
 }
 
@@ -229,9 +231,9 @@ mod tests {
             .join("bfg-mesh-no-such-dir-7f3a")
             .join("out.ply");
         let err = create(&bad).unwrap_err();
-        assert_eq!(err.path, bad);
-        assert_eq!(err.location, Location::File);
-        assert!(err.source.is_some());
+        assert_eq!(err.path(), Some(bad.as_path()));
+        assert_eq!((err.kind(), err.location()), (MeshErrorKind::Io, None));
+        assert!(std::error::Error::source(&err).is_some());
         assert!(err.to_string().starts_with(&bad.display().to_string()));
     }
 

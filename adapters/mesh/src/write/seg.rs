@@ -2,9 +2,8 @@
 //! format of the Princeton segmentation benchmark (`seg/N/N_k.seg`).
 
 use std::io::{self, BufRead, Write};
-use std::path::Path;
 
-use crate::{Location, MeshError};
+use crate::{Location, MeshError, MeshErrorKind as Kind};
 
 /// Longest accepted line, newline excluded (a segment id needs at most 10
 /// digits; this bounds memory on a file that is not a `.seg` file at all).
@@ -52,36 +51,32 @@ pub fn write_seg(mut w: impl Write, face_labels: &[u32]) -> io::Result<()> {
 
 /// Reads a `.seg` file: one non-negative integer segment id per line, face
 /// by face. Surrounding spaces, tabs and `\r` are allowed, and blank lines
-/// are skipped. `path` is only used in error messages (pass `Path::new("")`
-/// for data in memory). With `expected_faces`, the file must hold exactly
-/// that many ids; reading stops at the first id too many.
+/// are skipped. With `expected_faces`, the file must hold exactly that many
+/// ids; reading stops at the first id too many.
 ///
 /// Cost O(file size); memory O(F), never more than the ids actually read.
 ///
 /// # Errors
-/// A [`MeshError`] naming `path` and the 1-based line for: a line that is not
-/// a single integer (`1.5`, `a`, `1 2`, non-UTF-8 bytes), a negative id, an
-/// id above `u32::MAX`, a line longer than 4096 bytes, more ids than
-/// `expected_faces`, and read errors. Too few ids is reported with
-/// [`Location::File`].
+/// A [`MeshError`] at the 1-based line for: a line that is not a single
+/// integer (`1.5`, `a`: [`Kind::InvalidNumber`]; `1 2`:
+/// [`Kind::CountMismatch`]; non-UTF-8 bytes), a negative id, an id above
+/// `u32::MAX` or a line longer than 4096 bytes ([`Kind::TooLarge`]), more ids
+/// than `expected_faces` ([`Kind::CountMismatch`]), and read errors
+/// ([`Kind::Io`]). Too few ids is a [`Kind::CountMismatch`] without a
+/// location. The error has no path: add it with [`MeshError::with_path`].
 ///
 /// ```
-/// use std::path::Path;
-/// use bfg_mesh::write::read_seg;
-/// let labels = read_seg(&b"0\n2\r\n1\n"[..], Path::new("a.seg"), Some(3)).unwrap();
+/// use bfg_mesh::{write::read_seg, MeshErrorKind};
+/// let labels = read_seg(&b"0\n2\r\n1\n"[..], Some(3)).unwrap();
 /// assert_eq!(labels, vec![0, 2, 1]);
-/// let err = read_seg(&b"0\n-2\n"[..], Path::new("a.seg"), None).unwrap_err();
+/// let err = read_seg(&b"0\n-2\n"[..], None).unwrap_err().with_path("a.seg");
+/// assert_eq!(err.kind(), MeshErrorKind::InvalidNumber);
 /// assert_eq!(err.to_string(), "a.seg:line 2: expected a non-negative segment id, found `-2`");
 /// ```
-pub fn read_seg(
-    mut r: impl BufRead,
-    path: &Path,
-    expected_faces: Option<usize>,
-) -> Result<Vec<u32>, MeshError> {
+pub fn read_seg(mut r: impl BufRead, expected_faces: Option<usize>) -> Result<Vec<u32>, MeshError> {
     let mut st = SegReader {
         labels: Vec::with_capacity(expected_faces.unwrap_or(0).min(1 << 16)),
         expected: expected_faces,
-        path,
         line: 0,
     };
     // Lines are parsed in place in the reader's buffer; only a line split
@@ -91,14 +86,7 @@ pub fn read_seg(
         let chunk = match r.fill_buf() {
             Ok(c) => c,
             Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
-            Err(e) => {
-                return Err(MeshError {
-                    path: path.to_path_buf(),
-                    location: Location::Line(st.line + 1),
-                    message: format!("read error: {e}"),
-                    source: Some(e),
-                })
-            }
+            Err(e) => return Err(crate::read::read_error(Location::Line(st.line + 1), e)),
         };
         if chunk.is_empty() {
             break;
@@ -128,8 +116,8 @@ pub fn read_seg(
     if let Some(n) = expected_faces {
         if st.labels.len() != n {
             return Err(MeshError::new(
-                path,
-                Location::File,
+                Kind::CountMismatch,
+                None,
                 format!(
                     "expected {n} segment ids (one per face of the mesh), found {} in {} lines",
                     st.labels.len(),
@@ -142,17 +130,16 @@ pub fn read_seg(
 }
 
 /// The state of [`read_seg`].
-struct SegReader<'p> {
+struct SegReader {
     labels: Vec<u32>,
     expected: Option<usize>,
-    path: &'p Path,
     /// Lines read so far (the 1-based number of the last one).
     line: usize,
 }
 
-impl SegReader<'_> {
-    fn error(&self, message: String) -> MeshError {
-        MeshError::new(self.path, Location::Line(self.line), message)
+impl SegReader {
+    fn error(&self, (kind, message): (Kind, String)) -> MeshError {
+        MeshError::new(kind, Some(Location::Line(self.line)), message)
     }
 
     /// One line, without its `\n`.
@@ -170,16 +157,18 @@ impl SegReader<'_> {
             t.iter().fold(0u32, |a, &b| a * 10 + u32::from(b - b'0'))
         } else {
             let Ok(text) = std::str::from_utf8(t) else {
-                return Err(
-                    self.error("expected an integer segment id, found non-UTF-8 bytes".into())
-                );
+                return Err(self.error((
+                    Kind::InvalidNumber,
+                    "expected an integer segment id, found non-UTF-8 bytes".into(),
+                )));
             };
             parse_id(text).map_err(|m| self.error(m))?
         };
         if let Some(n) = self.expected {
             if self.labels.len() == n {
-                return Err(self.error(format!(
-                    "expected {n} segment ids (one per face of the mesh), found more"
+                return Err(self.error((
+                    Kind::CountMismatch,
+                    format!("expected {n} segment ids (one per face of the mesh), found more"),
                 )));
             }
         }
@@ -188,12 +177,16 @@ impl SegReader<'_> {
     }
 }
 
-fn too_long() -> String {
-    format!("line longer than {MAX_LINE} bytes; expected one segment id per line")
+fn too_long() -> (Kind, String) {
+    (
+        Kind::TooLarge,
+        format!("line longer than {MAX_LINE} bytes; expected one segment id per line"),
+    )
 }
 
-/// One trimmed, non-empty token as a segment id.
-fn parse_id(text: &str) -> Result<u32, String> {
+/// One trimmed, non-empty token as a segment id; the error's kind and
+/// message.
+fn parse_id(text: &str) -> Result<u32, (Kind, String)> {
     if let Ok(id) = text.parse::<u32>() {
         return Ok(id);
     }
@@ -204,16 +197,28 @@ fn parse_id(text: &str) -> Result<u32, String> {
             // "-0" is zero
             return Ok(0);
         }
-        format!("expected a non-negative segment id, found `{text}`")
+        (
+            Kind::InvalidNumber,
+            format!("expected a non-negative segment id, found `{text}`"),
+        )
     } else if all_digits {
-        format!("segment id `{text}` is too large (at most {})", u32::MAX)
+        (
+            Kind::TooLarge,
+            format!("segment id `{text}` is too large (at most {})", u32::MAX),
+        )
     } else if text.split_whitespace().nth(1).is_some() {
-        format!(
-            "expected one segment id per line, found `{}`",
-            shorten(text)
+        (
+            Kind::CountMismatch,
+            format!(
+                "expected one segment id per line, found `{}`",
+                shorten(text)
+            ),
         )
     } else {
-        format!("expected an integer segment id, found `{}`", shorten(text))
+        (
+            Kind::InvalidNumber,
+            format!("expected an integer segment id, found `{}`", shorten(text)),
+        )
     })
 }
 
@@ -230,13 +235,29 @@ mod tests {
     use super::*;
 
     fn read(text: &[u8], expected: Option<usize>) -> Result<Vec<u32>, MeshError> {
-        read_seg(text, Path::new("m.seg"), expected)
+        read_seg(text, expected)
     }
 
-    fn err(text: &[u8], expected: Option<usize>) -> (Location, String) {
+    fn err(text: &[u8], expected: Option<usize>) -> (Option<Location>, String) {
         let e = read(text, expected).unwrap_err();
-        assert_eq!(e.path, Path::new("m.seg"));
-        (e.location, e.message)
+        assert_eq!(e.path(), None);
+        (e.location(), e.message().to_string())
+    }
+
+    fn kind(text: &[u8], expected: Option<usize>) -> Kind {
+        read(text, expected).unwrap_err().kind()
+    }
+
+    #[test]
+    fn error_kinds() {
+        assert_eq!(kind(b"1.5\n", None), Kind::InvalidNumber);
+        assert_eq!(kind(b"-4\n", None), Kind::InvalidNumber);
+        assert_eq!(kind(b"\xff\n", None), Kind::InvalidNumber);
+        assert_eq!(kind(b"1 2\n", None), Kind::CountMismatch);
+        assert_eq!(kind(b"4294967296\n", None), Kind::TooLarge);
+        assert_eq!(kind(&[b'7'; 5000], None), Kind::TooLarge);
+        assert_eq!(kind(b"0\n1\n", Some(1)), Kind::CountMismatch);
+        assert_eq!(kind(b"0\n", Some(2)), Kind::CountMismatch);
     }
 
     #[test]
@@ -268,11 +289,11 @@ mod tests {
         // A 4-byte BufReader splits most ids across two fills.
         let text = b"12345\n678\n\n  90\r\n4294967295";
         let r = io::BufReader::with_capacity(4, &text[..]);
-        let got = read_seg(r, Path::new("m.seg"), Some(4)).unwrap();
+        let got = read_seg(r, Some(4)).unwrap();
         assert_eq!(got, vec![12345, 678, 90, u32::MAX]);
         let r = io::BufReader::with_capacity(3, &b"1\n2\nx7\n"[..]);
-        let e = read_seg(r, Path::new("m.seg"), None).unwrap_err();
-        assert_eq!(e.location, Location::Line(3));
+        let e = read_seg(r, None).unwrap_err();
+        assert_eq!(e.location(), Some(Location::Line(3)));
     }
 
     #[test]
@@ -288,40 +309,40 @@ mod tests {
         assert_eq!(
             err(b"1\n2\n1.5\n", None),
             (
-                Location::Line(3),
+                Some(Location::Line(3)),
                 "expected an integer segment id, found `1.5`".into()
             )
         );
         assert_eq!(
             err(b"1\n\n-4\n", None),
             (
-                Location::Line(3),
+                Some(Location::Line(3)),
                 "expected a non-negative segment id, found `-4`".into()
             )
         );
         assert_eq!(
             err(b"1 2\n", None),
             (
-                Location::Line(1),
+                Some(Location::Line(1)),
                 "expected one segment id per line, found `1 2`".into()
             )
         );
         assert_eq!(
             err(b"4294967296\n", None),
             (
-                Location::Line(1),
+                Some(Location::Line(1)),
                 "segment id `4294967296` is too large (at most 4294967295)".into()
             )
         );
         assert_eq!(
             err(b"0\n\xff\xfe\n", None),
             (
-                Location::Line(2),
+                Some(Location::Line(2)),
                 "expected an integer segment id, found non-UTF-8 bytes".into()
             )
         );
         let long = vec![b'7'; 5000];
-        assert_eq!(err(&long, None).0, Location::Line(1));
+        assert_eq!(err(&long, None).0, Some(Location::Line(1)));
         let (_, m) = err(&[b'x'; 100], None);
         let x40 = "x".repeat(40);
         assert_eq!(m, format!("expected an integer segment id, found `{x40}…`"));
@@ -332,18 +353,18 @@ mod tests {
         assert_eq!(
             err(b"0\n1\n2\n", Some(2)),
             (
-                Location::Line(3),
+                Some(Location::Line(3)),
                 "expected 2 segment ids (one per face of the mesh), found more".into()
             )
         );
         assert_eq!(
             err(b"0\n1\n\n", Some(4)),
             (
-                Location::File,
+                None,
                 "expected 4 segment ids (one per face of the mesh), found 2 in 3 lines".into()
             )
         );
-        let e = read(b"0\n", Some(2)).unwrap_err();
+        let e = read(b"0\n", Some(2)).unwrap_err().with_path("m.seg");
         assert_eq!(
             e.to_string(),
             "m.seg: expected 2 segment ids (one per face of the mesh), found 1 in 1 lines"
@@ -375,9 +396,10 @@ mod tests {
     #[test]
     fn read_error_has_line_and_source() {
         let r = io::BufReader::new(Failing(false));
-        let e = read_seg(r, Path::new("x.seg"), None).unwrap_err();
-        assert_eq!(e.location, Location::Line(2));
-        assert!(e.source.is_some());
+        let e = read_seg(r, None).unwrap_err().with_path("x.seg");
+        assert_eq!(e.location(), Some(Location::Line(2)));
+        assert_eq!(e.kind(), Kind::Io);
+        assert!(std::error::Error::source(&e).is_some());
         assert_eq!(e.to_string(), "x.seg:line 2: read error: disk on fire");
     }
 }
