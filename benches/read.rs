@@ -19,19 +19,24 @@ use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 /// The built-in torus (genus 1) with `n × m` vertices, positions rounded to
 /// `f32` so the OFF text and the float PLY hold the same values.
 fn torus(n: u32, m: u32) -> TriMesh {
-    let mut mesh = bfg_mesh::shapes::torus(n as usize, m as usize, 3.0, 1.0);
-    for p in &mut mesh.positions {
+    let (mut positions, triangles) =
+        bfg_mesh::shapes::torus(n as usize, m as usize, 3.0, 1.0).into_parts();
+    for p in &mut positions {
         *p = p.map(|c| f64::from(c as f32));
     }
-    mesh
+    TriMesh::new(positions, triangles).unwrap()
 }
 
 fn off_text(mesh: &TriMesh) -> String {
-    let mut s = format!("OFF\n{} {} 0\n", mesh.positions.len(), mesh.triangles.len());
-    for p in &mesh.positions {
+    let mut s = format!(
+        "OFF\n{} {} 0\n",
+        mesh.positions().len(),
+        mesh.triangles().len()
+    );
+    for p in mesh.positions() {
         writeln!(s, "{} {} {}", p[0], p[1], p[2]).unwrap();
     }
-    for t in &mesh.triangles {
+    for t in mesh.triangles() {
         writeln!(s, "3 {} {} {}", t[0], t[1], t[2]).unwrap();
     }
     s
@@ -40,16 +45,16 @@ fn off_text(mesh: &TriMesh) -> String {
 fn ply_bytes(mesh: &TriMesh) -> Vec<u8> {
     let mut out = format!(
         "ply\nformat binary_little_endian 1.0\nelement vertex {}\nproperty float x\nproperty float y\nproperty float z\nelement face {}\nproperty list uchar int vertex_indices\nend_header\n",
-        mesh.positions.len(),
-        mesh.triangles.len()
+        mesh.positions().len(),
+        mesh.triangles().len()
     )
     .into_bytes();
-    for p in &mesh.positions {
+    for p in mesh.positions() {
         for c in p {
             out.extend((*c as f32).to_le_bytes());
         }
     }
-    for t in &mesh.triangles {
+    for t in mesh.triangles() {
         out.push(3);
         for &i in t {
             out.extend((i as i32).to_le_bytes());
@@ -68,7 +73,7 @@ fn open(path: &Path) -> BufReader<File> {
 
 fn bench_read(c: &mut Criterion) {
     let mesh = torus(1000, 1000);
-    let elements = (mesh.positions.len() + mesh.triangles.len()) as u64;
+    let elements = (mesh.positions().len() + mesh.triangles().len()) as u64;
     let off = temp("torus.off");
     let ply = temp("torus.ply");
     std::fs::write(&off, off_text(&mesh)).unwrap();

@@ -28,7 +28,7 @@ fn traversal(c: &mut Criterion) {
             b.iter(|| black_box(bfs_levels(g, &seed)))
         });
         group.bench_with_input(BenchmarkId::new("auto_bfg", name), &g, |b, g| {
-            b.iter(|| black_box(auto_bfg(g, &mesh.positions, &SeedOptions::default())))
+            b.iter(|| black_box(auto_bfg(g, mesh.positions(), &SeedOptions::default())))
         });
         group.bench_with_input(BenchmarkId::new("topo_bfg", name), &g, |b, g| {
             b.iter(|| black_box(topo_bfg(g, 0, &SeedOptions::default())))

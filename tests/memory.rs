@@ -35,7 +35,7 @@ fn auto_bfg_peak_extra_memory_is_at_most_64_bytes_per_vertex() {
     let n = mesh.vertex_count();
     let base = CURRENT.load(Ordering::SeqCst);
     PEAK.store(base, Ordering::SeqCst);
-    let a = bfg::auto_bfg(&g, &mesh.positions, &bfg::SeedOptions::default());
+    let a = bfg::auto_bfg(&g, mesh.positions(), &bfg::SeedOptions::default());
     let peak = PEAK.load(Ordering::SeqCst) - base;
     let kept = a.bfg.heap_bytes();
     let per_vertex = peak as f64 / n as f64;

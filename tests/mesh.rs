@@ -8,8 +8,8 @@ use bfg_mesh::{shapes, DualKind, TriMesh};
 
 fn skeleton_loops(mesh: &TriMesh) -> usize {
     let g = mesh.graph();
-    let a = auto_bfg(&g, &mesh.positions, &SeedOptions::default());
-    Skeleton::new(&a.bfg, &mesh.positions, &SkeletonOptions::default()).loops()
+    let a = auto_bfg(&g, mesh.positions(), &SeedOptions::default());
+    Skeleton::new(&a.bfg, mesh.positions(), &SkeletonOptions::default()).loops()
 }
 
 #[test]
@@ -39,7 +39,7 @@ fn figure_segments_into_five_limbs() {
     // for the head) for most of its vertices.
     let mut outside = vec![(0usize, 0usize); a.segmentation.segment_count()];
     for (v, &l) in a.segmentation.labels.iter().enumerate() {
-        let p = mesh.positions[v];
+        let p = mesh.positions()[v];
         let beyond = p[0].abs() > 1.0 || p[2].abs() > 1.4;
         outside[l as usize].1 += 1;
         if beyond {
@@ -93,27 +93,27 @@ fn rotate(q: [f64; 4], p: [f64; 3]) -> [f64; 3] {
 /// The figure with a small deterministic jitter, so no two vertices tie for
 /// "nearest to the centroid" (the figure itself is mirror-symmetric).
 fn jittered_figure() -> TriMesh {
-    let mut m = shapes::figure(15_000);
+    let (mut positions, triangles) = shapes::figure(15_000).into_parts();
     let mut rng = bfg::SplitMix64::new(42);
-    for p in &mut m.positions {
+    for p in &mut positions {
         for c in p.iter_mut() {
             *c += 1e-3 * ((rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64 - 0.5);
         }
     }
-    m
+    TriMesh::new(positions, triangles).unwrap()
 }
 
 #[test]
 fn auto_bfg_is_invariant_to_rigid_motions() {
     let mesh = jittered_figure();
     let g = mesh.graph();
-    let a = auto_bfg(&g, &mesh.positions, &SeedOptions::default());
+    let a = auto_bfg(&g, mesh.positions(), &SeedOptions::default());
     for (q, t) in [
         ([0.3, -0.5, 0.7, 0.2], [10.0, -3.0, 2.5]),
         ([1.0, 2.0, 3.0, 4.0], [-100.0, 0.0, 1e3]),
     ] {
         let moved: Vec<[f64; 3]> = mesh
-            .positions
+            .positions()
             .iter()
             .map(|&p| {
                 let r = rotate(q, p);
@@ -172,14 +172,14 @@ fn psb_one_mesh_of_every_class() {
         let report = bfg_mesh::report(&mesh);
         assert!(report.is_closed_manifold(), "{class} {id}");
         let g = mesh.graph();
-        let a = auto_bfg(&g, &mesh.positions, &SeedOptions::default());
+        let a = auto_bfg(&g, mesh.positions(), &SeedOptions::default());
         assert!(a.bfg.unreached().is_empty());
         assert!(a.distill_rounds >= 1);
         let s = segment(&g, &a.bfg, &SegmentOptions::default());
         assert!(s.labels.iter().all(|&l| (l as usize) < s.segment_count()));
         let t = topo_bfg(&g, 0, &SeedOptions::default());
         assert!(t.bfg.unreached().is_empty());
-        let sk = Skeleton::new(&a.bfg, &mesh.positions, &SkeletonOptions::default());
+        let sk = Skeleton::new(&a.bfg, mesh.positions(), &SkeletonOptions::default());
         let genus = report.genus_total().unwrap() as usize;
         total += 1;
         if sk.loops() == genus {

@@ -18,10 +18,10 @@ fn scratch(name: &str) -> PathBuf {
 
 fn write_off(path: &Path, mesh: &bfg_mesh::TriMesh) {
     let mut s = format!("OFF\n{} {} 0\n", mesh.vertex_count(), mesh.face_count());
-    for p in &mesh.positions {
+    for p in mesh.positions() {
         s += &format!("{} {} {}\n", p[0], p[1], p[2]);
     }
-    for t in &mesh.triangles {
+    for t in mesh.triangles() {
         s += &format!("3 {} {} {}\n", t[0], t[1], t[2]);
     }
     std::fs::write(path, s).unwrap();

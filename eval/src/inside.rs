@@ -62,10 +62,10 @@ fn solid_angle(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> f64 {
 /// ```
 pub fn winding_number(mesh: &TriMesh, p: [f64; 3]) -> f64 {
     let sum: f64 = mesh
-        .triangles
+        .triangles()
         .iter()
         .map(|t| {
-            let [a, b, c] = t.map(|i| sub(mesh.positions[i as usize], p));
+            let [a, b, c] = t.map(|i| sub(mesh.positions()[i as usize], p));
             solid_angle(a, b, c)
         })
         .sum();
@@ -139,21 +139,21 @@ impl InsideTester {
     /// closed mesh, the ray-casting grid. Cost O(F + V) time and memory.
     pub fn new(mesh: &TriMesh) -> InsideTester {
         let corners: Vec<[f64; 9]> = mesh
-            .triangles
+            .triangles()
             .iter()
             .map(|t| {
-                let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
+                let [a, b, c] = t.map(|i| mesh.positions()[i as usize]);
                 [a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2]]
             })
             .collect();
-        let closed = is_closed_chain(&mesh.triangles, mesh.positions.len());
+        let closed = is_closed_chain(mesh.triangles(), mesh.vertex_count());
         // The box of the triangle corners (unused vertices do not count).
-        let bbox = mesh.triangles.first().map(|_| {
+        let bbox = mesh.triangles().first().map(|_| {
             let mut lo = [f64::INFINITY; 3];
             let mut hi = [f64::NEG_INFINITY; 3];
-            for t in &mesh.triangles {
+            for t in mesh.triangles() {
                 for &i in t {
-                    let p = mesh.positions[i as usize];
+                    let p = mesh.positions()[i as usize];
                     for d in 0..3 {
                         lo[d] = lo[d].min(p[d]);
                         hi[d] = hi[d].max(p[d]);
@@ -593,28 +593,28 @@ mod tests {
     }
 
     fn scaled(mesh: &TriMesh, s: f64) -> TriMesh {
-        TriMesh {
-            positions: mesh.positions.iter().map(|p| p.map(|c| c * s)).collect(),
-            triangles: mesh.triangles.clone(),
-        }
+        TriMesh::new(
+            mesh.positions().iter().map(|p| p.map(|c| c * s)).collect(),
+            mesh.triangles().to_vec(),
+        )
+        .unwrap()
     }
 
     fn reversed(mesh: &TriMesh) -> TriMesh {
-        let mut m = mesh.clone();
-        for t in &mut m.triangles {
+        let (p, mut t) = mesh.clone().into_parts();
+        for t in &mut t {
             t.swap(1, 2);
         }
-        m
+        TriMesh::new(p, t).unwrap()
     }
 
     /// The disjoint union of two meshes.
     fn union(a: &TriMesh, b: &TriMesh) -> TriMesh {
-        let n = a.positions.len() as u32;
-        let mut m = a.clone();
-        m.positions.extend_from_slice(&b.positions);
-        m.triangles
-            .extend(b.triangles.iter().map(|t| t.map(|i| i + n)));
-        m
+        let n = a.vertex_count() as u32;
+        let (mut p, mut t) = a.clone().into_parts();
+        p.extend_from_slice(b.positions());
+        t.extend(b.triangles().iter().map(|t| t.map(|i| i + n)));
+        TriMesh::new(p, t).unwrap()
     }
 
     /// Query points of every kind on and around `mesh`: uniform in its box
@@ -638,8 +638,8 @@ mod tests {
         };
         let mut pts = Vec::with_capacity(n);
         while pts.len() < n {
-            let tri = mesh.triangles[rng.below(mesh.triangles.len())];
-            let [a, b, c] = tri.map(|i| mesh.positions[i as usize]);
+            let tri = mesh.triangles()[rng.below(mesh.triangles().len())];
+            let [a, b, c] = tri.map(|i| mesh.positions()[i as usize]);
             let k = rng.below(3);
             let (u, v) = ([a, b, c][k], [a, b, c][(k + 1) % 3]);
             let mid = [0, 1, 2].map(|d| 0.5 * (u[d] + v[d]));
@@ -698,10 +698,14 @@ mod tests {
     fn check_against_the_sum(mesh: &TriMesh, n: usize, seed: u64) -> usize {
         let t = InsideTester::new(mesh);
         assert!(t.is_closed() && t.grid.is_some());
-        let rotated = TriMesh {
-            positions: mesh.positions.iter().map(|p| [p[1], p[2], p[0]]).collect(),
-            triangles: mesh.triangles.clone(),
-        };
+        let rotated = TriMesh::new(
+            mesh.positions()
+                .iter()
+                .map(|p| [p[1], p[2], p[0]])
+                .collect(),
+            mesh.triangles().to_vec(),
+        )
+        .unwrap();
         let t_y = InsideTester::new(&rotated);
         let mut by_ray = 0;
         for (p, surface) in probe_points(mesh, &t, n, seed) {
@@ -809,7 +813,7 @@ mod tests {
     fn on_the_surface_the_sum_gives_the_principal_value() {
         let m = shapes::icosphere(1);
         let t = InsideTester::new(&m);
-        for (i, &v) in m.positions.iter().enumerate() {
+        for (i, &v) in m.positions().iter().enumerate() {
             assert_eq!(t.crossing_number(v), None, "vertex {i}");
             // The same sum in the same order: bit for bit.
             assert_eq!(t.winding_number(v), winding_number(&m, v));
@@ -839,7 +843,7 @@ mod tests {
         let t = InsideTester::new(&m);
         let g = t.grid.as_ref().unwrap();
         assert_eq!(g.n, [3, 3]);
-        assert!(g.tris.len() <= 16 * m.triangles.len());
+        assert!(g.tris.len() <= 16 * m.face_count());
         assert_eq!(t.winding_number([0.1, 0.2, 0.3]), 100.0);
         assert!((winding_number(&m, [0.1, 0.2, 0.3]) - 100.0).abs() < 1e-9);
     }
@@ -865,17 +869,19 @@ mod tests {
 
     #[test]
     fn open_and_non_finite_meshes_have_no_grid() {
-        let mut open = shapes::icosphere(1);
-        open.triangles.pop();
+        let (p, mut t) = shapes::icosphere(1).into_parts();
+        t.pop();
+        let open = TriMesh::new(p, t).unwrap();
         let t = InsideTester::new(&open);
         assert!(!t.is_closed() && t.grid.is_none());
         assert_eq!(t.crossing_number([0.0; 3]), None);
         let w = winding_number(&open, [0.01, 0.02, 0.03]);
         assert_eq!(t.winding_number([0.01, 0.02, 0.03]), w);
         assert!(w > 0.9 && w < 1.0);
-        let mut bad = shapes::tetrahedron();
-        bad.positions[0][1] = f64::INFINITY;
-        assert!(InsideTester::new(&bad).grid.is_none());
+        // A non-finite coordinate cannot reach the tester: TriMesh refuses it.
+        let (mut p, t) = shapes::tetrahedron().into_parts();
+        p[0][1] = f64::INFINITY;
+        assert!(TriMesh::new(p, t).is_err());
         assert!(InsideTester::new(&TriMesh::default()).grid.is_none());
     }
 
@@ -970,7 +976,7 @@ mod tests {
                 (m, t)
             });
             // Snap some coordinates to the figure's vertex coordinates.
-            let v = m.positions[((x.to_bits() >> 12) % m.positions.len() as u64) as usize];
+            let v = m.positions()[((x.to_bits() >> 12) % m.vertex_count() as u64) as usize];
             let p = match snap {
                 0 => [x, y, z],
                 1 => [x, v[1], z],

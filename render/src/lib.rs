@@ -631,7 +631,7 @@ pub fn render(
     let sk_points = skeleton.map_or(&[][..], |s| s.positions);
     let proj = Projection::fit(
         cam,
-        mesh.positions.iter().chain(sk_points),
+        mesh.positions().iter().chain(sk_points),
         sw as f64,
         sh as f64,
         view.margin,
@@ -639,7 +639,7 @@ pub fn render(
 
     // Rasterise face ids into the z-buffer.
     let verts: Vec<Option<[i64; 2]>> = mesh
-        .positions
+        .positions()
         .iter()
         .map(|p| {
             proj.project(*p).map(|q| {
@@ -651,13 +651,13 @@ pub fn render(
         })
         .collect();
     let depths: Vec<f32> = mesh
-        .positions
+        .positions()
         .iter()
         .map(|p| proj.project(*p).map_or(0.0, |q| q[2] as f32))
         .collect();
     let mut depth = vec![f32::NEG_INFINITY; sw * sh];
     let mut ids = vec![EMPTY; sw * sh];
-    for (f, t) in mesh.triangles.iter().enumerate() {
+    for (f, t) in mesh.triangles().iter().enumerate() {
         let corner = |i: u32| -> Option<([i64; 2], f32)> {
             let v = (*verts.get(i as usize)?)?;
             Some((v, depths[i as usize]))
@@ -670,7 +670,7 @@ pub fn render(
 
     // Flat shading, one colour per face.
     let shaded: Vec<[u8; 3]> = mesh
-        .triangles
+        .triangles()
         .iter()
         .enumerate()
         .map(|(f, t)| {
@@ -678,7 +678,12 @@ pub fn render(
                 .get(f)
                 .copied()
                 .unwrap_or(bfg_mesh::write::UNLABELLED_COLOR);
-            let p = |i: u32| mesh.positions.get(i as usize).copied().unwrap_or([0.0; 3]);
+            let p = |i: u32| {
+                mesh.positions()
+                    .get(i as usize)
+                    .copied()
+                    .unwrap_or([0.0; 3])
+            };
             let n = cross(sub(p(t[1]), p(t[0])), sub(p(t[2]), p(t[0])));
             let len = dot(n, n).sqrt();
             let lambert = if len > 0.0 && len.is_finite() {
@@ -1193,12 +1198,12 @@ mod tests {
         // Empty mesh: background.
         let bg = render(&TriMesh::default(), &[], None, &view);
         assert_eq!(bg, Image::new(40, 40, WHITE));
-        // Out-of-range corner (built by hand, bypassing TriMesh::new), a
-        // degenerate triangle and a face without a colour.
-        let m = TriMesh {
-            positions: vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]],
-            triangles: vec![[0, 1, 9], [0, 0, 1], [0, 1, 2]],
-        };
+        // A degenerate triangle and a face without a colour (out-of-range
+        // corners cannot be built: TriMesh::new rejects them).
+        let m = mesh(
+            vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]],
+            vec![[0, 0, 1], [0, 1, 2]],
+        );
         let img = render(&m, &[[1, 2, 3]], None, &view);
         let grey = (128.0 * HEAD_ON).round() as u8;
         assert_eq!(img.pixel(14, 26), Some([grey; 3]));

@@ -115,7 +115,7 @@ impl MeshAnalysis {
 /// copied, for the vertex domain; face centroids for a dual).
 pub fn domain_graph(mesh: &TriMesh, domain: Domain) -> (Csr, Cow<'_, [[f64; 3]]>) {
     match domain {
-        Domain::Vertices => (mesh.graph(), Cow::Borrowed(&mesh.positions[..])),
+        Domain::Vertices => (mesh.graph(), Cow::Borrowed(mesh.positions())),
         Domain::Faces(kind) => (dual_graph(mesh, kind), Cow::Owned(mesh.face_centroids())),
     }
 }

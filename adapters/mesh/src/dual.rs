@@ -96,8 +96,7 @@ impl FromStr for DualKind {
 ///   `3F − 6 + 6g` edges.
 ///
 /// Faces with a repeated corner index take part through their distinct
-/// corners and sides (a side `(a, a)` is no edge); faces with an index out of
-/// range are isolated vertices of the dual.
+/// corners and sides (a side `(a, a)` is no edge).
 ///
 /// Cost: O(V + F) to group the faces by vertex (a counting sort), a sort of
 /// the `2d` other corners of the `d` faces around each vertex (O(F log d)
@@ -106,9 +105,6 @@ impl FromStr for DualKind {
 /// is quadratic in its degree, as the rule demands). Memory O(F + output);
 /// no hashing. The edge rule takes each edge at its smaller endpoint, so
 /// all three kinds share one pass.
-///
-/// # Panics
-/// When the mesh has `u32::MAX` faces or more (dual vertex ids are `u32`).
 ///
 /// ```
 /// use bfg_mesh::{dual::{dual_graph, DualKind}, shapes};
@@ -119,14 +115,14 @@ impl FromStr for DualKind {
 /// assert_eq!(positions.len(), 80);
 /// ```
 pub fn dual_graph(mesh: &TriMesh, kind: DualKind) -> Csr {
-    let nf = mesh.triangles.len();
+    let nf = mesh.triangles().len();
     let around = FacesAroundVertices::new(mesh);
     let mut pairs: Vec<(u32, u32)> = Vec::with_capacity(match kind {
         DualKind::Edge => 3 * nf / 2,
         DualKind::Fan | DualKind::Vertex => 3 * nf,
     });
     let mut scratch = FanScratch::default();
-    for v in 0..mesh.positions.len() {
+    for v in 0..mesh.positions().len() {
         let faces = around.faces(v);
         if faces.len() < 2 {
             continue;
@@ -167,7 +163,7 @@ pub fn dual_graph(mesh: &TriMesh, kind: DualKind) -> Csr {
         }
     }
     Csr::from_edges(nf, pairs.iter().map(|&(f, g)| (f as usize, g as usize)))
-        .expect("dual graph: face ids fit in u32")
+        .expect("TriMesh invariant: at most MAX_FACES faces, so face ids fit in u32")
 }
 
 /// For each vertex, the faces that use it, ascending and without repeats:
@@ -179,21 +175,20 @@ struct FacesAroundVertices {
 
 impl FacesAroundVertices {
     fn new(mesh: &TriMesh) -> Self {
-        let n = mesh.positions.len();
-        // The distinct corners of face `t`; none if an index is out of range.
+        let n = mesh.positions().len();
+        // The distinct corners of face `t`.
         let corners = |t: &[u32; 3]| {
             let [a, b, c] = *t;
-            let ok = t.iter().all(|&v| (v as usize) < n);
             [
-                ok.then_some(a),
-                (ok && b != a).then_some(b),
-                (ok && c != a && c != b).then_some(c),
+                Some(a),
+                (b != a).then_some(b),
+                (c != a && c != b).then_some(c),
             ]
             .into_iter()
             .flatten()
         };
         let mut offsets = vec![0usize; n + 1];
-        for t in &mesh.triangles {
+        for t in mesh.triangles() {
             for v in corners(t) {
                 offsets[v as usize + 1] += 1;
             }
@@ -203,7 +198,7 @@ impl FacesAroundVertices {
         }
         let mut cursor = offsets.clone();
         let mut faces = vec![0u32; offsets[n]];
-        for (f, t) in mesh.triangles.iter().enumerate() {
+        for (f, t) in mesh.triangles().iter().enumerate() {
             for v in corners(t) {
                 faces[cursor[v as usize]] = f as u32;
                 cursor[v as usize] += 1;
@@ -238,7 +233,7 @@ impl FanScratch {
         self.by_corner.clear();
         let mut proper = true;
         for (i, &f) in faces.iter().enumerate() {
-            let t = mesh.triangles[f as usize];
+            let t = mesh.triangles()[f as usize];
             let k = t.iter().position(|&x| x == v).expect("face uses v");
             let o = [t[(k + 1) % 3], t[(k + 2) % 3]];
             self.others.push(o);
@@ -450,9 +445,10 @@ mod tests {
     fn non_manifold_edge_inside_a_closed_mesh() {
         // A tetrahedron plus a fin [0, 1, 4] on edge 0–1: at vertices 0 and 1
         // the vertex rule applies, elsewhere the fan.
-        let mut m = shapes::tetrahedron();
-        m.positions.push([0.0, 0.0, 3.0]);
-        m.triangles.push([0, 1, 4]);
+        let (mut p, mut t) = shapes::tetrahedron().into_parts();
+        p.push([0.0, 0.0, 3.0]);
+        t.push([0, 1, 4]);
+        let m = TriMesh::new(p, t).unwrap();
         let [e, fan, vert] = counts(&m);
         // Edge: the tetrahedron's 6 plus the fin with the two faces on 0–1.
         assert_eq!(e, 8);
@@ -463,11 +459,9 @@ mod tests {
 
     #[test]
     fn degenerate_faces_do_not_panic() {
-        let p = vec![[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
-        let m = TriMesh {
-            positions: p,
-            triangles: vec![[0, 0, 1], [0, 1, 2], [1, 2, 9]],
-        };
+        // A face with a repeated corner, one beside it, one on its own.
+        let p = (0..6).map(|i| [f64::from(i), 0.0, 0.0]).collect();
+        let m = TriMesh::new(p, vec![[0, 0, 1], [0, 1, 2], [3, 4, 5]]).unwrap();
         for k in DualKind::ALL {
             let g = dual_graph(&m, k);
             assert_eq!(g.vertex_count(), 3);

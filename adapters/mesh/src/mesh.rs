@@ -7,16 +7,33 @@ use crate::{MeshError, MeshErrorKind};
 /// A triangle mesh: `f64` positions and `u32` corner indices.
 ///
 /// Any triangle soup is accepted; [`crate::report::MeshReport`] says what it is
-/// (components, boundary and non-manifold edges, genus…).
-/// Readers guarantee every index is `< positions.len()` and every coordinate
-/// is finite; code that builds a `TriMesh` by hand should keep to that too
-/// ([`TriMesh::new`] checks it).
+/// (components, boundary and non-manifold edges, genus…). What every
+/// `TriMesh` guarantees — checked by [`TriMesh::new`], kept by the readers,
+/// [`crate::read::weld`] and the [`crate::shapes`] — is that every corner
+/// index is `< vertex_count()`, every coordinate is finite, and there are at
+/// most [`TriMesh::MAX_VERTICES`] vertices and [`TriMesh::MAX_FACES`]
+/// triangles. So nothing that takes a `TriMesh` panics on its indices. The
+/// fields are private to keep it so: read them with [`TriMesh::positions`]
+/// and [`TriMesh::triangles`]; to change a mesh, take it apart with
+/// [`TriMesh::into_parts`] and build it again with [`TriMesh::new`].
+///
+/// ```
+/// use bfg_mesh::TriMesh;
+/// let m = bfg_mesh::shapes::tetrahedron();
+/// // Flip every face: take the mesh apart and build it again.
+/// let (positions, mut triangles) = m.into_parts();
+/// for t in &mut triangles {
+///     t.swap(1, 2);
+/// }
+/// let flipped = TriMesh::new(positions, triangles).unwrap();
+/// assert_eq!(flipped.triangles()[0], [0, 2, 1]);
+/// ```
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct TriMesh {
-    /// Vertex positions.
-    pub positions: Vec<[f64; 3]>,
-    /// Triangles as corner indices into `positions`.
-    pub triangles: Vec<[u32; 3]>,
+    /// Vertex positions, all finite.
+    positions: Vec<[f64; 3]>,
+    /// Triangles as corner indices into `positions`, all in range.
+    triangles: Vec<[u32; 3]>,
 }
 
 impl TriMesh {
@@ -59,6 +76,46 @@ impl TriMesh {
         })
     }
 
+    /// A mesh from parts the caller built valid (the readers check as they
+    /// read, the shapes and [`crate::read::weld`] are valid by construction).
+    /// The invariants are checked in debug builds only.
+    pub(crate) fn from_parts_unchecked(
+        positions: Vec<[f64; 3]>,
+        triangles: Vec<[u32; 3]>,
+    ) -> TriMesh {
+        debug_assert!(
+            check(&positions, &triangles).is_ok(),
+            "{:?}",
+            check(&positions, &triangles)
+        );
+        TriMesh {
+            positions,
+            triangles,
+        }
+    }
+
+    /// The vertex positions, all finite; vertex `v` is at `positions()[v]`.
+    pub fn positions(&self) -> &[[f64; 3]] {
+        &self.positions
+    }
+
+    /// The triangles as corner indices into [`TriMesh::positions`], all in
+    /// range.
+    pub fn triangles(&self) -> &[[u32; 3]] {
+        &self.triangles
+    }
+
+    /// The positions and triangles, for changing them and building a new
+    /// mesh with [`TriMesh::new`]. O(1): the vectors are moved out.
+    ///
+    /// ```
+    /// let (positions, triangles) = bfg_mesh::shapes::tetrahedron().into_parts();
+    /// assert_eq!((positions.len(), triangles.len()), (4, 4));
+    /// ```
+    pub fn into_parts(self) -> (Vec<[f64; 3]>, Vec<[u32; 3]>) {
+        (self.positions, self.triangles)
+    }
+
     /// Number of vertices.
     pub fn vertex_count(&self) -> usize {
         self.positions.len()
@@ -83,10 +140,11 @@ impl TriMesh {
             let [a, b, c] = t.map(|i| i as usize);
             [(a, b), (b, c), (c, a)]
         });
-        Csr::from_edges(n, edges).expect("TriMesh indices are in range")
+        Csr::from_edges(n, edges).expect("TriMesh invariant: indices in range, n < u32::MAX")
     }
 
-    /// Centroid (unweighted mean of the three corners) of every face.
+    /// Centroid (unweighted mean of the three corners) of every face, in
+    /// face order. O(F).
     pub fn face_centroids(&self) -> Vec<[f64; 3]> {
         self.triangles
             .iter()
@@ -97,7 +155,7 @@ impl TriMesh {
             .collect()
     }
 
-    /// Area of every face.
+    /// Area of every face, in face order (0 for a degenerate face). O(F).
     pub fn face_areas(&self) -> Vec<f64> {
         self.triangles
             .iter()
@@ -115,8 +173,8 @@ impl TriMesh {
             .collect()
     }
 
-    /// Axis-aligned bounding box `(min, max)`; `None` for a mesh without
-    /// vertices.
+    /// Axis-aligned bounding box `(min, max)` of all vertices, isolated ones
+    /// included; `None` for a mesh without vertices. O(V).
     pub fn bounding_box(&self) -> Option<([f64; 3], [f64; 3])> {
         let first = *self.positions.first()?;
         let mut lo = first;
@@ -130,7 +188,7 @@ impl TriMesh {
         Some((lo, hi))
     }
 
-    /// Length of the bounding-box diagonal (0 for an empty mesh).
+    /// Length of the bounding-box diagonal (0 for an empty mesh). O(V).
     pub fn bounding_box_diagonal(&self) -> f64 {
         match self.bounding_box() {
             Some((lo, hi)) => {
@@ -187,6 +245,8 @@ fn check(positions: &[[f64; 3]], triangles: &[[u32; 3]]) -> Result<(), MeshError
     Ok(())
 }
 
+/// The vertex positions. `position(v)` panics when `v >= vertex_count()`,
+/// as slice indexing does.
 impl Geometry for TriMesh {
     fn position(&self, v: usize) -> [f64; 3] {
         self.positions[v]

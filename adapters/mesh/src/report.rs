@@ -47,9 +47,8 @@ pub struct MeshReport {
     /// cross product of two sides is the zero vector, e.g. three collinear
     /// corners).
     pub degenerate_faces: usize,
-    /// Faces with a repeated corner index, or (only in a hand-built mesh) an
-    /// index out of range: a subset of [`MeshReport::degenerate_faces`]. They
-    /// make a mesh non-manifold; faces out of range are otherwise ignored.
+    /// Faces with a repeated corner index: a subset of
+    /// [`MeshReport::degenerate_faces`]. They make a mesh non-manifold.
     pub repeated_index_faces: usize,
     /// Vertices whose position is bit-identical to that of a vertex with a
     /// smaller id (so `0.0` and `-0.0` differ). Each group of `k` equal
@@ -166,9 +165,9 @@ impl fmt::Display for MeshReport {
 
 /// Reports what `mesh` is (SPEC §1.4).
 ///
-/// Accepts any triangle soup, including indices out of range (such faces are
-/// counted as degenerate and otherwise ignored; [`TriMesh::new`] and the
-/// readers never produce them).
+/// Accepts any triangle soup: repeated corners, non-manifold edges and
+/// vertices, several components, isolated vertices (indices are always in
+/// range, see [`TriMesh`]).
 ///
 /// Cost: O(V log V) for the duplicate positions (a sort of the vertex ids
 /// by position) plus O(V + F) for the rest (edges are grouped by a counting
@@ -183,23 +182,22 @@ impl fmt::Display for MeshReport {
 /// assert!(r.is_closed_manifold());
 /// ```
 pub fn report(mesh: &TriMesh) -> MeshReport {
-    let n = mesh.positions.len();
-    let nf = mesh.triangles.len();
-    // Faces whose indices are all in range and distinct take part in topology.
+    let n = mesh.positions().len();
+    let nf = mesh.triangles().len();
+    // Faces whose indices are distinct take part in topology.
     let mut degenerate_faces = 0;
     let mut repeated_index_faces = 0;
     let proper: Vec<bool> = mesh
-        .triangles
+        .triangles()
         .iter()
         .map(|t| {
-            let in_range = t.iter().all(|&i| (i as usize) < n);
             let distinct = t[0] != t[1] && t[1] != t[2] && t[0] != t[2];
-            if !in_range || !distinct {
+            if !distinct {
                 degenerate_faces += 1;
                 repeated_index_faces += 1;
                 return false;
             }
-            if zero_area(t.map(|i| mesh.positions[i as usize])) {
+            if zero_area(t.map(|i| mesh.positions()[i as usize])) {
                 degenerate_faces += 1;
             }
             true
@@ -209,10 +207,7 @@ pub fn report(mesh: &TriMesh) -> MeshReport {
     // Used vertices and vertex components (union-find over face corners).
     let mut used = vec![false; n];
     let mut uf = UnionFind::new(n);
-    for t in mesh.triangles.iter() {
-        if t.iter().any(|&i| i as usize >= n) {
-            continue;
-        }
+    for t in mesh.triangles() {
         let [a, b, c] = t.map(|i| i as usize);
         used[a] = true;
         used[b] = true;
@@ -245,10 +240,7 @@ pub fn report(mesh: &TriMesh) -> MeshReport {
             per[comp[v] as usize].vertices += 1;
         }
     }
-    for (f, t) in mesh.triangles.iter().enumerate() {
-        if t.iter().any(|&i| i as usize >= n) {
-            continue;
-        }
+    for (f, t) in mesh.triangles().iter().enumerate() {
         let c = &mut per[comp[t[0] as usize] as usize];
         c.faces += 1;
         if !proper[f] {
@@ -281,7 +273,7 @@ pub fn report(mesh: &TriMesh) -> MeshReport {
                 let (f, g) = (s.face as usize, t.face as usize);
                 if f != g && proper[f] && proper[g] {
                     let corner = |face: usize, v: u32| {
-                        let tri = mesh.triangles[face];
+                        let tri = mesh.triangles()[face];
                         3 * face + tri.iter().position(|&x| x == v).unwrap_or(0)
                     };
                     corners.union(corner(f, lo), corner(g, lo));
@@ -302,7 +294,7 @@ pub fn report(mesh: &TriMesh) -> MeshReport {
     // A used vertex is manifold when all its proper corners share one class.
     let mut class = vec![u32::MAX; n];
     let mut bad_vertex = vec![false; n];
-    for (f, t) in mesh.triangles.iter().enumerate() {
+    for (f, t) in mesh.triangles().iter().enumerate() {
         if !proper[f] {
             continue;
         }
@@ -349,7 +341,7 @@ pub fn report(mesh: &TriMesh) -> MeshReport {
         non_manifold_vertices,
         isolated_vertices,
         degenerate_faces,
-        duplicate_positions: duplicate_positions(&mesh.positions),
+        duplicate_positions: duplicate_positions(mesh.positions()),
         genus,
         repeated_index_faces,
     }
@@ -393,7 +385,7 @@ pub(crate) struct Side {
 
 /// The sides of all faces grouped by edge: edges sorted by `(lo, hi)`, and
 /// within an edge its sides sorted by face. Sides `(a, a)` of faces with a
-/// repeated index and faces with an index out of range are left out.
+/// repeated index are left out.
 ///
 /// Built in O(V + F) plus the sort of each vertex's list of higher
 /// neighbours (counting sort on the smaller endpoint).
@@ -407,11 +399,10 @@ pub(crate) struct EdgeSides {
 
 impl EdgeSides {
     pub(crate) fn new(mesh: &TriMesh) -> EdgeSides {
-        let n = mesh.positions.len();
-        let valid = |t: &[u32; 3]| t.iter().all(|&i| (i as usize) < n);
+        let n = mesh.positions().len();
         // Counting sort of the sides by their smaller endpoint.
         let mut offsets = vec![0usize; n + 1];
-        for t in mesh.triangles.iter().filter(|t| valid(t)) {
+        for t in mesh.triangles() {
             for k in 0..3 {
                 let (a, b) = (t[k], t[(k + 1) % 3]);
                 if a != b {
@@ -426,10 +417,7 @@ impl EdgeSides {
         let mut cursor = offsets.clone();
         // (hi, face, forward) per side.
         let mut raw = vec![(0u32, 0u32, false); total];
-        for (f, t) in mesh.triangles.iter().enumerate() {
-            if !valid(t) {
-                continue;
-            }
+        for (f, t) in mesh.triangles().iter().enumerate() {
             for k in 0..3 {
                 let (a, b) = (t[k], t[(k + 1) % 3]);
                 if a != b {
@@ -611,9 +599,9 @@ mod tests {
 
     #[test]
     fn flipped_face_is_misoriented_but_orientable() {
-        let mut m = shapes::tetrahedron();
-        m.triangles[0].swap(1, 2);
-        let r = report(&m);
+        let (p, mut t) = shapes::tetrahedron().into_parts();
+        t[0].swap(1, 2);
+        let r = report(&mesh(p, t));
         assert_eq!(r.misoriented_edges, 3);
         assert_eq!(r.genus, vec![Some(0)]);
         assert!(r.is_closed_manifold());
@@ -638,7 +626,7 @@ mod tests {
     #[test]
     fn components_and_isolated_vertices() {
         // Tetrahedron on 0..4, vertex 4 isolated, tetrahedron on 5..9.
-        let t = shapes::tetrahedron().triangles;
+        let t = shapes::tetrahedron().triangles().to_vec();
         let mut tris = t.clone();
         tris.extend(t.iter().map(|f| f.map(|i| i + 5)));
         let r = report(&mesh(points(9), tris));
@@ -656,7 +644,7 @@ mod tests {
     #[test]
     fn bow_tie_vertex_is_non_manifold() {
         // Two tetrahedra sharing vertex 0 only.
-        let t = shapes::tetrahedron().triangles;
+        let t = shapes::tetrahedron().triangles().to_vec();
         let mut tris = t.clone();
         tris.extend(t.iter().map(|f| f.map(|i| if i == 0 { 0 } else { i + 3 })));
         let r = report(&mesh(points(7), tris));
@@ -757,18 +745,6 @@ mod tests {
         assert!(r.is_closed_manifold());
         assert_eq!(r.genus, vec![Some(1)]);
         assert_eq!(r.misoriented_edges, 0);
-    }
-
-    #[test]
-    fn index_out_of_range_is_ignored() {
-        let m = TriMesh {
-            positions: points(3),
-            triangles: vec![[0, 1, 2], [0, 1, 7]],
-        };
-        let r = report(&m);
-        assert_eq!((r.faces, r.edges, r.degenerate_faces), (2, 3, 1));
-        assert_eq!(r.repeated_index_faces, 1);
-        assert_eq!(r.boundary_edges, 3);
     }
 
     #[test]

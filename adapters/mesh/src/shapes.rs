@@ -24,15 +24,15 @@ use crate::TriMesh;
 /// assert_eq!((m.vertex_count(), m.face_count()), (4, 4));
 /// ```
 pub fn tetrahedron() -> TriMesh {
-    TriMesh {
-        positions: vec![
+    TriMesh::from_parts_unchecked(
+        vec![
             [1.0, 1.0, 1.0],
             [1.0, -1.0, -1.0],
             [-1.0, 1.0, -1.0],
             [-1.0, -1.0, 1.0],
         ],
-        triangles: vec![[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2]],
-    }
+        vec![[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2]],
+    )
 }
 
 /// The unit icosphere: a regular icosahedron whose faces are split into four
@@ -43,7 +43,8 @@ pub fn tetrahedron() -> TriMesh {
 /// Cost O(F log F) for the final face count F.
 ///
 /// # Panics
-/// When `subdivisions > 14` (the vertex ids would overflow `u32`).
+/// When `subdivisions > 13` (with 14 the `20 · 4^14` face ids would overflow
+/// `u32`, see [`TriMesh::MAX_FACES`]).
 ///
 /// ```
 /// let m = bfg_mesh::shapes::icosphere(2);
@@ -51,8 +52,8 @@ pub fn tetrahedron() -> TriMesh {
 /// ```
 pub fn icosphere(subdivisions: u32) -> TriMesh {
     assert!(
-        subdivisions <= 14,
-        "icosphere: at most 14 subdivisions (the vertex count must fit in u32)"
+        subdivisions <= 13,
+        "icosphere: at most 13 subdivisions (the face count must fit in u32)"
     );
     let phi = (1.0 + 5f64.sqrt()) / 2.0;
     let mut positions = Vec::with_capacity(12);
@@ -86,10 +87,7 @@ pub fn icosphere(subdivisions: u32) -> TriMesh {
     for p in positions.iter_mut() {
         *p = normalize(*p);
     }
-    let mut mesh = TriMesh {
-        positions,
-        triangles,
-    };
+    let mut mesh = TriMesh::from_parts_unchecked(positions, triangles);
     for _ in 0..subdivisions {
         mesh = split_in_four(&mesh);
     }
@@ -100,29 +98,26 @@ pub fn icosphere(subdivisions: u32) -> TriMesh {
 fn split_in_four(m: &TriMesh) -> TriMesh {
     let key = |a: u32, b: u32| (u64::from(a.min(b)) << 32) | u64::from(a.max(b));
     let mut keys: Vec<u64> = m
-        .triangles
+        .triangles()
         .iter()
         .flat_map(|t| [key(t[0], t[1]), key(t[1], t[2]), key(t[2], t[0])])
         .collect();
     keys.sort_unstable();
     keys.dedup();
-    let nv = m.positions.len();
+    let nv = m.positions().len();
     let mut positions = Vec::with_capacity(nv + keys.len());
-    positions.extend_from_slice(&m.positions);
+    positions.extend_from_slice(m.positions());
     positions.extend(keys.iter().map(|&k| {
         let (a, b) = ((k >> 32) as usize, (k & 0xffff_ffff) as usize);
-        normalize(add(m.positions[a], m.positions[b]))
+        normalize(add(m.positions()[a], m.positions()[b]))
     }));
     let mid = |a: u32, b: u32| (nv + keys.binary_search(&key(a, b)).expect("edge")) as u32;
-    let mut triangles = Vec::with_capacity(4 * m.triangles.len());
-    for &[a, b, c] in &m.triangles {
+    let mut triangles = Vec::with_capacity(4 * m.triangles().len());
+    for &[a, b, c] in m.triangles() {
         let (ab, bc, ca) = (mid(a, b), mid(b, c), mid(c, a));
         triangles.extend([[a, ab, ca], [ab, b, bc], [ca, bc, c], [ab, bc, ca]]);
     }
-    TriMesh {
-        positions,
-        triangles,
-    }
+    TriMesh::from_parts_unchecked(positions, triangles)
 }
 
 /// A torus around the z axis: `major` segments around the axis, `minor`
@@ -131,7 +126,11 @@ fn split_in_four(m: &TriMesh) -> TriMesh {
 ///
 /// Segment counts below 3 are raised to 3 (fewer cannot make a simplicial
 /// torus). With `r_minor >= r_major` the surface intersects itself in space
-/// but is still a valid closed manifold combinatorially.
+/// but is still a valid closed manifold combinatorially. Cost O(major ·
+/// minor).
+///
+/// # Panics
+/// When the `2 · major · minor` faces are more than [`TriMesh::MAX_FACES`].
 ///
 /// ```
 /// let m = bfg_mesh::shapes::torus(16, 8, 2.0, 0.5);
@@ -142,8 +141,9 @@ fn split_in_four(m: &TriMesh) -> TriMesh {
 pub fn torus(major: usize, minor: usize, r_major: f64, r_minor: f64) -> TriMesh {
     let (nu, nv) = (major.max(3), minor.max(3));
     assert!(
-        nu.checked_mul(nv).is_some_and(|n| n < u32::MAX as usize),
-        "torus: too many vertices"
+        nu.checked_mul(2 * nv)
+            .is_some_and(|n| n <= TriMesh::MAX_FACES),
+        "torus: too many faces for u32 ids"
     );
     let tau = std::f64::consts::TAU;
     let mut positions = Vec::with_capacity(nu * nv);
@@ -164,10 +164,7 @@ pub fn torus(major: usize, minor: usize, r_major: f64, r_minor: f64) -> TriMesh 
             triangles.push([a, c, d]);
         }
     }
-    TriMesh {
-        positions,
-        triangles,
-    }
+    TriMesh::from_parts_unchecked(positions, triangles)
 }
 
 /// An articulated figure standing along +z: a torso with a head on a neck,
@@ -186,7 +183,8 @@ pub fn torus(major: usize, minor: usize, r_major: f64, r_minor: f64) -> TriMesh 
 /// figure builds in 0.1–0.2 s in release mode (on a busy 2-core machine).
 ///
 /// # Panics
-/// When `size` is so large that vertex ids overflow `u32` (about 4·10⁹).
+/// When `size` is so large that vertex or face ids overflow `u32` (the
+/// faces, about twice the vertices, do so first: about 2·10⁹ vertices).
 ///
 /// ```
 /// use bfg_mesh::{report::report, shapes::figure};
@@ -261,7 +259,7 @@ pub fn figure(size: usize) -> TriMesh {
 /// arms, 5 858 for 12).
 ///
 /// # Panics
-/// As [`figure`], when the vertex ids overflow `u32`.
+/// As [`figure`], when the vertex or face ids overflow `u32`.
 ///
 /// ```
 /// use bfg_mesh::{report::report, shapes::star};
@@ -315,7 +313,7 @@ pub fn star(arms: usize, size: usize) -> TriMesh {
 /// vertices (within 2 % for `size >= 10_000`), never below 262.
 ///
 /// # Panics
-/// As [`figure`], when the vertex ids overflow `u32`.
+/// As [`figure`], when the vertex or face ids overflow `u32`.
 ///
 /// ```
 /// use bfg_mesh::{report::report, shapes::double_torus};
@@ -670,6 +668,10 @@ fn refine(m: &QuadMesh, edges: &QuadEdges, cuts: &[u32]) -> TriMesh {
         .iter()
         .map(|s| 2 * u64::from(cuts[s[0] as usize]) * u64::from(cuts[s[1] as usize]))
         .sum();
+    assert!(
+        n_faces <= TriMesh::MAX_FACES as u64,
+        "shape: {n_faces} faces do not fit in u32 ids"
+    );
     let mut positions = Vec::with_capacity(next as usize);
     positions.extend_from_slice(&m.pos);
     for (e, &(a, b)) in edges.ends.iter().enumerate() {
@@ -740,10 +742,7 @@ fn refine(m: &QuadMesh, edges: &QuadEdges, cuts: &[u32]) -> TriMesh {
         }
     }
     debug_assert_eq!(positions.len() as u64, next);
-    TriMesh {
-        positions,
-        triangles,
-    }
+    TriMesh::from_parts_unchecked(positions, triangles)
 }
 
 /// Maps a point on the surface of the cube `[-1, 1]³` to the unit sphere,
@@ -805,10 +804,10 @@ mod tests {
 
     /// Six times the signed volume; positive when the faces wind outward.
     fn signed_volume6(m: &TriMesh) -> f64 {
-        m.triangles
+        m.triangles()
             .iter()
             .map(|t| {
-                let [a, b, c] = t.map(|i| m.positions[i as usize]);
+                let [a, b, c] = t.map(|i| m.positions()[i as usize]);
                 dot(a, cross(b, c))
             })
             .sum()
@@ -818,11 +817,11 @@ mod tests {
     /// the equilateral value `2 / sqrt(3)`.
     fn worst_aspect(m: &TriMesh) -> f64 {
         let areas = m.face_areas();
-        m.triangles
+        m.triangles()
             .iter()
             .zip(areas)
             .map(|(t, area)| {
-                let [a, b, c] = t.map(|i| m.positions[i as usize]);
+                let [a, b, c] = t.map(|i| m.positions()[i as usize]);
                 let long = dist2(a, b).max(dist2(b, c)).max(dist2(c, a));
                 let height = 2.0 * area / long.sqrt();
                 long.sqrt() / height * 3f64.sqrt() / 2.0
@@ -841,7 +840,7 @@ mod tests {
         assert_eq!(r.degenerate_faces, 0);
         assert_eq!(r.duplicate_positions, 0);
         assert!(signed_volume6(m) > 0.0, "faces wind inward");
-        assert!(m.positions.iter().flatten().all(|c| c.is_finite()));
+        assert!(m.positions().iter().flatten().all(|c| c.is_finite()));
     }
 
     #[test]
@@ -857,7 +856,7 @@ mod tests {
             assert_eq!(m.face_count(), 20 * 4usize.pow(s));
             check(&m, 0);
             assert!(m
-                .positions
+                .positions()
                 .iter()
                 .all(|&p| (dot(p, p).sqrt() - 1.0).abs() < 1e-12));
         }
@@ -902,7 +901,7 @@ mod tests {
         for i in 0..5 {
             let a = tau / 10.0 + tau * i as f64 / 5.0;
             let reach = m
-                .positions
+                .positions()
                 .iter()
                 .map(|p| p[0] * a.cos() + p[1] * a.sin())
                 .fold(f64::MIN, f64::max);
@@ -972,13 +971,14 @@ mod tests {
         // Seed: the vertex nearest the middle of the torso.
         let seed = (0..m.vertex_count())
             .min_by(|&a, &b| {
-                dot(m.positions[a], m.positions[a]).total_cmp(&dot(m.positions[b], m.positions[b]))
+                dot(m.positions()[a], m.positions()[a])
+                    .total_cmp(&dot(m.positions()[b], m.positions()[b]))
             })
             .unwrap();
         let dist = bfs(&m, seed);
         let extreme = |key: &dyn Fn([f64; 3]) -> f64| {
             (0..m.vertex_count())
-                .max_by(|&a, &b| key(m.positions[a]).total_cmp(&key(m.positions[b])))
+                .max_by(|&a, &b| key(m.positions()[a]).total_cmp(&key(m.positions()[b])))
                 .unwrap()
         };
         let tips = [

@@ -26,8 +26,8 @@ impl EdgeGraph {
     /// sort: O(F log F). Sides with equal endpoints (degenerate triangles)
     /// are dropped.
     pub(crate) fn new(mesh: &TriMesh) -> EdgeGraph {
-        let mut sides: Vec<(u64, u32)> = Vec::with_capacity(3 * mesh.triangles.len());
-        for (f, t) in mesh.triangles.iter().enumerate() {
+        let mut sides: Vec<(u64, u32)> = Vec::with_capacity(3 * mesh.triangles().len());
+        for (f, t) in mesh.triangles().iter().enumerate() {
             for k in 0..3 {
                 let (a, b) = (t[k], t[(k + 1) % 3]);
                 if a != b {
@@ -53,7 +53,7 @@ impl EdgeGraph {
             face_start.push(faces.len());
         }
         // CSR of the vertex graph.
-        let n = mesh.positions.len();
+        let n = mesh.positions().len();
         let mut offsets = vec![0usize; n + 1];
         for &[a, b] in &ends {
             offsets[a as usize + 1] += 1;
@@ -66,7 +66,7 @@ impl EdgeGraph {
         let mut targets = vec![0u32; 2 * ends.len()];
         let mut lengths = vec![0f64; 2 * ends.len()];
         for &[a, b] in &ends {
-            let (pa, pb) = (mesh.positions[a as usize], mesh.positions[b as usize]);
+            let (pa, pb) = (mesh.positions()[a as usize], mesh.positions()[b as usize]);
             let len = ((pa[0] - pb[0]).powi(2) + (pa[1] - pb[1]).powi(2) + (pa[2] - pb[2]).powi(2))
                 .sqrt();
             for (u, w) in [(a, b), (b, a)] {

@@ -373,10 +373,11 @@ fn winding_number_of_closed_meshes() {
     assert!(wn(&cube, [1.5, 0.5, 0.5]).abs() < 1e-12);
     assert!(wn(&cube, [-3.0, 7.0, 0.2]).abs() < 1e-12);
     // Reversed orientation: −1 inside.
-    let mut inv = cube.clone();
-    for t in &mut inv.triangles {
+    let (p, mut t) = cube.clone().into_parts();
+    for t in &mut t {
         t.swap(1, 2);
     }
+    let inv = TriMesh::new(p, t).unwrap();
     assert!(close(wn(&inv, [0.5; 3]), -1.0));
     assert!(!InsideTester::new(&inv).is_inside([0.5; 3]));
 }
@@ -399,8 +400,9 @@ fn winding_number_on_the_surface_is_the_principal_value() {
 #[test]
 fn winding_number_of_an_open_cube() {
     // Without its top: from the centre the five faces subtend 5 · 4π/6.
-    let mut open = cube();
-    open.triangles.drain(2..4);
+    let (p, mut t) = cube().into_parts();
+    t.drain(2..4);
+    let open = TriMesh::new(p, t).unwrap();
     let t = InsideTester::new(&open);
     assert!(!t.is_closed());
     assert!(close(wn(&open, [0.5; 3]), 5.0 / 6.0));

@@ -188,8 +188,8 @@ pub fn run_meshes(
 /// Face pairs sharing an edge, consecutive within each edge's fan (enough to
 /// tell whether a labelling has a cut). O(F log F).
 fn face_adjacency(mesh: &TriMesh) -> Vec<[u32; 2]> {
-    let mut e: Vec<(u32, u32, u32)> = Vec::with_capacity(3 * mesh.triangles.len());
-    for (f, t) in mesh.triangles.iter().enumerate() {
+    let mut e: Vec<(u32, u32, u32)> = Vec::with_capacity(3 * mesh.triangles().len());
+    for (f, t) in mesh.triangles().iter().enumerate() {
         for k in 0..3 {
             let (a, b) = (t[k], t[(k + 1) % 3]);
             e.push((a.min(b), a.max(b), f as u32));

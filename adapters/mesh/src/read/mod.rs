@@ -65,7 +65,7 @@ pub const SUPPORTED_EXTENSIONS: [&str; 4] = ["off", "obj", "ply", "stl"];
 /// let path = std::env::temp_dir().join("bfg_mesh_doctest_read_mesh.off");
 /// std::fs::write(&path, "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n").unwrap();
 /// let mesh = read_mesh(&path, &ReadOptions::default()).unwrap();
-/// assert_eq!(mesh.triangles, vec![[0, 1, 2], [0, 2, 3]]);
+/// assert_eq!(mesh.triangles(), [[0, 1, 2], [0, 2, 3]]);
 /// let err = read_mesh(Path::new("shape.xyz"), &ReadOptions::default()).unwrap_err();
 /// assert_eq!(err.kind(), bfg_mesh::MeshErrorKind::UnsupportedFormat);
 /// assert!(err.to_string().starts_with("shape.xyz: "));
@@ -148,6 +148,26 @@ pub(crate) fn too_many_vertices() -> (MeshErrorKind, String) {
             TriMesh::MAX_VERTICES
         ),
     )
+}
+
+/// The mesh a reader has read, checking as it went that coordinates are
+/// finite, indices in range and vertices at most [`TriMesh::MAX_VERTICES`];
+/// this checks the triangle count (O(1)).
+pub(crate) fn finish(
+    positions: Vec<[f64; 3]>,
+    triangles: Vec<[u32; 3]>,
+) -> Result<TriMesh, MeshError> {
+    if triangles.len() > TriMesh::MAX_FACES {
+        return Err(MeshError::new(
+            MeshErrorKind::TooLarge,
+            None,
+            format!(
+                "more than {} triangles are not supported",
+                TriMesh::MAX_FACES
+            ),
+        ));
+    }
+    Ok(TriMesh::from_parts_unchecked(positions, triangles))
 }
 
 /// Whitespace-separated tokens of a line.
@@ -337,7 +357,7 @@ mod tests {
         assert_eq!(raw.vertex_count(), 6);
         let welded = read_mesh(&p, &ReadOptions { weld: true }).unwrap();
         assert_eq!(welded.vertex_count(), 4);
-        assert_eq!(welded.triangles, vec![[0, 1, 2], [1, 3, 2]]);
+        assert_eq!(welded.triangles(), [[0, 1, 2], [1, 3, 2]]);
         let e = read_mesh(&dir.join("missing.ply"), &ReadOptions::default()).unwrap_err();
         assert_eq!(e.kind(), MeshErrorKind::Io);
         assert!(std::error::Error::source(&e).is_some());
@@ -371,9 +391,9 @@ mod tests {
             for r in [read_off, read_obj, read_ply, read_stl] {
                 if let Ok(m) = r(bytes) {
                     // Whatever is accepted keeps the TriMesh invariants.
-                    let n = m.positions.len();
-                    assert!(m.triangles.iter().flatten().all(|&i| (i as usize) < n));
-                    assert!(m.positions.iter().flatten().all(|c| c.is_finite()));
+                    let n = m.vertex_count();
+                    assert!(m.triangles().iter().flatten().all(|&i| (i as usize) < n));
+                    assert!(m.positions().iter().flatten().all(|c| c.is_finite()));
                 }
             }
         }

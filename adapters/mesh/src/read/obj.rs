@@ -16,7 +16,7 @@
 
 use std::io::BufRead;
 
-use super::{fan, parse_f64, read_error, show, tokens, too_many_vertices, Lines};
+use super::{fan, finish, parse_f64, read_error, show, tokens, too_many_vertices, Lines};
 use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 
 /// Reads the vertices (`v`) and faces (`f`) of a Wavefront OBJ file.
@@ -46,7 +46,7 @@ use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 /// ```
 /// let text = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1/1/1 2/2/1 3/3/1 4/4/1\nf -4 -2 -1\n";
 /// let m = bfg_mesh::read::read_obj(text.as_bytes()).unwrap();
-/// assert_eq!(m.triangles, vec![[0, 1, 2], [0, 2, 3], [0, 2, 3]]);
+/// assert_eq!(m.triangles(), vec![[0, 1, 2], [0, 2, 3], [0, 2, 3]]);
 /// let e = bfg_mesh::read::read_obj("v 0 0 0\nf 1 2 3\n".as_bytes()).unwrap_err();
 /// assert_eq!(e.kind(), bfg_mesh::MeshErrorKind::IndexOutOfRange);
 /// assert_eq!(e.to_string(), "line 2: face 0: vertex index 3 is out of range (the file has 1 vertices)");
@@ -192,10 +192,7 @@ pub fn read_obj(reader: impl BufRead) -> Result<TriMesh, MeshError> {
             ),
         ));
     }
-    Ok(TriMesh {
-        positions,
-        triangles,
-    })
+    finish(positions, triangles)
 }
 
 #[cfg(test)]
@@ -238,7 +235,7 @@ mod tests {
                     g one\nusemtl m\ns 1\nf 1//1 2//1 3//1 4//1\ng two\nv 0 0 1\nf -1 -5/1 -4/1/1\nl 1 2\n";
         let m = obj(text).unwrap();
         assert_eq!(
-            m.positions,
+            m.positions(),
             vec![
                 [0.0, 0.0, 0.0],
                 [1.0, 0.0, 0.0],
@@ -248,13 +245,13 @@ mod tests {
             ]
         );
         // The second group shares vertices 0 and 1 with the first.
-        assert_eq!(m.triangles, vec![[0, 1, 2], [0, 2, 3], [4, 0, 1]]);
+        assert_eq!(m.triangles(), vec![[0, 1, 2], [0, 2, 3], [4, 0, 1]]);
     }
 
     #[test]
     fn forward_references_and_unused_vertices() {
         let m = obj("f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 5 5 5\n").unwrap();
-        assert_eq!(m.triangles, vec![[0, 1, 2]]);
+        assert_eq!(m.triangles(), vec![[0, 1, 2]]);
         assert_eq!(m.vertex_count(), 4);
         let (l, m) = obj_err("v 0 0 0\nf 1 2 3\nv 1 0 0\n");
         assert_eq!(l, Location::Line(2));
@@ -283,8 +280,8 @@ mod tests {
             .map(|c| [c[0].into(), c[1].into(), c[2].into()])
             .collect();
         let ti: Vec<[u32; 3]> = t.indices.chunks(3).map(|c| [c[0], c[1], c[2]]).collect();
-        assert_eq!(tp, m.positions);
-        assert_eq!(ti, m.triangles);
+        assert_eq!(tp, m.positions());
+        assert_eq!(ti, m.triangles());
     }
 
     #[test]

@@ -3,7 +3,7 @@
 use std::io::BufRead;
 
 use super::{
-    cap, fan, parse_f64, parse_int, read_error, show, tokens, too_many_vertices, Int, Lines,
+    cap, fan, finish, parse_f64, parse_int, read_error, show, tokens, too_many_vertices, Int, Lines,
 };
 use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 
@@ -34,8 +34,8 @@ use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 /// ```
 /// let text = "COFF # coloured\n4 1 0\n0 0 0 255 0 0\n1 0 0 255 0 0\n1 1 0 0 255 0\n0 1 0 0 0 255\n4 0 1 2 3\n";
 /// let m = bfg_mesh::read::read_off(text.as_bytes()).unwrap();
-/// assert_eq!(m.positions[2], [1.0, 1.0, 0.0]);
-/// assert_eq!(m.triangles, vec![[0, 1, 2], [0, 2, 3]]);
+/// assert_eq!(m.positions()[2], [1.0, 1.0, 0.0]);
+/// assert_eq!(m.triangles(), vec![[0, 1, 2], [0, 2, 3]]);
 /// let err = bfg_mesh::read::read_off("OFF\n3 1 0\n0 0 0\n".as_bytes()).unwrap_err();
 /// assert_eq!(err.kind(), bfg_mesh::MeshErrorKind::UnexpectedEof);
 /// assert_eq!(err.to_string(), "line 3: file ends after 1 of 3 vertices");
@@ -240,10 +240,7 @@ pub fn read_off(reader: impl BufRead) -> Result<TriMesh, MeshError> {
         }
         fan(&poly, &mut triangles);
     }
-    Ok(TriMesh {
-        positions,
-        triangles,
-    })
+    finish(positions, triangles)
 }
 
 /// Checks an OFF header keyword `[ST][C][N][4][n]OFF`; returns whether a
@@ -326,17 +323,17 @@ mod tests {
         )
         .unwrap();
         assert_eq!(
-            m.positions,
+            m.positions(),
             vec![[0.5, 0.0, 0.0], [0.0, 1.5, 0.0], [0.0, 0.0, -20.0]]
         );
-        assert_eq!(m.triangles, vec![[2, 1, 0]]);
+        assert_eq!(m.triangles(), vec![[2, 1, 0]]);
     }
 
     #[test]
     fn quad_becomes_two_triangles_and_counts_on_header_line() {
         let m = off("OFF 5 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n9 9 9\n4 0 1 2 3\n3 4 0 1\n").unwrap();
         assert_eq!(m.vertex_count(), 5);
-        assert_eq!(m.triangles, vec![[0, 1, 2], [0, 2, 3], [4, 0, 1]]);
+        assert_eq!(m.triangles(), vec![[0, 1, 2], [0, 2, 3], [4, 0, 1]]);
     }
 
     #[test]
@@ -344,13 +341,13 @@ mod tests {
         let body = "3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n";
         for kw in ["NOFF", "CNOFF", "STOFF", "STCNOFF"] {
             let m = off(&format!("{kw}\n{body}")).unwrap();
-            assert_eq!(m.triangles, vec![[0, 1, 2]], "{kw}");
-            assert_eq!(m.positions[1], [1.0, 0.0, 0.0], "{kw}");
+            assert_eq!(m.triangles(), vec![[0, 1, 2]], "{kw}");
+            assert_eq!(m.positions()[1], [1.0, 0.0, 0.0], "{kw}");
         }
         let m = off(&format!("nOFF\n3\n{body}")).unwrap();
         assert_eq!(m.face_count(), 1);
         let m = off("OFF\r\n3 1 0\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n").unwrap();
-        assert_eq!(m.triangles, vec![[0, 1, 2]]);
+        assert_eq!(m.triangles(), vec![[0, 1, 2]]);
     }
 
     #[test]

@@ -30,7 +30,7 @@ use ply_rs_bw::ply::{
     ScalarType,
 };
 
-use super::{cap, fan, read_error, too_many_vertices, Lines};
+use super::{cap, fan, finish, read_error, too_many_vertices, Lines};
 use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 
 /// Reads a PLY mesh (ASCII, binary little endian or binary big endian).
@@ -63,8 +63,8 @@ use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 ///             property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n\
 ///             0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n";
 /// let m = bfg_mesh::read::read_ply(text.as_bytes()).unwrap();
-/// assert_eq!(m.positions[1], [1.0, 0.0, 0.0]);
-/// assert_eq!(m.triangles, vec![[0, 1, 2], [0, 2, 3]]);
+/// assert_eq!(m.positions()[1], [1.0, 0.0, 0.0]);
+/// assert_eq!(m.triangles(), vec![[0, 1, 2], [0, 2, 3]]);
 /// ```
 pub fn read_ply(reader: impl BufRead) -> Result<TriMesh, MeshError> {
     let mut counted = Counting {
@@ -79,10 +79,7 @@ pub fn read_ply(reader: impl BufRead) -> Result<TriMesh, MeshError> {
         (header, pr.line())
     };
     let layout = Layout::new(&header).map_err(|m| MeshError::new(Kind::InvalidHeader, None, m))?;
-    let mut mesh = TriMesh {
-        positions: Vec::new(),
-        triangles: Vec::new(),
-    };
+    let mut mesh = Soup::default();
     let mut faces_first = false;
     match header.encoding {
         Encoding::Ascii => read_ascii(
@@ -120,7 +117,14 @@ pub fn read_ply(reader: impl BufRead) -> Result<TriMesh, MeshError> {
             ));
         }
     }
-    Ok(mesh)
+    finish(mesh.positions, mesh.triangles)
+}
+
+/// The vertices and triangles read so far.
+#[derive(Default)]
+struct Soup {
+    positions: Vec<[f64; 3]>,
+    triangles: Vec<[u32; 3]>,
 }
 
 /// A `ply-rs-bw` header error as a [`MeshError`] at its line.
@@ -376,7 +380,7 @@ fn read_ascii<R: BufRead>(
     header: &Header,
     layout: &Layout,
     first_line: usize,
-    mesh: &mut TriMesh,
+    mesh: &mut Soup,
     faces_first: &mut bool,
 ) -> Result<(), MeshError> {
     let mut lines = Lines::new(reader);
@@ -532,7 +536,7 @@ fn read_binary<R: BufRead>(
     header: &Header,
     layout: &Layout,
     big: bool,
-    mesh: &mut TriMesh,
+    mesh: &mut Soup,
     faces_first: &mut bool,
 ) -> Result<(), MeshError> {
     let base = reader.pos;
@@ -811,7 +815,7 @@ element edge 1\nproperty int vertex1\nproperty int vertex2\nend_header\n\
     fn ascii_with_extra_properties_and_elements() {
         let m = ply(ASCII.as_bytes()).unwrap();
         assert_eq!(
-            m.positions,
+            m.positions(),
             vec![
                 [0.0, 0.0, 0.0],
                 [1.5, 0.0, 0.0],
@@ -820,7 +824,7 @@ element edge 1\nproperty int vertex1\nproperty int vertex2\nend_header\n\
                 [9.0, 9.0, 9.0]
             ]
         );
-        assert_eq!(m.triangles, vec![[0, 1, 2], [0, 2, 3], [4, 0, 1]]);
+        assert_eq!(m.triangles(), vec![[0, 1, 2], [0, 2, 3], [4, 0, 1]]);
     }
 
     /// A binary PLY: `positions` as float (or double) x y z plus an extra
@@ -893,8 +897,8 @@ element edge 1\nproperty int vertex1\nproperty int vertex2\nend_header\n\
             for double in [false, true] {
                 let b = binary(big, &P, &[vec![0, 1, 2, 3], vec![3, 2, 1]], double);
                 let m = ply(&b).unwrap();
-                assert_eq!(m.positions, P.to_vec(), "big {big} double {double}");
-                assert_eq!(m.triangles, vec![[0, 1, 2], [0, 2, 3], [3, 2, 1]]);
+                assert_eq!(m.positions(), P.to_vec(), "big {big} double {double}");
+                assert_eq!(m.triangles(), vec![[0, 1, 2], [0, 2, 3], [3, 2, 1]]);
             }
         }
     }
@@ -919,10 +923,10 @@ element edge 1\nproperty int vertex1\nproperty int vertex2\nend_header\n\
         b.extend(7.5f64.to_le_bytes());
         let m = ply(&b).unwrap();
         assert_eq!(
-            m.positions,
+            m.positions(),
             vec![[0.0, 0.0, 0.0], [2.0, 0.0, 0.0], [0.0, 3.0, -1.0]]
         );
-        assert_eq!(m.triangles, vec![[2, 1, 0]]);
+        assert_eq!(m.triangles(), vec![[2, 1, 0]]);
     }
 
     #[test]
@@ -1103,7 +1107,7 @@ element edge 1\nproperty int vertex1\nproperty int vertex2\nend_header\n\
     #[test]
     fn faces_before_vertices_are_checked_at_the_end() {
         let a = "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n3 0 1 2\n0 0 0\n1 0 0\n0 1 0\n";
-        assert_eq!(ply(a.as_bytes()).unwrap().triangles, vec![[0, 1, 2]]);
+        assert_eq!(ply(a.as_bytes()).unwrap().triangles(), [[0, 1, 2]]);
         let e = ply(a.replace("3 0 1 2", "3 0 1 3").as_bytes()).unwrap_err();
         assert!(
             e.message()

@@ -35,7 +35,7 @@ use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 ///   endsolid two\n";
 /// let m = bfg_mesh::read::read_stl(text.as_bytes()).unwrap();
 /// assert_eq!(m.vertex_count(), 4);
-/// assert_eq!(m.triangles, vec![[0, 1, 2], [1, 3, 2]]);
+/// assert_eq!(m.triangles(), vec![[0, 1, 2], [1, 3, 2]]);
 /// ```
 pub fn read_stl(mut reader: impl BufRead) -> Result<TriMesh, MeshError> {
     let mut data = Vec::new();
@@ -140,11 +140,7 @@ pub fn read_stl(mut reader: impl BufRead) -> Result<TriMesh, MeshError> {
     let triangles = (0..positions.len() as u32 / 3)
         .map(|k| [3 * k, 3 * k + 1, 3 * k + 2])
         .collect();
-    Ok(weld(&TriMesh {
-        positions,
-        triangles,
-    })
-    .0)
+    Ok(weld(&TriMesh::from_parts_unchecked(positions, triangles)).0)
 }
 
 /// 1-based line of the `k`-th `facet` keyword of an ASCII STL (or the last
@@ -201,7 +197,7 @@ mod tests {
         for header in [&b"binary"[..], b"solid but binary"] {
             let m = stl(&binary(header, &QUAD, 2)).unwrap();
             assert_eq!(
-                m.positions,
+                m.positions(),
                 vec![
                     [0.0, 0.0, 0.0],
                     [1.0, 0.0, 0.0],
@@ -209,7 +205,7 @@ mod tests {
                     [1.0, 1.0, 0.0]
                 ]
             );
-            assert_eq!(m.triangles, vec![[0, 1, 2], [1, 3, 2]]);
+            assert_eq!(m.triangles(), vec![[0, 1, 2], [1, 3, 2]]);
         }
     }
 
@@ -218,10 +214,10 @@ mod tests {
         let text = "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0.5 0 0\nvertex 1 0 -2.5\nvertex 0 1e1 0\nendloop\nendfacet\nendsolid s\n";
         let m = stl(text.as_bytes()).unwrap();
         assert_eq!(
-            m.positions,
+            m.positions(),
             vec![[0.5, 0.0, 0.0], [1.0, 0.0, -2.5], [0.0, 10.0, 0.0]]
         );
-        assert_eq!(m.triangles, vec![[0, 1, 2]]);
+        assert_eq!(m.triangles(), vec![[0, 1, 2]]);
     }
 
     #[test]
@@ -272,5 +268,9 @@ mod tests {
             .unwrap_err();
         assert_eq!(e.location(), Some(Location::Line(2)));
         assert!(e.message().contains("finite"), "{e}");
+        // Beyond f32: stl_io reads it as infinity, which is refused too.
+        let e = stl("solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 1e39 0\n".as_bytes())
+            .unwrap_err();
+        assert_eq!(e.location(), Some(Location::Line(2)));
     }
 }

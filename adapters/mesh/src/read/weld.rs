@@ -17,18 +17,18 @@ use crate::TriMesh;
 ///
 /// ```
 /// use bfg_mesh::{read::weld, TriMesh};
-/// let soup = TriMesh {
-///     positions: vec![[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0; 3]],
-///     triangles: vec![[0, 1, 2], [4, 3, 2]],
-/// };
+/// let soup = TriMesh::new(
+///     vec![[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0; 3]],
+///     vec![[0, 1, 2], [4, 3, 2]],
+/// ).unwrap();
 /// let (mesh, map) = weld(&soup);
 /// assert_eq!(map, vec![0, 1, 2, 1, 0]);
-/// assert_eq!(mesh.positions.len(), 3);
-/// assert_eq!(mesh.triangles, vec![[0, 1, 2], [0, 1, 2]]);
+/// assert_eq!(mesh.vertex_count(), 3);
+/// assert_eq!(mesh.triangles(), [[0, 1, 2], [0, 1, 2]]);
 /// ```
 pub fn weld(mesh: &TriMesh) -> (TriMesh, Vec<u32>) {
-    let n = mesh.positions.len();
-    let key = |v: u32| mesh.positions[v as usize].map(f64::to_bits);
+    let n = mesh.vertex_count();
+    let key = |v: u32| mesh.positions()[v as usize].map(f64::to_bits);
     // Sort by (position bits, index): equal positions become adjacent, the
     // first occurrence first.
     let mut order: Vec<u32> = (0..n as u32).collect();
@@ -52,24 +52,19 @@ pub fn weld(mesh: &TriMesh) -> (TriMesh, Vec<u32>) {
         let r = rep[v] as usize;
         if r == v {
             map[v] = positions.len() as u32;
-            positions.push(mesh.positions[v]);
+            positions.push(mesh.positions()[v]);
         } else {
             // r < v, so its new id is already assigned.
             map[v] = map[r];
         }
     }
     let triangles = mesh
-        .triangles
+        .triangles()
         .iter()
         .map(|t| t.map(|c| map[c as usize]))
         .collect();
-    (
-        TriMesh {
-            positions,
-            triangles,
-        },
-        map,
-    )
+    // Fewer or as many vertices, the same triangles remapped: still valid.
+    (TriMesh::from_parts_unchecked(positions, triangles), map)
 }
 
 #[cfg(test)]
@@ -78,8 +73,8 @@ mod tests {
 
     #[test]
     fn first_occurrence_order_and_kept_degenerate() {
-        let m = TriMesh {
-            positions: vec![
+        let m = TriMesh::new(
+            vec![
                 [5.0, 0.0, 0.0],  // 0 -> 0
                 [1.0, 0.0, 0.0],  // 1 -> 1
                 [5.0, 0.0, 0.0],  // 2 -> 0
@@ -87,26 +82,27 @@ mod tests {
                 [-0.0, 0.0, 0.0], // 4 -> 3 (different bits)
                 [1.0, 0.0, 0.0],  // 5 -> 1
             ],
-            triangles: vec![[0, 1, 2], [3, 4, 5]],
-        };
+            vec![[0, 1, 2], [3, 4, 5]],
+        )
+        .unwrap();
         let (w, map) = weld(&m);
         assert_eq!(map, vec![0, 1, 0, 2, 3, 1]);
         assert_eq!(
-            w.positions,
-            vec![
+            w.positions(),
+            [
                 [5.0, 0.0, 0.0],
                 [1.0, 0.0, 0.0],
                 [0.0, 0.0, 0.0],
                 [-0.0, 0.0, 0.0]
             ]
         );
-        assert_eq!(w.triangles, vec![[0, 1, 0], [2, 3, 1]]);
+        assert_eq!(w.triangles(), [[0, 1, 0], [2, 3, 1]]);
     }
 
     #[test]
     fn empty_and_already_welded() {
         let (w, map) = weld(&TriMesh::default());
-        assert!(w.positions.is_empty() && map.is_empty());
+        assert!(w.positions().is_empty() && map.is_empty());
         let t = crate::shapes::tetrahedron();
         let (w, map) = weld(&t);
         assert_eq!(w, t);

@@ -55,10 +55,10 @@ use crate::{MeshError, MeshErrorKind, TriMesh};
 ///
 /// ```
 /// use bfg_mesh::{write::face_labels_from_vertex_labels, TriMesh};
-/// let m = TriMesh {
-///     positions: vec![[0.0; 3]; 4],
-///     triangles: vec![[0, 1, 2], [1, 2, 3]],
-/// };
+/// let m = TriMesh::new(
+///     vec![[0.0; 3]; 4],
+///     vec![[0, 1, 2], [1, 2, 3]],
+/// ).unwrap();
 /// assert_eq!(face_labels_from_vertex_labels(&m, &[5, 5, 7, 2]), vec![5, 2]);
 /// ```
 pub fn face_labels_from_vertex_labels(mesh: &TriMesh, vertex_labels: &[u32]) -> Vec<u32> {
@@ -67,7 +67,7 @@ pub fn face_labels_from_vertex_labels(mesh: &TriMesh, vertex_labels: &[u32]) -> 
         mesh.vertex_count(),
         "face_labels_from_vertex_labels: one label per vertex expected"
     );
-    mesh.triangles
+    mesh.triangles()
         .iter()
         .map(|t| {
             let [a, b, c] = t.map(|i| vertex_labels[i as usize]);
@@ -170,17 +170,14 @@ mod tests {
     use super::*;
 
     fn two_triangles() -> TriMesh {
-        TriMesh {
-            positions: vec![[0.0; 3]; 4],
-            triangles: vec![[0, 1, 2], [0, 2, 3]],
-        }
+        TriMesh::new(vec![[0.0; 3]; 4], vec![[0, 1, 2], [0, 2, 3]]).unwrap()
     }
 
     #[test]
     fn majority_vote() {
-        let m = TriMesh {
-            positions: vec![[0.0; 3]; 6],
-            triangles: vec![
+        let m = TriMesh::new(
+            vec![[0.0; 3]; 6],
+            vec![
                 [0, 1, 2], // 3 3 3 -> 3
                 [0, 1, 3], // 3 3 9 -> 3
                 [3, 0, 1], // 9 3 3 -> 3 (b == c)
@@ -188,7 +185,8 @@ mod tests {
                 [0, 3, 5], // 3 9 1 -> 1 (tie -> smallest)
                 [5, 4, 3], // 1 9 9 -> 9
             ],
-        };
+        )
+        .unwrap();
         let v = [3, 3, 3, 9, 9, 1];
         assert_eq!(
             face_labels_from_vertex_labels(&m, &v),

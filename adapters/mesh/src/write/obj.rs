@@ -10,10 +10,10 @@ use crate::TriMesh;
 /// `f a b c` lines. See [`write_obj_segmented`].
 ///
 /// ```
-/// let m = bfg_mesh::TriMesh {
-///     positions: vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
-///     triangles: vec![[0, 1, 2]],
-/// };
+/// let m = bfg_mesh::TriMesh::new(
+///     vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+///     vec![[0, 1, 2]],
+/// ).unwrap();
 /// let mut out = Vec::new();
 /// bfg_mesh::write::write_obj(&mut out, &m).unwrap();
 /// assert_eq!(
@@ -49,10 +49,10 @@ pub fn write_obj(w: impl Write, mesh: &TriMesh) -> io::Result<()> {
 ///
 /// ```
 /// use bfg_mesh::write::write_obj_segmented;
-/// let m = bfg_mesh::TriMesh {
-///     positions: vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 1.0, 0.0]],
-///     triangles: vec![[0, 1, 2], [1, 3, 2]],
-/// };
+/// let m = bfg_mesh::TriMesh::new(
+///     vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 1.0, 0.0]],
+///     vec![[0, 1, 2], [1, 3, 2]],
+/// ).unwrap();
 /// let mut out = Vec::new();
 /// write_obj_segmented(&mut out, &m, Some(&[4, 1]), Some("m.mtl")).unwrap();
 /// let text = String::from_utf8(out).unwrap();
@@ -79,7 +79,7 @@ pub fn write_obj_segmented(
     if let Some(name) = mtllib {
         writeln!(w, "mtllib {name}")?;
     }
-    for [x, y, z] in &mesh.positions {
+    for [x, y, z] in mesh.positions() {
         writeln!(w, "v {x} {y} {z}")?;
     }
     let face = |w: &mut dyn Write, t: &[u32; 3]| -> io::Result<()> {
@@ -87,7 +87,7 @@ pub fn write_obj_segmented(
     };
     match face_labels {
         None => {
-            for t in &mesh.triangles {
+            for t in mesh.triangles() {
                 face(&mut w, t)?;
             }
         }
@@ -104,7 +104,7 @@ pub fn write_obj_segmented(
                         writeln!(w, "usemtl seg_{}", Name(l))?;
                     }
                 }
-                face(&mut w, &mesh.triangles[f as usize])?;
+                face(&mut w, &mesh.triangles()[f as usize])?;
             }
         }
     }
@@ -173,15 +173,16 @@ mod tests {
     use super::*;
 
     fn two_triangles() -> TriMesh {
-        TriMesh {
-            positions: vec![
+        TriMesh::new(
+            vec![
                 [0.0, 0.0, 0.0],
                 [1.5, 0.0, 0.0],
                 [1.5, 1.0, 0.0],
                 [0.0, 1.0, -0.125],
             ],
-            triangles: vec![[0, 1, 2], [0, 2, 3]],
-        }
+            vec![[0, 1, 2], [0, 2, 3]],
+        )
+        .unwrap()
     }
 
     fn text(labels: Option<&[u32]>, mtllib: Option<&str>) -> String {

@@ -86,10 +86,10 @@ pub fn write_ply_segmented(w: impl Write, mesh: &TriMesh, labels: Labels<'_>) ->
 ///
 /// ```
 /// use bfg_mesh::write::{write_ply_with, Labels, PlyOptions};
-/// let m = bfg_mesh::TriMesh {
-///     positions: vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.5, 0.0]],
-///     triangles: vec![[0, 1, 2]],
-/// };
+/// let m = bfg_mesh::TriMesh::new(
+///     vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.5, 0.0]],
+///     vec![[0, 1, 2]],
+/// ).unwrap();
 /// let mut out = Vec::new();
 /// write_ply_with(&mut out, &m, Labels::PerFace(&[1]), PlyOptions { ascii: true }).unwrap();
 /// let text = String::from_utf8(out).unwrap();
@@ -113,7 +113,7 @@ pub fn write_ply_with(
         _ => None,
     };
     if options.ascii {
-        for (v, p) in mesh.positions.iter().enumerate() {
+        for (v, p) in mesh.positions().iter().enumerate() {
             let [x, y, z] = p.map(|c| c as f32);
             write!(w, "{x} {y} {z}")?;
             if let Some(l) = vertex_labels {
@@ -121,7 +121,7 @@ pub fn write_ply_with(
             }
             w.write_all(b"\n")?;
         }
-        for (f, t) in mesh.triangles.iter().enumerate() {
+        for (f, t) in mesh.triangles().iter().enumerate() {
             write!(w, "3 {} {} {}", t[0], t[1], t[2])?;
             if let Some(l) = face_labels {
                 write_label_ascii(&mut w, l[f])?;
@@ -129,7 +129,7 @@ pub fn write_ply_with(
             w.write_all(b"\n")?;
         }
     } else {
-        for (v, p) in mesh.positions.iter().enumerate() {
+        for (v, p) in mesh.positions().iter().enumerate() {
             let mut rec = [0u8; 19];
             for (k, c) in p.iter().enumerate() {
                 rec[4 * k..4 * k + 4].copy_from_slice(&(*c as f32).to_le_bytes());
@@ -143,7 +143,7 @@ pub fn write_ply_with(
             };
             w.write_all(&rec[..n])?;
         }
-        for (f, t) in mesh.triangles.iter().enumerate() {
+        for (f, t) in mesh.triangles().iter().enumerate() {
             let mut rec = [0u8; 20];
             rec[0] = 3;
             for (k, &i) in t.iter().enumerate() {
@@ -204,7 +204,7 @@ fn validate(mesh: &TriMesh, labels: Labels<'_>) -> io::Result<()> {
         }
     };
     check_labels_fit_int(what, l)?;
-    if let Some((v, c)) = mesh.positions.iter().enumerate().find_map(|(v, p)| {
+    if let Some((v, c)) = mesh.positions().iter().enumerate().find_map(|(v, p)| {
         p.iter()
             .find(|c| !(**c as f32).is_finite())
             .map(|c| (v, *c))
@@ -269,15 +269,16 @@ mod tests {
     use ply_rs_bw::ply::{DefaultElement, Property};
 
     fn two_triangles() -> TriMesh {
-        TriMesh {
-            positions: vec![
+        TriMesh::new(
+            vec![
                 [0.0, 0.0, 0.0],
                 [1.0, 0.0, 0.0],
                 [1.0, 1.0, 0.0],
                 [-0.25, 1.0, 1e-3],
             ],
-            triangles: vec![[0, 1, 2], [0, 2, 3]],
-        }
+            vec![[0, 1, 2], [0, 2, 3]],
+        )
+        .unwrap()
     }
 
     fn ascii(mesh: &TriMesh, labels: Labels<'_>) -> String {
@@ -390,12 +391,12 @@ mod tests {
             let faces = &ply.payload["face"];
             assert_eq!(verts.len(), 4);
             assert_eq!(faces.len(), 2);
-            for (v, p) in m.positions.iter().enumerate() {
+            for (v, p) in m.positions().iter().enumerate() {
                 for (k, name) in ["x", "y", "z"].iter().enumerate() {
                     assert_eq!(get(&verts[v], name), &Property::Float(p[k] as f32));
                 }
             }
-            for (f, t) in m.triangles.iter().enumerate() {
+            for (f, t) in m.triangles().iter().enumerate() {
                 let idx = t.map(|i| i as i32).to_vec();
                 assert_eq!(get(&faces[f], "vertex_indices"), &Property::ListInt(idx));
             }
@@ -464,8 +465,9 @@ mod tests {
             e.to_string().starts_with("face 1 has label 2147483648"),
             "{e}"
         );
-        let mut far = m.clone();
-        far.positions[2][1] = 1e39;
+        let (mut p, t) = m.clone().into_parts();
+        p[2][1] = 1e39;
+        let far = TriMesh::new(p, t).unwrap();
         let e = write_ply(&mut out, &far).unwrap_err();
         assert!(e.to_string().starts_with("vertex 2 has coordinate"), "{e}");
         assert!(out.is_empty());
