@@ -42,9 +42,10 @@ impl TriMesh {
     /// [`bfg::NONE`] in the graphs built from the mesh.
     pub const MAX_VERTICES: usize = u32::MAX as usize - 1;
 
-    /// The most triangles a mesh may have: `u32::MAX - 1`, so that face ids
-    /// fit in a `u32` (the vertices of the [`crate::dual_graph`]).
-    pub const MAX_FACES: usize = u32::MAX as usize - 1;
+    /// The most triangles a mesh may have: `u32::MAX / 3` (about 1.4·10⁹),
+    /// so that face ids (the vertices of the [`crate::dual_graph`]) and
+    /// corner ids `3 f + k` (used by [`crate::report()`]) fit in a `u32`.
+    pub const MAX_FACES: usize = (u32::MAX / 3) as usize;
 
     /// A mesh from positions and triangles, checking that every coordinate
     /// is finite, every index is in range and the counts are at most

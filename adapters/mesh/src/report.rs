@@ -8,6 +8,8 @@
 
 use std::fmt;
 
+use bfg::UnionFind;
+
 use crate::TriMesh;
 
 /// What a triangle mesh is: counts, defects and the genus of its components.
@@ -251,7 +253,7 @@ pub fn report(mesh: &TriMesh) -> MeshReport {
     // Edges, with corner and orientation unions across manifold edges.
     let sides = EdgeSides::new(mesh);
     let mut corners = UnionFind::new(3 * nf);
-    let mut orient = ParityUnionFind::new(nf);
+    let mut orient = Orientations::new(nf);
     let mut boundary_edges = 0;
     let mut non_manifold_edges = 0;
     let mut misoriented_edges = 0;
@@ -466,99 +468,40 @@ impl EdgeSides {
     }
 }
 
-/// Union-find with path halving and union by size.
-struct UnionFind {
-    parent: Vec<u32>,
-    size: Vec<u32>,
+/// Which faces must be wound alike and which oppositely, for the
+/// orientability test: a union–find over two copies of every face, `2 f`
+/// (face `f` as wound) and `2 f + 1` (face `f` flipped). "`f` and `g` differ"
+/// joins `2 f` with `2 g + 1` and `2 f + 1` with `2 g`; "alike" joins `2 f`
+/// with `2 g` and `2 f + 1` with `2 g + 1`. A component is non-orientable
+/// exactly when some `2 f` ends up with `2 f + 1`, i.e. when a relation
+/// contradicts what the earlier ones imply. This is the shared
+/// [`UnionFind`] on `2 F` elements (8 bytes per face, about what a
+/// union–find with a parity bit and a size per element takes), so no
+/// second union–find implementation is needed.
+struct Orientations {
+    copies: UnionFind,
 }
 
-impl UnionFind {
-    fn new(n: usize) -> Self {
-        UnionFind {
-            parent: (0..n as u32).collect(),
-            size: vec![1; n],
+impl Orientations {
+    /// `faces` faces, nothing known. O(F).
+    fn new(faces: usize) -> Self {
+        Orientations {
+            copies: UnionFind::new(2 * faces),
         }
     }
 
-    fn find(&mut self, mut x: usize) -> usize {
-        while self.parent[x] as usize != x {
-            let p = self.parent[x] as usize;
-            self.parent[x] = self.parent[p];
-            x = p;
-        }
-        x
-    }
-
-    fn union(&mut self, a: usize, b: usize) {
-        let (mut a, mut b) = (self.find(a), self.find(b));
-        if a == b {
-            return;
-        }
-        if self.size[a] < self.size[b] {
-            std::mem::swap(&mut a, &mut b);
-        }
-        self.parent[b] = a as u32;
-        self.size[a] += self.size[b];
-    }
-}
-
-/// Union-find that also tracks, for each element, whether it is flipped
-/// relative to its root; used to decide orientability.
-struct ParityUnionFind {
-    parent: Vec<u32>,
-    /// Parity of the element relative to its parent.
-    parity: Vec<bool>,
-    size: Vec<u32>,
-}
-
-impl ParityUnionFind {
-    fn new(n: usize) -> Self {
-        ParityUnionFind {
-            parent: (0..n as u32).collect(),
-            parity: vec![false; n],
-            size: vec![1; n],
-        }
-    }
-
-    /// Root of `x` and the parity of `x` relative to it (with full path
-    /// compression, done in two passes to stay iterative).
-    fn find(&mut self, x: usize) -> (usize, bool) {
-        let mut root = x;
-        let mut acc = false;
-        while self.parent[root] as usize != root {
-            acc ^= self.parity[root];
-            root = self.parent[root] as usize;
-        }
-        // Second pass: point every node on the path at the root.
-        let mut cur = x;
-        let mut par = acc;
-        while self.parent[cur] as usize != root && cur != root {
-            let next = self.parent[cur] as usize;
-            let next_par = par ^ self.parity[cur];
-            self.parent[cur] = root as u32;
-            self.parity[cur] = par;
-            cur = next;
-            par = next_par;
-        }
-        (root, acc)
-    }
-
-    /// Records that `a` and `b` differ in flip by `differ`; returns `false`
-    /// when that contradicts what is already known.
+    /// Records that faces `a` and `b` must be wound oppositely (`differ`) or
+    /// alike; returns `false` when that contradicts what is already known
+    /// (and then records nothing). O(log F) amortised.
     fn relate(&mut self, a: usize, b: usize, differ: bool) -> bool {
-        let (ra, pa) = self.find(a);
-        let (rb, pb) = self.find(b);
-        if ra == rb {
-            return (pa ^ pb) == differ;
+        // The copy of `b` that must equal `a` as wound, and the other one.
+        let same = 2 * b + usize::from(differ);
+        let other = same ^ 1;
+        if self.copies.find(2 * a) == self.copies.find(other) {
+            return false;
         }
-        let (big, small) = if self.size[ra] >= self.size[rb] {
-            (ra, rb)
-        } else {
-            (rb, ra)
-        };
-        self.parent[small] = big as u32;
-        self.parity[small] = pa ^ pb ^ differ;
-        self.size[big] += self.size[small];
+        self.copies.union(2 * a, same);
+        self.copies.union(2 * a + 1, other);
         true
     }
 }
@@ -745,6 +688,36 @@ mod tests {
         assert!(r.is_closed_manifold());
         assert_eq!(r.genus, vec![Some(1)]);
         assert_eq!(r.misoriented_edges, 0);
+    }
+
+    proptest::proptest! {
+        /// `Orientations` answers like a naive parity labelling that
+        /// relabels a whole class on every join.
+        #[test]
+        fn orientations_match_a_naive_parity_labelling(
+            n in 1usize..12,
+            relations in proptest::collection::vec((0usize..12, 0usize..12, proptest::bool::ANY), 0..40),
+        ) {
+            let mut fast = Orientations::new(n);
+            let mut class: Vec<usize> = (0..n).collect();
+            let mut flip = vec![false; n];
+            for (a, b, differ) in relations {
+                let (a, b) = (a % n, b % n);
+                let expected = if class[a] == class[b] {
+                    (flip[a] ^ flip[b]) == differ
+                } else {
+                    let (from, to, adjust) = (class[b], class[a], flip[a] ^ flip[b] ^ differ);
+                    for y in 0..n {
+                        if class[y] == from {
+                            class[y] = to;
+                            flip[y] ^= adjust;
+                        }
+                    }
+                    true
+                };
+                proptest::prop_assert_eq!(fast.relate(a, b, differ), expected);
+            }
+        }
     }
 
     #[test]

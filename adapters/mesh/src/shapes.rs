@@ -15,6 +15,9 @@
 //! close to isotropic. Their vertex count is close to `size` (see each
 //! function) and grows linearly with it; cost is O(size) time and memory.
 
+use bfg::vec3::{add, cross, dist2, dot, lerp, normalize, scale, sub};
+use bfg::UnionFind;
+
 use crate::TriMesh;
 
 /// A regular tetrahedron (4 vertices, 4 faces), the smallest closed mesh.
@@ -552,16 +555,6 @@ fn subdivision_surface(coarse: QuadMesh, size: usize) -> TriMesh {
     refine_to(&m, size)
 }
 
-/// Union-find root with path halving.
-fn root(parent: &mut [u32], mut x: usize) -> usize {
-    while parent[x] as usize != x {
-        let p = parent[x] as usize;
-        parent[x] = parent[p];
-        x = p;
-    }
-    x
-}
-
 /// Cuts every quad of `m` into a grid and triangulates it, choosing the
 /// grid so the result has about `target` vertices (never fewer than `m`).
 ///
@@ -571,18 +564,16 @@ fn root(parent: &mut [u32], mut x: usize) -> usize {
 fn refine_to(m: &QuadMesh, target: usize) -> TriMesh {
     let edges = QuadEdges::new(m, true);
     let ne = edges.ends.len();
-    let mut parent: Vec<u32> = (0..ne as u32).collect();
+    // Chords: each one named by its smallest edge id (the union-find root).
+    let mut chords = UnionFind::new(ne);
     for sides in &edges.of_quad {
         for (a, b) in [(sides[0], sides[2]), (sides[1], sides[3])] {
-            let (ra, rb) = (root(&mut parent, a as usize), root(&mut parent, b as usize));
-            if ra != rb {
-                parent[ra.max(rb)] = ra.min(rb) as u32;
-            }
+            chords.union(a as usize, b as usize);
         }
     }
     let mut total = vec![0.0f64; ne];
     let mut count = vec![0u32; ne];
-    let chord: Vec<u32> = (0..ne).map(|e| root(&mut parent, e) as u32).collect();
+    let chord: Vec<u32> = (0..ne).map(|e| chords.find(e) as u32).collect();
     for (e, &(a, b)) in edges.ends.iter().enumerate() {
         total[chord[e] as usize] += dist2(m.pos[a as usize], m.pos[b as usize]).sqrt();
         count[chord[e] as usize] += 1;
@@ -754,47 +745,6 @@ fn cube_to_sphere([x, y, z]: [f64; 3]) -> [f64; 3] {
         y * (1.0 - z2 / 2.0 - x2 / 2.0 + z2 * x2 / 3.0).sqrt(),
         z * (1.0 - x2 / 2.0 - y2 / 2.0 + x2 * y2 / 3.0).sqrt(),
     ]
-}
-
-fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn scale(a: [f64; 3], s: f64) -> [f64; 3] {
-    [a[0] * s, a[1] * s, a[2] * s]
-}
-
-fn lerp(a: [f64; 3], b: [f64; 3], t: f64) -> [f64; 3] {
-    [
-        a[0] + t * (b[0] - a[0]),
-        a[1] + t * (b[1] - a[1]),
-        a[2] + t * (b[2] - a[2]),
-    ]
-}
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn dist2(a: [f64; 3], b: [f64; 3]) -> f64 {
-    let d = sub(a, b);
-    dot(d, d)
-}
-
-fn normalize(a: [f64; 3]) -> [f64; 3] {
-    scale(a, 1.0 / dot(a, a).sqrt())
 }
 
 #[cfg(test)]
