@@ -1,5 +1,6 @@
 //! The triangle-mesh type.
 
+use bfg::vec3::{cross, norm, sub};
 use bfg::{Csr, Geometry, Graph};
 
 use crate::{MeshError, MeshErrorKind};
@@ -162,14 +163,7 @@ impl TriMesh {
             .iter()
             .map(|t| {
                 let [a, b, c] = t.map(|i| self.positions[i as usize]);
-                let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-                let v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-                let x = [
-                    u[1] * v[2] - u[2] * v[1],
-                    u[2] * v[0] - u[0] * v[2],
-                    u[0] * v[1] - u[1] * v[0],
-                ];
-                0.5 * (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt()
+                0.5 * norm(cross(sub(b, a), sub(c, a)))
             })
             .collect()
     }

@@ -5,12 +5,22 @@
 //! non-manifold vertices, isolated vertices, degenerate faces and duplicate
 //! positions, and gives the genus of every component that is a closed,
 //! manifold, orientable surface.
+//!
+//! The files: `mod.rs` (the [`MeshReport`] and how [`report`] computes it),
+//! `edge_sides.rs` (the sides of the faces grouped by edge) and
+//! `orientations.rs` (which faces must be wound alike, for orientability).
 
 use std::fmt;
 
+mod edge_sides;
+mod orientations;
+
+use bfg::vec3::{cross, sub};
 use bfg::UnionFind;
 
 use crate::TriMesh;
+use edge_sides::EdgeSides;
+use orientations::Orientations;
 
 /// What a triangle mesh is: counts, defects and the genus of its components.
 ///
@@ -361,11 +371,7 @@ struct ComponentCounts {
 
 /// Whether the cross product of two sides is exactly zero.
 fn zero_area([a, b, c]: [[f64; 3]; 3]) -> bool {
-    let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-    let v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-    u[1] * v[2] - u[2] * v[1] == 0.0
-        && u[2] * v[0] - u[0] * v[2] == 0.0
-        && u[0] * v[1] - u[1] * v[0] == 0.0
+    cross(sub(b, a), sub(c, a)) == [0.0; 3]
 }
 
 /// Vertices whose position bits equal those of a smaller id.
@@ -373,137 +379,6 @@ fn duplicate_positions(positions: &[[f64; 3]]) -> usize {
     let mut keys: Vec<[u64; 3]> = positions.iter().map(|p| p.map(f64::to_bits)).collect();
     keys.sort_unstable();
     keys.windows(2).filter(|w| w[0] == w[1]).count()
-}
-
-/// One side of a face, as stored in [`EdgeSides`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) struct Side {
-    /// The face.
-    pub face: u32,
-    /// Whether the face traverses the edge from its smaller endpoint to its
-    /// larger one.
-    pub forward: bool,
-}
-
-/// The sides of all faces grouped by edge: edges sorted by `(lo, hi)`, and
-/// within an edge its sides sorted by face. Sides `(a, a)` of faces with a
-/// repeated index are left out.
-///
-/// Built in O(V + F) plus the sort of each vertex's list of higher
-/// neighbours (counting sort on the smaller endpoint).
-pub(crate) struct EdgeSides {
-    /// `starts[e]..starts[e + 1]` are the sides of edge `e`.
-    starts: Vec<usize>,
-    /// Endpoints `(lo, hi)` of each edge.
-    ends: Vec<(u32, u32)>,
-    sides: Vec<Side>,
-}
-
-impl EdgeSides {
-    pub(crate) fn new(mesh: &TriMesh) -> EdgeSides {
-        let n = mesh.positions().len();
-        // Counting sort of the sides by their smaller endpoint.
-        let mut offsets = vec![0usize; n + 1];
-        for t in mesh.triangles() {
-            for k in 0..3 {
-                let (a, b) = (t[k], t[(k + 1) % 3]);
-                if a != b {
-                    offsets[a.min(b) as usize + 1] += 1;
-                }
-            }
-        }
-        for v in 0..n {
-            offsets[v + 1] += offsets[v];
-        }
-        let total = offsets[n];
-        let mut cursor = offsets.clone();
-        // (hi, face, forward) per side.
-        let mut raw = vec![(0u32, 0u32, false); total];
-        for (f, t) in mesh.triangles().iter().enumerate() {
-            for k in 0..3 {
-                let (a, b) = (t[k], t[(k + 1) % 3]);
-                if a != b {
-                    let lo = a.min(b) as usize;
-                    raw[cursor[lo]] = (a.max(b), f as u32, a < b);
-                    cursor[lo] += 1;
-                }
-            }
-        }
-        drop(cursor);
-        let mut starts = Vec::with_capacity(total / 2 + 1);
-        let mut ends = Vec::with_capacity(total / 2);
-        for lo in 0..n {
-            let list = &mut raw[offsets[lo]..offsets[lo + 1]];
-            list.sort_unstable();
-            let base = offsets[lo];
-            for (i, s) in list.iter().enumerate() {
-                if i == 0 || list[i - 1].0 != s.0 {
-                    starts.push(base + i);
-                    ends.push((lo as u32, s.0));
-                }
-            }
-        }
-        starts.push(total);
-        let sides = raw
-            .into_iter()
-            .map(|(_, face, forward)| Side { face, forward })
-            .collect();
-        EdgeSides {
-            starts,
-            ends,
-            sides,
-        }
-    }
-
-    pub(crate) fn edge_count(&self) -> usize {
-        self.ends.len()
-    }
-
-    pub(crate) fn endpoints(&self, e: usize) -> (u32, u32) {
-        self.ends[e]
-    }
-
-    pub(crate) fn sides(&self, e: usize) -> &[Side] {
-        &self.sides[self.starts[e]..self.starts[e + 1]]
-    }
-}
-
-/// Which faces must be wound alike and which oppositely, for the
-/// orientability test: a union–find over two copies of every face, `2 f`
-/// (face `f` as wound) and `2 f + 1` (face `f` flipped). "`f` and `g` differ"
-/// joins `2 f` with `2 g + 1` and `2 f + 1` with `2 g`; "alike" joins `2 f`
-/// with `2 g` and `2 f + 1` with `2 g + 1`. A component is non-orientable
-/// exactly when some `2 f` ends up with `2 f + 1`, i.e. when a relation
-/// contradicts what the earlier ones imply. This is the shared
-/// [`UnionFind`] on `2 F` elements (8 bytes per face, about what a
-/// union–find with a parity bit and a size per element takes), so no
-/// second union–find implementation is needed.
-struct Orientations {
-    copies: UnionFind,
-}
-
-impl Orientations {
-    /// `faces` faces, nothing known. O(F).
-    fn new(faces: usize) -> Self {
-        Orientations {
-            copies: UnionFind::new(2 * faces),
-        }
-    }
-
-    /// Records that faces `a` and `b` must be wound oppositely (`differ`) or
-    /// alike; returns `false` when that contradicts what is already known
-    /// (and then records nothing). O(log F) amortised.
-    fn relate(&mut self, a: usize, b: usize, differ: bool) -> bool {
-        // The copy of `b` that must equal `a` as wound, and the other one.
-        let same = 2 * b + usize::from(differ);
-        let other = same ^ 1;
-        if self.copies.find(2 * a) == self.copies.find(other) {
-            return false;
-        }
-        self.copies.union(2 * a, same);
-        self.copies.union(2 * a + 1, other);
-        true
-    }
 }
 
 #[cfg(test)]
@@ -688,36 +563,6 @@ mod tests {
         assert!(r.is_closed_manifold());
         assert_eq!(r.genus, vec![Some(1)]);
         assert_eq!(r.misoriented_edges, 0);
-    }
-
-    proptest::proptest! {
-        /// `Orientations` answers like a naive parity labelling that
-        /// relabels a whole class on every join.
-        #[test]
-        fn orientations_match_a_naive_parity_labelling(
-            n in 1usize..12,
-            relations in proptest::collection::vec((0usize..12, 0usize..12, proptest::bool::ANY), 0..40),
-        ) {
-            let mut fast = Orientations::new(n);
-            let mut class: Vec<usize> = (0..n).collect();
-            let mut flip = vec![false; n];
-            for (a, b, differ) in relations {
-                let (a, b) = (a % n, b % n);
-                let expected = if class[a] == class[b] {
-                    (flip[a] ^ flip[b]) == differ
-                } else {
-                    let (from, to, adjust) = (class[b], class[a], flip[a] ^ flip[b] ^ differ);
-                    for y in 0..n {
-                        if class[y] == from {
-                            class[y] = to;
-                            flip[y] ^= adjust;
-                        }
-                    }
-                    true
-                };
-                proptest::prop_assert_eq!(fast.relate(a, b, differ), expected);
-            }
-        }
     }
 
     #[test]
