@@ -151,12 +151,17 @@ pub(crate) fn too_many_vertices() -> (MeshErrorKind, String) {
 }
 
 /// The mesh a reader has read, checking as it went that coordinates are
-/// finite, indices in range and vertices at most [`TriMesh::MAX_VERTICES`];
-/// this checks the triangle count (O(1)).
+/// finite, indices in range and vertices at most [`TriMesh::MAX_VERTICES`]
+/// (stopping at the first vertex too many); this checks the counts once
+/// more and the triangle count (O(1)).
 pub(crate) fn finish(
     positions: Vec<[f64; 3]>,
     triangles: Vec<[u32; 3]>,
 ) -> Result<TriMesh, MeshError> {
+    if positions.len() > TriMesh::MAX_VERTICES {
+        let (kind, msg) = too_many_vertices();
+        return Err(MeshError::new(kind, None, msg));
+    }
     if triangles.len() > TriMesh::MAX_FACES {
         return Err(MeshError::new(
             MeshErrorKind::TooLarge,
@@ -181,6 +186,44 @@ pub(crate) fn tokens(line: &[u8]) -> impl Iterator<Item = &[u8]> {
 #[inline]
 pub(crate) fn parse_f64(token: &[u8]) -> Option<f64> {
     std::str::from_utf8(token).ok()?.parse().ok()
+}
+
+/// The position of vertex `i` from the first three of `tokens` (the rest
+/// are left unread), or the error's kind and message: fewer than three
+/// tokens, one that is not a number, or one that is not finite.
+#[inline]
+pub(crate) fn parse_position<'a>(
+    i: u64,
+    tokens: &mut impl Iterator<Item = &'a [u8]>,
+) -> Result<[f64; 3], (MeshErrorKind, String)> {
+    let mut p = [0.0; 3];
+    for (k, c) in p.iter_mut().enumerate() {
+        let Some(tok) = tokens.next() else {
+            return Err((
+                MeshErrorKind::CountMismatch,
+                format!("vertex {i}: expected 3 coordinates, found {k}"),
+            ));
+        };
+        *c = match parse_f64(tok) {
+            Some(x) if x.is_finite() => x,
+            Some(_) => {
+                return Err((
+                    MeshErrorKind::NonFiniteCoordinate,
+                    format!(
+                        "vertex {i}: coordinate '{}' is not finite (expected a finite number)",
+                        show(tok)
+                    ),
+                ))
+            }
+            None => {
+                return Err((
+                    MeshErrorKind::InvalidNumber,
+                    format!("vertex {i}: expected a number, found '{}'", show(tok)),
+                ))
+            }
+        };
+    }
+    Ok(p)
 }
 
 /// What a token that should be a non-negative integer is.

@@ -16,7 +16,7 @@
 
 use std::io::BufRead;
 
-use super::{fan, finish, parse_f64, read_error, show, tokens, too_many_vertices, Lines};
+use super::{fan, finish, parse_position, read_error, show, tokens, too_many_vertices, Lines};
 use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 
 /// Reads the vertices (`v`) and faces (`f`) of a Wavefront OBJ file.
@@ -73,36 +73,7 @@ pub fn read_obj(reader: impl BufRead) -> Result<TriMesh, MeshError> {
         match t.next() {
             Some(b"v") => {
                 let i = positions.len();
-                let mut p = [0.0; 3];
-                for (k, c) in p.iter_mut().enumerate() {
-                    let Some(tok) = t.next() else {
-                        return Err(err(
-                            Kind::CountMismatch,
-                            ln,
-                            format!("vertex {i}: expected 3 coordinates, found {k}"),
-                        ));
-                    };
-                    *c = match parse_f64(tok) {
-                        Some(x) if x.is_finite() => x,
-                        Some(_) => {
-                            return Err(err(
-                                Kind::NonFiniteCoordinate,
-                                ln,
-                                format!(
-                                    "vertex {i}: coordinate '{}' is not finite (expected a finite number)",
-                                    show(tok)
-                                ),
-                            ))
-                        }
-                        None => {
-                            return Err(err(
-                                Kind::InvalidNumber,
-                                ln,
-                                format!("vertex {i}: expected a number, found '{}'", show(tok)),
-                            ))
-                        }
-                    };
-                }
+                let p = parse_position(i as u64, &mut t).map_err(|(k, m)| err(k, ln, m))?;
                 if i == TriMesh::MAX_VERTICES {
                     let (kind, msg) = too_many_vertices();
                     return Err(err(kind, ln, msg));

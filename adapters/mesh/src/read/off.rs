@@ -3,7 +3,8 @@
 use std::io::BufRead;
 
 use super::{
-    cap, fan, finish, parse_f64, parse_int, read_error, show, tokens, too_many_vertices, Int, Lines,
+    cap, fan, finish, parse_int, parse_position, read_error, show, tokens, too_many_vertices, Int,
+    Lines,
 };
 use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 
@@ -139,35 +140,7 @@ pub fn read_off(reader: impl BufRead) -> Result<TriMesh, MeshError> {
                 format!("file ends after {i} of {nv} vertices"),
             ));
         };
-        let mut p = [0.0; 3];
-        let mut t = tokens(l);
-        for (k, c) in p.iter_mut().enumerate() {
-            let Some(tok) = t.next() else {
-                return Err(err(
-                    Kind::CountMismatch,
-                    ln,
-                    format!("vertex {i}: expected 3 coordinates, found {k}"),
-                ));
-            };
-            let Some(x) = parse_f64(tok) else {
-                return Err(err(
-                    Kind::InvalidNumber,
-                    ln,
-                    format!("vertex {i}: expected a number, found '{}'", show(tok)),
-                ));
-            };
-            if !x.is_finite() {
-                return Err(err(
-                    Kind::NonFiniteCoordinate,
-                    ln,
-                    format!(
-                        "vertex {i}: coordinate '{}' is not finite (expected a finite number)",
-                        show(tok)
-                    ),
-                ));
-            }
-            *c = x;
-        }
+        let p = parse_position(i, &mut tokens(l)).map_err(|(k, m)| err(k, ln, m))?;
         if positions.len() == TriMesh::MAX_VERTICES {
             let (kind, msg) = too_many_vertices();
             return Err(err(kind, ln, msg));

@@ -7,8 +7,8 @@ use ply_rs_bw::ply::{Header, Property, PropertyAccess, PropertyAccessResult};
 
 use super::header::{Layout, Skip};
 use super::{add_face, check_vertex, plural, singular, Soup};
-use crate::read::{cap, read_error, Lines};
-use crate::{Location, MeshError, MeshErrorKind as Kind};
+use crate::read::{cap, read_error, too_many_vertices, Lines};
+use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 
 /// Converts a `ply-rs-bw` face list to `i64` indices.
 fn list_i64(p: Property) -> Option<Vec<i64>> {
@@ -159,6 +159,9 @@ pub(super) fn read_ascii<R: BufRead>(
             if is_vertex {
                 let v = pv.read_ascii_element(text, def).map_err(decode_err)?;
                 check_vertex(i, &v.p).map_err(|e| err(e, ln))?;
+                if mesh.positions.len() == TriMesh::MAX_VERTICES {
+                    return Err(err(too_many_vertices(), ln));
+                }
                 mesh.positions.push(v.p);
             } else if is_face {
                 let f = pf.read_ascii_element(text, def).map_err(decode_err)?;

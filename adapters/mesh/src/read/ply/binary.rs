@@ -40,52 +40,45 @@ fn size(t: &ScalarType) -> usize {
     }
 }
 
+/// The `$ty` held in the first `$n` bytes of `$b`, in big-endian byte
+/// order if `$big`, else little-endian.
+macro_rules! from_bytes {
+    ($ty:ty, $n:expr, $b:expr, $big:expr) => {{
+        let a: [u8; $n] = $b[..$n].try_into().unwrap();
+        if $big {
+            <$ty>::from_be_bytes(a)
+        } else {
+            <$ty>::from_le_bytes(a)
+        }
+    }};
+}
+
 /// Decodes a scalar of type `t` from the start of `b` (which holds at least
 /// `size(t)` bytes).
 #[inline(always)]
 fn decode(t: &ScalarType, b: &[u8], big: bool) -> f64 {
-    macro_rules! num {
-        ($ty:ty, $n:expr) => {{
-            let a: [u8; $n] = b[..$n].try_into().unwrap();
-            (if big {
-                <$ty>::from_be_bytes(a)
-            } else {
-                <$ty>::from_le_bytes(a)
-            }) as f64
-        }};
-    }
     match t {
         ScalarType::Char => b[0] as i8 as f64,
         ScalarType::UChar => b[0] as f64,
-        ScalarType::Short => num!(i16, 2),
-        ScalarType::UShort => num!(u16, 2),
-        ScalarType::Int => num!(i32, 4),
-        ScalarType::UInt => num!(u32, 4),
-        ScalarType::Float => num!(f32, 4),
-        ScalarType::Double => num!(f64, 8),
+        ScalarType::Short => from_bytes!(i16, 2, b, big) as f64,
+        ScalarType::UShort => from_bytes!(u16, 2, b, big) as f64,
+        ScalarType::Int => from_bytes!(i32, 4, b, big) as f64,
+        ScalarType::UInt => from_bytes!(u32, 4, b, big) as f64,
+        ScalarType::Float => from_bytes!(f32, 4, b, big) as f64,
+        ScalarType::Double => from_bytes!(f64, 8, b, big),
     }
 }
 
 /// Decodes an integer scalar (list counts and indices; `t` is not a float).
 #[inline(always)]
 fn decode_int(t: &ScalarType, b: &[u8], big: bool) -> i64 {
-    macro_rules! int {
-        ($ty:ty, $n:expr) => {{
-            let a: [u8; $n] = b[..$n].try_into().unwrap();
-            (if big {
-                <$ty>::from_be_bytes(a)
-            } else {
-                <$ty>::from_le_bytes(a)
-            }) as i64
-        }};
-    }
     match t {
         ScalarType::Char => b[0] as i8 as i64,
         ScalarType::UChar => b[0] as i64,
-        ScalarType::Short => int!(i16, 2),
-        ScalarType::UShort => int!(u16, 2),
-        ScalarType::Int => int!(i32, 4),
-        ScalarType::UInt => int!(u32, 4),
+        ScalarType::Short => from_bytes!(i16, 2, b, big) as i64,
+        ScalarType::UShort => from_bytes!(u16, 2, b, big) as i64,
+        ScalarType::Int => from_bytes!(i32, 4, b, big) as i64,
+        ScalarType::UInt => from_bytes!(u32, 4, b, big) as i64,
         ScalarType::Float | ScalarType::Double => unreachable!("checked by Layout::new"),
     }
 }
@@ -209,12 +202,7 @@ pub(super) fn read_binary<R: BufRead>(
             let signed = matches!(it, ScalarType::Int);
             let limit = nv.map_or(u32::MAX as u64 + 1, |n| n as u64);
             let word = |b: &[u8]| -> i64 {
-                let a: [u8; 4] = b[..4].try_into().unwrap();
-                let u = if big {
-                    u32::from_be_bytes(a)
-                } else {
-                    u32::from_le_bytes(a)
-                };
+                let u = from_bytes!(u32, 4, b, big);
                 if signed {
                     u as i32 as i64
                 } else {
