@@ -71,7 +71,14 @@ pub enum MeshErrorKind {
 }
 
 impl MeshErrorKind {
-    /// A short lower-case description, e.g. `"unexpected end of data"`.
+    /// A short lower-case description, e.g. `"unexpected end of data"` (also
+    /// what `Display` prints).
+    ///
+    /// ```
+    /// use bfg_mesh::MeshErrorKind;
+    /// assert_eq!(MeshErrorKind::UnexpectedEof.description(), "unexpected end of data");
+    /// assert_eq!(MeshErrorKind::Io.to_string(), "I/O error");
+    /// ```
     pub fn description(self) -> &'static str {
         match self {
             MeshErrorKind::Io => "I/O error",

@@ -41,8 +41,8 @@ use header::{header_error, Layout, Skip};
 /// `ply-rs-bw`), a missing `vertex` element or `x`/`y`/`z` property, a face
 /// with fewer than three vertices, a negative or out-of-range index, a
 /// non-finite coordinate, or a file that ends early ("file ends after N of M
-/// vertices/faces"). Positions are [`Location::Line`] for the header and
-/// ASCII payloads and [`Location::Byte`] (offset of the record, or of the end
+/// vertices/faces"). Positions are [`Location::Line`](crate::Location::Line) for the header and
+/// ASCII payloads and [`Location::Byte`](crate::Location::Byte) (offset of the record, or of the end
 /// of the file when it is truncated) for binary payloads; errors about the
 /// header as a whole (a missing element or property) have no location.
 /// [`MeshError::kind`] tells the causes apart; the error has no path (see
