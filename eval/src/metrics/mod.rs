@@ -1,6 +1,7 @@
 //! Segmentation metrics of the Princeton benchmark (Chen, Golovinskiy &
-//! Funkhouser, *A Benchmark for 3D Mesh Segmentation*, SIGGRAPH 2009) and the
-//! inside test used to score curve-skeletons (SPEC §7.2, §7.3).
+//! Funkhouser, *A Benchmark for 3D Mesh Segmentation*, SIGGRAPH 2009; SPEC
+//! §7.2). The inside test that scores curve-skeletons (§7.3) is
+//! [`crate::inside`].
 //!
 //! A *face segmentation* is one label per face of a [`TriMesh`]: a `&[u32]`
 //! whose `i`-th entry is the segment of triangle `i`. Labels are arbitrary

@@ -1,7 +1,6 @@
 //! Hand-computed values, conventions and invariances of the metrics.
 
 use super::*;
-use crate::inside::{sample_segment, winding_number, InsideTester};
 use bfg_mesh::shapes;
 use proptest::prelude::*;
 
@@ -30,29 +29,6 @@ fn square_fan(c: [f64; 2]) -> TriMesh {
         vec![[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]],
     )
     .unwrap()
-}
-
-/// The cube `[0,1]³` with outward (counter-clockwise from outside)
-/// triangles; vertex `x + 2y + 4z` is at `(x, y, z)`.
-fn cube() -> TriMesh {
-    let positions = (0..8)
-        .map(|i| [(i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64])
-        .collect();
-    let triangles = vec![
-        [0, 2, 3],
-        [0, 3, 1], // z = 0
-        [4, 5, 7],
-        [4, 7, 6], // z = 1
-        [0, 1, 5],
-        [0, 5, 4], // y = 0
-        [2, 6, 7],
-        [2, 7, 3], // y = 1
-        [0, 4, 6],
-        [0, 6, 2], // x = 0
-        [1, 3, 7],
-        [1, 7, 5], // x = 1
-    ];
-    TriMesh::new(positions, triangles).unwrap()
 }
 
 /// An `m × m` grid of the unit square, two triangles per cell (2m² faces).
@@ -351,100 +327,6 @@ fn aggregate_is_the_mean_of_class_means() {
     assert!(close(agg.all.hd, 0.5));
 }
 
-// ---- winding numbers -------------------------------------------------------
-
-fn wn(mesh: &TriMesh, p: [f64; 3]) -> f64 {
-    let w = winding_number(mesh, p);
-    let t = InsideTester::new(mesh).winding_number(p);
-    assert!((w - t).abs() < 1e-12, "{w} vs {t} at {p:?}");
-    w
-}
-
-#[test]
-fn winding_number_of_closed_meshes() {
-    let tet = shapes::tetrahedron();
-    assert!(close(wn(&tet, [0.0; 3]), 1.0));
-    assert!(close(wn(&tet, [0.3, 0.3, 0.3]), 1.0));
-    assert!(wn(&tet, [2.0, 0.0, 0.0]).abs() < 1e-12);
-    assert!(wn(&tet, [-0.9, -0.9, -0.9]).abs() < 1e-12); // in the box, outside the solid
-    let cube = cube();
-    assert!(close(wn(&cube, [0.5; 3]), 1.0));
-    assert!(close(wn(&cube, [0.01, 0.99, 0.5]), 1.0));
-    assert!(wn(&cube, [1.5, 0.5, 0.5]).abs() < 1e-12);
-    assert!(wn(&cube, [-3.0, 7.0, 0.2]).abs() < 1e-12);
-    // Reversed orientation: −1 inside.
-    let mut inv = cube.clone();
-    for t in &mut inv.triangles {
-        t.swap(1, 2);
-    }
-    assert!(close(wn(&inv, [0.5; 3]), -1.0));
-    assert!(!InsideTester::new(&inv).is_inside([0.5; 3]));
-}
-
-#[test]
-fn winding_number_on_the_surface_is_the_principal_value() {
-    let cube = cube();
-    // Centre of a face (on the diagonal of its two triangles): 1/2.
-    assert!(close(wn(&cube, [0.5, 0.5, 0.0]), 0.5));
-    assert!(close(wn(&cube, [0.25, 0.5, 1.0]), 0.5));
-    // Middle of an edge: interior dihedral angle π/2 over 2π = 1/4.
-    assert!(close(wn(&cube, [0.5, 0.0, 0.0]), 0.25));
-    // A corner: an octant, 1/8.
-    assert!(close(wn(&cube, [0.0, 0.0, 0.0]), 0.125));
-    let t = InsideTester::new(&cube);
-    assert!(t.is_inside([0.5, 0.5, 0.0]));
-    assert!(!t.is_inside([0.5, 0.0, 0.0]));
-}
-
-#[test]
-fn winding_number_of_an_open_cube() {
-    // Without its top: from the centre the five faces subtend 5 · 4π/6.
-    let mut open = cube();
-    open.triangles.drain(2..4);
-    let t = InsideTester::new(&open);
-    assert!(!t.is_closed());
-    assert!(close(wn(&open, [0.5; 3]), 5.0 / 6.0));
-    // Far above the opening it tends to 0 (no bounding-box shortcut here).
-    let w = wn(&open, [0.5, 0.5, 1000.0]);
-    assert!(w > 0.0 && w < 1e-5);
-    assert!(InsideTester::new(&cube()).is_closed());
-    assert!(InsideTester::new(&TriMesh::default()).is_closed());
-    assert_eq!(
-        InsideTester::new(&TriMesh::default()).winding_number([0.0; 3]),
-        0.0
-    );
-}
-
-#[test]
-fn sample_segment_spacing_and_ends() {
-    let a = [1.0, 2.0, 3.0];
-    // Length 1, step 0.25: an exact multiple, 5 points 0.25 apart.
-    let pts: Vec<_> = sample_segment(a, [1.0, 2.0, 4.0], 0.25).collect();
-    assert_eq!(
-        pts,
-        vec![
-            [1.0, 2.0, 3.0],
-            [1.0, 2.0, 3.25],
-            [1.0, 2.0, 3.5],
-            [1.0, 2.0, 3.75],
-            [1.0, 2.0, 4.0]
-        ]
-    );
-    // Length 1, step 0.3: ⌈3.33⌉ = 4 segments, 5 points 0.25 apart.
-    assert_eq!(sample_segment(a, [2.0, 2.0, 3.0], 0.3).len(), 5);
-    // Shorter than a step: just the two ends.
-    let pts: Vec<_> = sample_segment(a, [1.0, 2.1, 3.0], 1.0).collect();
-    assert_eq!(pts, vec![a, [1.0, 2.1, 3.0]]);
-    // A point: itself, once.
-    assert_eq!(sample_segment(a, a, 0.1).collect::<Vec<_>>(), vec![a]);
-}
-
-#[test]
-#[should_panic(expected = "step must be positive")]
-fn sample_segment_rejects_a_zero_step() {
-    let _ = sample_segment([0.0; 3], [1.0; 3], 0.0);
-}
-
 // ---- properties ------------------------------------------------------------
 
 /// A random segmentation of `grid(4)` (32 faces) into at most `k` labels.
@@ -509,36 +391,4 @@ proptest! {
         prop_assert!(same.cd.is_none_or(|c| c == 0.0));
     }
 
-    #[test]
-    fn tester_matches_the_plain_sum(x in -1.0f64..2.0, y in -1.0f64..2.0, z in -1.0f64..2.0) {
-        let cube = cube();
-        let t = InsideTester::new(&cube);
-        let w = winding_number(&cube, [x, y, z]);
-        prop_assert!((t.winding_number([x, y, z]) - w).abs() < 1e-12);
-        // Off the surface of a closed mesh the value is an integer.
-        let inside = (0.0..=1.0).contains(&x) && (0.0..=1.0).contains(&y) && (0.0..=1.0).contains(&z);
-        let boundary = [x, y, z].iter().any(|&c| c.abs() < 1e-9 || (c - 1.0).abs() < 1e-9);
-        if !boundary {
-            let want = if inside { 1.0 } else { 0.0 };
-            prop_assert!((w - want).abs() < 1e-9, "{} at {:?}", w, [x, y, z]);
-        }
-    }
-
-    #[test]
-    fn samples_are_evenly_spaced(
-        a in proptest::array::uniform3(-10.0f64..10.0),
-        b in proptest::array::uniform3(-10.0f64..10.0),
-        step in 0.05f64..5.0,
-    ) {
-        let pts: Vec<_> = sample_segment(a, b, step).collect();
-        prop_assert_eq!(pts[0], a);
-        prop_assert_eq!(*pts.last().unwrap(), b);
-        let len = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2) + (b[2] - a[2]).powi(2)).sqrt();
-        prop_assert_eq!(pts.len(), (len / step).ceil().max(1.0) as usize + 1);
-        for w in pts.windows(2) {
-            let d = ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)
-                + (w[1][2] - w[0][2]).powi(2)).sqrt();
-            prop_assert!(d <= step * (1.0 + 1e-9));
-        }
-    }
 }
