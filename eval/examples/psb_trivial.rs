@@ -11,7 +11,8 @@
 //! scored in parallel (rayon); the timings printed are the thread CPU time of
 //! each phase summed over meshes, and the wall time of the whole run.
 
-use bfg_eval::metrics::{aggregate, MeshEvaluator, Scores};
+use bfg_eval::aggregation::Aggregation;
+use bfg_eval::metrics::{MeshEvaluator, Scores};
 use bfg_mesh::write::read_seg;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
@@ -154,7 +155,7 @@ fn main() {
                 (r.class.as_str(), s)
             })
             .collect();
-        let agg = aggregate(&per_mesh);
+        let agg = Aggregation::BENCHMARK.aggregate(&per_mesh);
         let row = |s: &Scores| {
             let cd = s.cd.map_or("undef".to_string(), |c| format!("{c:.4}"));
             format!(
@@ -164,7 +165,7 @@ fn main() {
         };
         println!("{name}:");
         for c in &agg.classes {
-            println!("  {:<10} {}", c.class, row(&c.scores));
+            println!("  {:<10} {}", c.class, row(&c.mean));
         }
         println!("  {:<10} {}", "ALL", row(&agg.all));
         let a = agg.all;

@@ -2,7 +2,9 @@
 //! serves its users.
 //!
 //! - [`metrics`]: the Princeton benchmark's segmentation metrics (Cut
-//!   Discrepancy, Hamming, Rand index, GCE/LCE) and their aggregation.
+//!   Discrepancy, Hamming, Rand index, GCE/LCE) of one mesh.
+//! - [`aggregation`]: the rule that turns per-mesh figures into class means
+//!   and `ALL` (the benchmark's: the mean of the class means).
 //! - [`inside`]: the exact inside test of closed meshes that scores
 //!   curve-skeletons (Table 6.1).
 //! - [`psb`]: the Princeton segmentation benchmark run of the dissertation's
@@ -12,6 +14,7 @@
 //! - [`data`]: where benchmark data is found.
 #![deny(missing_docs)]
 
+pub mod aggregation;
 pub mod charts;
 pub mod data;
 pub mod inside;

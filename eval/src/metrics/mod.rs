@@ -24,7 +24,8 @@
 //! areas, the radius and, with [`MeshEvaluator::with_humans`], each human
 //! side's cut vertices and cut-distance field) and call
 //! [`MeshEvaluator::evaluate`]; [`score`] is the one-shot form for one pair.
-//! [`aggregate`] then forms the benchmark's per-class means and `ALL`.
+//! How per-mesh scores become per-class means and `ALL` is not a metric but
+//! a rule, [`crate::aggregation`].
 //!
 //! Cost of one pair: O(F + E) for the count- and area-based metrics (a sparse
 //! contingency table built with a counting sort, never a `k1 × k2` matrix nor
@@ -442,65 +443,6 @@ impl MeshEvaluator {
             gce: ce.gce,
             lce: ce.lce,
         }
-    }
-}
-
-/// The mean scores of one class of meshes.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ClassScores {
-    /// The class name.
-    pub class: String,
-    /// Number of meshes in the class.
-    pub meshes: usize,
-    /// The mean of the per-mesh scores (see [`Scores::mean`]).
-    pub scores: Scores,
-}
-
-/// The benchmark's aggregation (SPEC §7.2): per-class means and `ALL`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Aggregate {
-    /// One entry per class, sorted by class name (byte order).
-    pub classes: Vec<ClassScores>,
-    /// The mean of the class means (`cd`: over the classes where it is
-    /// defined).
-    pub all: Scores,
-}
-
-/// Aggregates per-mesh scores `(class, scores)` as the benchmark does: the
-/// mean over each class's meshes, then `ALL` = the mean of the class means
-/// (so every class weighs the same whatever its size). Cut Discrepancy means
-/// are over defined values only. Cost O(m log m) for `m` meshes.
-///
-/// ```
-/// use bfg_eval::metrics::{aggregate, Scores};
-/// let s = |hd| Scores { cd: None, hd, rm: 0.0, rf: 0.0, ri: 0.0, gce: 0.0, lce: 0.0 };
-/// let agg = aggregate(&[("Cup", s(0.2)), ("Ant", s(0.4)), ("Ant", s(0.6))]);
-/// assert_eq!(agg.classes[0].class, "Ant");
-/// assert!((agg.all.hd - 0.35).abs() < 1e-12); // (0.5 + 0.2) / 2
-/// assert_eq!(agg.all.cd, None);
-/// ```
-pub fn aggregate<S: AsRef<str>>(per_mesh: &[(S, Scores)]) -> Aggregate {
-    let mut order: Vec<usize> = (0..per_mesh.len()).collect();
-    order.sort_by(|&a, &b| per_mesh[a].0.as_ref().cmp(per_mesh[b].0.as_ref()));
-    let mut classes = Vec::new();
-    let mut k = 0;
-    while k < order.len() {
-        let name = per_mesh[order[k]].0.as_ref();
-        let mut group = Vec::new();
-        while k < order.len() && per_mesh[order[k]].0.as_ref() == name {
-            group.push(per_mesh[order[k]].1);
-            k += 1;
-        }
-        classes.push(ClassScores {
-            class: name.to_string(),
-            meshes: group.len(),
-            scores: Scores::mean(&group),
-        });
-    }
-    let means: Vec<Scores> = classes.iter().map(|c| c.scores).collect();
-    Aggregate {
-        all: Scores::mean(&means),
-        classes,
     }
 }
 

@@ -295,38 +295,6 @@ fn evaluator_averages_and_reuses_prepared_references() {
     assert_eq!(ev.evaluate(&[1; 4], &humans).cd, None);
 }
 
-#[test]
-fn aggregate_is_the_mean_of_class_means() {
-    let s = |cd: Option<f64>, hd: f64| Scores {
-        cd,
-        hd,
-        rm: hd,
-        rf: 0.0,
-        ri: 0.0,
-        gce: 0.0,
-        lce: 0.0,
-    };
-    let per_mesh = [
-        ("B", s(Some(1.0), 0.1)),
-        ("A", s(None, 0.2)),
-        ("B", s(None, 0.3)),
-        ("A", s(Some(3.0), 0.4)),
-        ("B", s(Some(2.0), 0.5)),
-        ("C", s(None, 0.9)),
-    ];
-    let agg = aggregate(&per_mesh);
-    let names: Vec<&str> = agg.classes.iter().map(|c| c.class.as_str()).collect();
-    assert_eq!(names, ["A", "B", "C"]);
-    assert_eq!(agg.classes[1].meshes, 3);
-    // Class CD: A 3 (one defined), B 1.5, C undefined; ALL = (3 + 1.5) / 2.
-    assert_eq!(agg.classes[0].scores.cd, Some(3.0));
-    assert_eq!(agg.classes[1].scores.cd, Some(1.5));
-    assert_eq!(agg.classes[2].scores.cd, None);
-    assert_eq!(agg.all.cd, Some(2.25));
-    // HD: A 0.3, B 0.3, C 0.9 → 0.5 (not the mesh mean 0.4).
-    assert!(close(agg.all.hd, 0.5));
-}
-
 // ---- properties ------------------------------------------------------------
 
 /// A random segmentation of `grid(4)` (32 faces) into at most `k` labels.

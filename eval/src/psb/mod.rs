@@ -30,7 +30,8 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use crate::metrics::{aggregate, Scores};
+use crate::aggregation::Aggregation;
+use crate::metrics::Scores;
 use bfg_mesh::MeshError;
 
 use crate::charts::{bar_chart, Series};
@@ -38,7 +39,7 @@ use crate::psb::dataset::Dataset;
 use crate::psb::methods::{topo_groups, variants};
 use crate::psb::run::{run_meshes, MeshResult};
 use crate::psb::skeleton_measures::{inside_table, loops_agreement, part_table};
-use crate::psb::tables::{class_mean, median, MethodRow};
+use crate::psb::tables::{median, MethodRow};
 
 /// An error of the benchmark run: a message naming the file or setting at
 /// fault.
@@ -148,6 +149,10 @@ pub struct Summary {
     /// and where the files are.
     pub text: String,
 }
+
+/// How the run aggregates per-mesh figures: the benchmark's rule (SPEC
+/// §7.2), so that its `ALL` figures compare with the published ones.
+const RULE: Aggregation = Aggregation::BENCHMARK;
 
 /// The metrics charted, with their titles.
 const METRICS: [(&str, &str); 7] = [
@@ -270,8 +275,8 @@ pub fn run(
         let times: Vec<f64> = results.iter().map(|r| r.seconds[k]).collect();
         rows.push(MethodRow {
             method: v.name.clone(),
-            agg: aggregate(&per(&|r| Some(r.scores[k]))),
-            segments: Some(class_mean(&segs)),
+            agg: RULE.aggregate(&per(&|r| Some(r.scores[k]))),
+            segments: Some(RULE.aggregate(&segs).all),
             median_ms: Some(1000.0 * median(&times)),
         });
     }
@@ -304,8 +309,8 @@ pub fn run(
         spread.push((name.clone(), ks.iter().map(|&k| rows[k].agg.all).collect()));
         rows.push(MethodRow {
             method: name,
-            agg: aggregate(&per(&|r| Some(mean_of(r)))),
-            segments: Some(class_mean(&segs)),
+            agg: RULE.aggregate(&per(&|r| Some(mean_of(r)))),
+            segments: Some(RULE.aggregate(&segs).all),
             median_ms: Some(1000.0 * median(&times)),
         });
     }
@@ -315,21 +320,21 @@ pub fn run(
         .collect();
     rows.push(MethodRow {
         method: "None".into(),
-        agg: aggregate(&per(&|r| Some(r.none))),
+        agg: RULE.aggregate(&per(&|r| Some(r.none))),
         segments: Some(1.0),
         median_ms: None,
     });
     rows.push(MethodRow {
         method: "Every".into(),
-        agg: aggregate(&per(&|r| Some(r.every))),
-        segments: Some(class_mean(&faces)),
+        agg: RULE.aggregate(&per(&|r| Some(r.every))),
+        segments: Some(RULE.aggregate(&faces).all),
         median_ms: None,
     });
     let human = per(&|r| r.human);
     if !human.is_empty() {
         rows.push(MethodRow {
             method: "Human".into(),
-            agg: aggregate(&human),
+            agg: RULE.aggregate(&human),
             segments: None,
             median_ms: None,
         });
@@ -394,7 +399,7 @@ pub fn run(
                                 .classes
                                 .iter()
                                 .find(|x| &x.class == c)
-                                .and_then(|x| metric(&x.scores, m))
+                                .and_then(|x| metric(&x.mean, m))
                         }
                     })
                     .collect(),

@@ -2,6 +2,7 @@
 //! structure of Tables 6.2 and 6.3, the distillation rounds of Table 4.1 and
 //! skeleton loops against surface genus; with the dissertation's figures.
 
+use crate::aggregation::by_class;
 use crate::inside::{sample_segment, InsideTester};
 use bfg_mesh::analyse::MeshAnalysis;
 use rayon::prelude::*;
@@ -146,20 +147,6 @@ pub struct PartRow {
     pub rounds: f64,
 }
 
-/// Groups `(class, value)` pairs by class (sorted by name, byte order).
-fn by_class<'a, T: Copy>(rows: &'a [(&'a str, T)]) -> Vec<(&'a str, Vec<T>)> {
-    let mut order: Vec<usize> = (0..rows.len()).collect();
-    order.sort_by(|&a, &b| rows[a].0.cmp(rows[b].0));
-    let mut out: Vec<(&str, Vec<T>)> = Vec::new();
-    for i in order {
-        match out.last_mut() {
-            Some((c, v)) if *c == rows[i].0 => v.push(rows[i].1),
-            _ => out.push((rows[i].0, vec![rows[i].1])),
-        }
-    }
-    out
-}
-
 fn mean(v: impl IntoIterator<Item = f64>) -> f64 {
     let (s, n) = v
         .into_iter()
@@ -167,8 +154,12 @@ fn mean(v: impl IntoIterator<Item = f64>) -> f64 {
     s / n as f64
 }
 
-/// Table 6.1 from per-mesh `(class, (samples, inside))`, plus an `ALL` row
-/// (the mean of the class rows). A mesh with no sample counts 0% inside.
+/// Table 6.1 from per-mesh `(class, (samples, inside))`: a row per class
+/// (sorted by name) and an `ALL` row, the mean of the class rows (the
+/// benchmark's rule, [`Aggregation::BENCHMARK`]). A mesh with no sample
+/// counts 0% inside. Cost O(m log m) for `m` meshes.
+///
+/// [`Aggregation::BENCHMARK`]: crate::aggregation::Aggregation::BENCHMARK
 ///
 /// ```
 /// let t = bfg_eval::psb::skeleton_measures::inside_table(&[("A", (10, 5)), ("A", (30, 30)), ("B", (4, 4))]);
@@ -202,9 +193,13 @@ pub fn inside_table(per_mesh: &[(&str, (usize, usize))]) -> Vec<InsideRow> {
     rows
 }
 
-/// Tables 6.2 / 6.3 / 4.1 from per-mesh `(class, counts)`, plus an `ALL`
-/// row (the mean of the class rows). `J±1` counts a mesh when
+/// Tables 6.2 / 6.3 / 4.1 from per-mesh `(class, counts)`: a row per class
+/// (sorted by name) and an `ALL` row, the mean of the class rows (the
+/// benchmark's rule, [`Aggregation::BENCHMARK`]). `J±1` counts a mesh when
 /// `|junctions − avg_j| ≤ 1` with the unrounded class mean; `C±1` likewise.
+/// Cost O(m log m) for `m` meshes.
+///
+/// [`Aggregation::BENCHMARK`]: crate::aggregation::Aggregation::BENCHMARK
 ///
 /// ```
 /// use bfg_eval::psb::skeleton_measures::{part_table, BfgCounts};

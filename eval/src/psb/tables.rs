@@ -8,7 +8,8 @@
 
 use std::fmt::Write;
 
-use crate::metrics::{Aggregate, Scores};
+use crate::aggregation::{Aggregate, Aggregation};
+use crate::metrics::Scores;
 
 use crate::psb::run::MeshResult;
 use crate::psb::skeleton_measures::{dissertation, pearson, InsideRow, PartRow, DISSERTATION};
@@ -72,10 +73,11 @@ fn score_cells(s: &Scores) -> Vec<String> {
 /// given order) one row per class and a last row `ALL`. `RI` is `1 − RI`.
 ///
 /// ```
-/// use bfg_eval::metrics::{aggregate, Scores};
+/// use bfg_eval::aggregation::Aggregation;
+/// use bfg_eval::metrics::Scores;
 /// use bfg_eval::psb::tables::{segmentation_csv, MethodRow};
 /// let s = Scores { cd: None, hd: 0.25, rm: 0.0, rf: 0.5, ri: 0.5, gce: 0.0, lce: 0.0 };
-/// let row = MethodRow { method: "None".into(), agg: aggregate(&[("Ant", s)]), segments: None, median_ms: None };
+/// let row = MethodRow { method: "None".into(), agg: Aggregation::BENCHMARK.aggregate(&[("Ant", s)]), segments: None, median_ms: None };
 /// let csv = segmentation_csv(&[row]);
 /// assert_eq!(csv.lines().nth(1), Some("None,Ant,,0.250000,0.000000,0.500000,0.500000,0.000000,0.000000"));
 /// assert!(csv.lines().nth(2).unwrap().starts_with("None,ALL,,0.25"));
@@ -86,7 +88,7 @@ pub fn segmentation_csv(rows: &[MethodRow]) -> String {
     s.push('\n');
     for r in rows {
         for c in &r.agg.classes {
-            let _ = writeln!(s, "{},{},{}", r.method, c.class, score_fields(&c.scores));
+            let _ = writeln!(s, "{},{},{}", r.method, c.class, score_fields(&c.mean));
         }
         let _ = writeln!(s, "{},ALL,{}", r.method, score_fields(&r.agg.all));
     }
@@ -152,29 +154,6 @@ pub fn median(v: &[f64]) -> f64 {
     } else {
         (v[n / 2 - 1] + v[n / 2]) / 2.0
     }
-}
-
-/// The mean over classes of the per-class means of `(class, value)`.
-///
-/// ```
-/// assert_eq!(bfg_eval::psb::tables::class_mean(&[("A", 1.0), ("A", 3.0), ("B", 4.0)]), 3.0);
-/// ```
-pub fn class_mean(per_mesh: &[(&str, f64)]) -> f64 {
-    let mut v: Vec<(&str, f64)> = per_mesh.to_vec();
-    v.sort_by(|a, b| a.0.cmp(b.0));
-    let mut means = Vec::new();
-    let mut k = 0;
-    while k < v.len() {
-        let c = v[k].0;
-        let (mut sum, mut n) = (0.0, 0);
-        while k < v.len() && v[k].0 == c {
-            sum += v[k].1;
-            n += 1;
-            k += 1;
-        }
-        means.push(sum / n as f64);
-    }
-    means.iter().sum::<f64>() / means.len() as f64
 }
 
 /// `timing.csv`: per mesh `id,class,faces`, then the analysis seconds of
@@ -259,14 +238,14 @@ pub fn all_table(rows: &[MethodRow]) -> String {
 }
 
 /// `segmentation.md`: the `ALL` table of every method sorted by `1 − RI`,
-/// the peers, and the per-class table of method `best`.
+/// the peers, and the per-class table of method `best`. The caption states
+/// the aggregation rule of the first row ([`Aggregation::rule`]).
 pub fn segmentation_md(rows: &[MethodRow], best: &str, meshes: usize, failed: usize) -> String {
     let mut s = String::from("# Princeton segmentation benchmark: BFG segmentation\n\n");
     let _ = writeln!(
         s,
         "{meshes} meshes scored{}. Each figure is a distance (lower is better): \
-         per mesh the mean over its human segmentations, per class the mean over its \
-         meshes, ALL the mean of the class means. RI is reported as 1 − RI. CD is \
+         per mesh the mean over its human segmentations, {}. RI is reported as 1 − RI. CD is \
          averaged over the pairs where it is defined (– : never). `median ms`: median \
          analysis time per mesh (graph + BFGs + segmentation + skeleton; reading and \
          scoring excluded). `topo-<domain>` is the mean over its seeds (spread in \
@@ -276,7 +255,10 @@ pub fn segmentation_md(rows: &[MethodRow], best: &str, meshes: usize, failed: us
             format!(" ({failed} failed, see stderr)")
         } else {
             String::new()
-        }
+        },
+        rows.first()
+            .map_or(Aggregation::BENCHMARK, |r| r.agg.rule)
+            .rule()
     );
     s.push_str("## ALL, sorted by 1 − RI\n\n");
     s.push_str(&all_table(rows));
@@ -311,7 +293,7 @@ pub fn segmentation_md(rows: &[MethodRow], best: &str, meshes: usize, failed: us
             .iter()
             .map(|c| {
                 let mut r = vec![c.class.clone(), c.meshes.to_string()];
-                r.extend(score_cells(&c.scores));
+                r.extend(score_cells(&c.mean));
                 r
             })
             .collect();
@@ -607,7 +589,7 @@ pub fn pct(a: usize, b: usize) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::metrics::aggregate;
+    use crate::aggregation::Aggregation;
 
     fn s(ri: f64, cd: Option<f64>) -> Scores {
         Scores {
@@ -625,7 +607,7 @@ mod tests {
     fn csv_rows_per_class_then_all() {
         let a = MethodRow {
             method: "auto-fan".into(),
-            agg: aggregate(&[
+            agg: Aggregation::BENCHMARK.aggregate(&[
                 ("B", s(0.3, Some(0.5))),
                 ("A", s(0.1, None)),
                 ("A", s(0.2, Some(1.0))),
@@ -650,7 +632,7 @@ mod tests {
     fn all_table_sorts_by_ri_and_marks_undefined_cd() {
         let row = |m: &str, ri, cd| MethodRow {
             method: m.into(),
-            agg: aggregate(&[("A", s(ri, cd))]),
+            agg: Aggregation::BENCHMARK.aggregate(&[("A", s(ri, cd))]),
             segments: None,
             median_ms: None,
         };
@@ -665,7 +647,7 @@ mod tests {
     }
 
     #[test]
-    fn spread_median_and_class_mean() {
+    fn spread_and_median() {
         assert!(std_dev(&[1.0]).is_nan());
         assert!((std_dev(&[1.0, 2.0, 3.0]) - 1.0).abs() < 1e-12);
         assert_eq!(median(&[5.0]), 5.0);
