@@ -7,7 +7,8 @@ use crate::inside::{sample_segment, InsideTester};
 use bfg_mesh::analyse::MeshAnalysis;
 use rayon::prelude::*;
 
-use crate::psb::run::CpuClock;
+use crate::psb::run::{CpuClock, MeshResult};
+use crate::psb::tables::LoopsSummary;
 
 /// The shape of one final distilled BFG and its skeleton.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -250,6 +251,67 @@ pub fn part_table(per_mesh: &[(&str, BfgCounts)]) -> Vec<PartRow> {
     rows
 }
 
+/// The skeleton tables of a run (Tables 6.1, 6.2, 6.3, 4.1 and loops vs
+/// genus), from its per-mesh results.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SkeletonTables {
+    /// Table 6.1, [`inside_table`] of the AutoBFG skeletons.
+    pub inside: Vec<InsideRow>,
+    /// Tables 6.2 and 4.1, [`part_table`] of the AutoBFG runs.
+    pub auto: Vec<PartRow>,
+    /// Table 6.3, [`part_table`] of the TopoBFG seed-0 runs; empty when
+    /// they did not run.
+    pub topo: Vec<PartRow>,
+    /// Loops vs genus ([`loops_agreement`] of AutoBFG and of TopoBFG).
+    pub loops: LoopsSummary,
+}
+
+impl SkeletonTables {
+    /// The tables of `results`. Cost O(m log m) for `m` meshes.
+    pub fn of(results: &[MeshResult]) -> SkeletonTables {
+        let inside = inside_table(
+            &results
+                .iter()
+                .map(|r| (r.class.as_str(), (r.skeleton.samples, r.skeleton.inside)))
+                .collect::<Vec<_>>(),
+        );
+        let auto = part_table(
+            &results
+                .iter()
+                .map(|r| (r.class.as_str(), r.skeleton.auto))
+                .collect::<Vec<_>>(),
+        );
+        let topo_counts: Vec<(&str, BfgCounts)> = results
+            .iter()
+            .filter_map(|r| r.skeleton.topo.map(|t| (r.class.as_str(), t)))
+            .collect();
+        let topo = if topo_counts.is_empty() {
+            Vec::new()
+        } else {
+            part_table(&topo_counts)
+        };
+        let (known, positive, agree_auto) = loops_agreement(
+            &results
+                .iter()
+                .map(|r| (r.skeleton.genus, r.skeleton.auto.loops))
+                .collect::<Vec<_>>(),
+        );
+        let (topo_n, _, agree_topo) = loops_agreement(
+            &results
+                .iter()
+                .filter_map(|r| r.skeleton.topo.map(|t| (r.skeleton.genus, t.loops)))
+                .collect::<Vec<_>>(),
+        );
+        let loops = (known, positive, agree_auto, agree_topo, topo_n);
+        SkeletonTables {
+            inside,
+            auto,
+            topo,
+            loops,
+        }
+    }
+}
+
 /// Loops against genus over meshes: `(meshes with a known genus, of which
 /// genus > 0, of which loops == genus)`. Meshes whose genus is unknown
 /// (`None`: not a closed orientable manifold) are left out.
@@ -359,9 +421,26 @@ pub const DISSERTATION: [Dissertation; 19] = [
     d("Vase", 93.68, 90.0, 85.0, 60.0, 95.0, 2.1),
 ];
 
-/// The dissertation's row of `class`, if it has one.
+/// The dissertation's row of `class`, if it has one. O(classes).
+///
+/// ```
+/// use bfg_eval::psb::skeleton_measures::dissertation;
+/// assert_eq!(dissertation("Ant").map(|d| d.rounds), Some(2.25));
+/// assert!(dissertation("Spaceship").is_none());
+/// ```
 pub fn dissertation(class: &str) -> Option<&'static Dissertation> {
     DISSERTATION.iter().find(|d| d.class == class)
+}
+
+/// The dissertation's `ALL` figure of column `f`: the mean over its 19
+/// classes (the benchmark's rule, like our `ALL` rows).
+///
+/// ```
+/// use bfg_eval::psb::skeleton_measures::dissertation_mean;
+/// assert!((dissertation_mean(|d| d.rounds) - 1.934).abs() < 1e-3);
+/// ```
+pub fn dissertation_mean(f: fn(&Dissertation) -> f64) -> f64 {
+    DISSERTATION.iter().map(f).sum::<f64>() / DISSERTATION.len() as f64
 }
 
 #[cfg(test)]

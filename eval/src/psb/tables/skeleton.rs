@@ -1,0 +1,307 @@
+//! The skeleton tables beside the dissertation's figures: `table6_1.csv`,
+//! `table6_2.csv`, `table6_3.csv`, `table4_1.csv`, `loops.csv` and
+//! `skeleton.md`.
+
+use std::fmt::Write;
+
+use super::{markdown_table, num, opt};
+use crate::psb::run::MeshResult;
+use crate::psb::skeleton_measures::{
+    dissertation, dissertation_mean, pearson, Dissertation, InsideRow, PartRow,
+};
+
+/// `table6_1.csv`: `class,meshes,mean_samples,pct_inside,dissertation_pct_inside`.
+pub fn table6_1_csv(rows: &[InsideRow]) -> String {
+    let mut s = String::from("class,meshes,mean_samples,pct_inside,dissertation_pct_inside\n");
+    for r in rows {
+        let d = reference(&r.class, |d| d.inside);
+        let _ = writeln!(
+            s,
+            "{},{},{},{},{}",
+            r.class,
+            r.meshes,
+            num(r.mean_samples, 3),
+            num(r.pct_inside, 3),
+            opt(d, 3, "")
+        );
+    }
+    s
+}
+
+/// The dissertation's figure `f` for `class`, or for `ALL` the mean over
+/// its classes ([`dissertation_mean`]); `None` for a class it lacks.
+fn reference(class: &str, f: fn(&Dissertation) -> f64) -> Option<f64> {
+    if class == "ALL" {
+        Some(dissertation_mean(f))
+    } else {
+        dissertation(class).map(f)
+    }
+}
+
+/// `table6_2.csv` (`topo = false`) or `table6_3.csv` (`topo = true`):
+/// `class,meshes,Avg_F,Avg_J,Avg_C,J_pm1,C_pm1,dissertation_J_pm1,dissertation_C_pm1`
+/// (percentages).
+///
+/// ```
+/// use bfg_eval::psb::skeleton_measures::{part_table, BfgCounts};
+/// let c = BfgCounts { fronts: 7, junctions: 1, caps: 2, distill_rounds: 1, loops: 0 };
+/// let csv = bfg_eval::psb::tables::parts_csv(&part_table(&[("Cup", c)]), false);
+/// assert_eq!(csv.lines().nth(1), Some("Cup,1,7.000,1.000,2.000,100.0,100.0,90,100"));
+/// ```
+pub fn parts_csv(rows: &[PartRow], topo: bool) -> String {
+    let mut s = String::from(
+        "class,meshes,Avg_F,Avg_J,Avg_C,J_pm1,C_pm1,dissertation_J_pm1,dissertation_C_pm1\n",
+    );
+    for r in rows {
+        let (dj, dc) = dissertation_parts(&r.class, topo);
+        let _ = writeln!(
+            s,
+            "{},{},{},{},{},{},{},{},{}",
+            r.class,
+            r.meshes,
+            num(r.avg_f, 3),
+            num(r.avg_j, 3),
+            num(r.avg_c, 3),
+            num(r.j_pm1, 1),
+            num(r.c_pm1, 1),
+            opt(dj, 0, ""),
+            opt(dc, 0, "")
+        );
+    }
+    s
+}
+
+/// The dissertation's `(J±1, C±1)` for `class` in Table 6.3 (`topo`) or
+/// 6.2.
+fn dissertation_parts(class: &str, topo: bool) -> (Option<f64>, Option<f64>) {
+    if topo {
+        (
+            reference(class, |d| d.topo_j),
+            reference(class, |d| d.topo_c),
+        )
+    } else {
+        (
+            reference(class, |d| d.auto_j),
+            reference(class, |d| d.auto_c),
+        )
+    }
+}
+
+/// `table4_1.csv`: `class,meshes,rounds,dissertation_rounds` (AutoBFG).
+pub fn table4_1_csv(rows: &[PartRow]) -> String {
+    let mut s = String::from("class,meshes,rounds,dissertation_rounds\n");
+    for r in rows {
+        let _ = writeln!(
+            s,
+            "{},{},{},{}",
+            r.class,
+            r.meshes,
+            num(r.rounds, 3),
+            opt(reference(&r.class, |d| d.rounds), 2, "")
+        );
+    }
+    s
+}
+
+/// `loops.csv`: per mesh `id,class,genus,auto_loops,topo_loops,agree`
+/// (`agree` compares the AutoBFG loops with the genus; empty genus when
+/// unknown).
+pub fn loops_csv(results: &[MeshResult]) -> String {
+    let mut s = String::from("id,class,genus,auto_loops,topo_loops,agree\n");
+    for r in results {
+        let k = &r.skeleton;
+        let _ = writeln!(
+            s,
+            "{},{},{},{},{},{}",
+            r.id,
+            r.class,
+            k.genus.map_or(String::new(), |g| g.to_string()),
+            k.auto.loops,
+            k.topo.map_or(String::new(), |t| t.loops.to_string()),
+            k.genus
+                .map_or(String::new(), |g| (g as usize == k.auto.loops).to_string())
+        );
+    }
+    s
+}
+
+/// Correlation across classes of our column with the dissertation's
+/// (`ALL` left out); NaN if fewer than two classes match.
+fn correlation(rows: &[(String, f64)], theirs: fn(&str) -> Option<f64>) -> f64 {
+    let (a, b): (Vec<f64>, Vec<f64>) = rows
+        .iter()
+        .filter(|(c, _)| c != "ALL")
+        .filter_map(|(c, v)| theirs(c).map(|t| (*v, t)))
+        .unzip();
+    pearson(&a, &b)
+}
+
+/// The loops-vs-genus figures: `(meshes with known genus, of which genus > 0,
+/// AutoBFG agreements, TopoBFG agreements, TopoBFG meshes)`.
+pub type LoopsSummary = (usize, usize, usize, usize, usize);
+
+/// `skeleton.md`: Tables 6.1, 6.2, 6.3, 4.1 beside the dissertation's
+/// figures, correlations across classes, and loops vs genus.
+pub fn skeleton_md(
+    inside: &[InsideRow],
+    auto: &[PartRow],
+    topo: &[PartRow],
+    loops: LoopsSummary,
+) -> String {
+    let mut s = String::from("# Princeton segmentation benchmark: BFG curve-skeletons\n\n");
+    s.push_str(
+        "Primal mesh graph, default options (tips core, no absorption, core centroids, \
+         10 smoothing iterations). AutoBFG for Tables 6.1, 6.2 and 4.1; TopoBFG with \
+         SplitMix64 seed 0 for Table 6.3. ALL rows are means of the class rows.\n\n",
+    );
+    s.push_str(
+        "## Table 6.1: skeleton samples inside the mesh\n\n\
+         Every skeleton edge sampled every 1/128 of the mesh's bounding-box diagonal; \
+         nodes included once each (shared nodes deduplicated). Inside = exact \
+         generalised winding number ≥ 0.5 (the dissertation voxelised). % inside is \
+         the mean over the class's meshes of each mesh's percentage.\n\n",
+    );
+    let rows: Vec<Vec<String>> = inside
+        .iter()
+        .map(|r| {
+            let d = reference(&r.class, |d| d.inside);
+            vec![
+                r.class.clone(),
+                r.meshes.to_string(),
+                num(r.mean_samples, 1),
+                num(r.pct_inside, 2),
+                opt(d, 2, ""),
+            ]
+        })
+        .collect();
+    s.push_str(&markdown_table(
+        &["class", "meshes", "samples", "% inside", "dissertation"],
+        &rows,
+    ));
+    let corr = correlation(
+        &inside
+            .iter()
+            .map(|r| (r.class.clone(), r.pct_inside))
+            .collect::<Vec<_>>(),
+        |c| dissertation(c).map(|d| d.inside),
+    );
+    let _ = writeln!(
+        s,
+        "\nCorrelation across classes with the dissertation: {}\n",
+        num(corr, 2)
+    );
+    for (title, rows, topo) in [
+        ("Table 6.2: AutoBFG part structure", auto, false),
+        ("Table 6.3: TopoBFG (seed 0) part structure", topo, true),
+    ] {
+        let _ = writeln!(
+            s,
+            "## {title}\n\nJ±1 (C±1): % of the class's meshes whose junction (cap) count is \
+             within 1 of the class mean (unrounded).\n"
+        );
+        let body: Vec<Vec<String>> = rows
+            .iter()
+            .map(|r| {
+                let (dj, dc) = dissertation_parts(&r.class, topo);
+                vec![
+                    r.class.clone(),
+                    r.meshes.to_string(),
+                    num(r.avg_f, 1),
+                    num(r.avg_j, 2),
+                    num(r.avg_c, 2),
+                    num(r.j_pm1, 0),
+                    opt(dj, 0, ""),
+                    num(r.c_pm1, 0),
+                    opt(dc, 0, ""),
+                ]
+            })
+            .collect();
+        s.push_str(&markdown_table(
+            &[
+                "class", "meshes", "Avg_F", "Avg_J", "Avg_C", "J±1 %", "diss.", "C±1 %", "diss.",
+            ],
+            &body,
+        ));
+        s.push('\n');
+    }
+    s.push_str("## Table 4.1: distillation rounds of the final AutoBFG\n\n");
+    let body: Vec<Vec<String>> = auto
+        .iter()
+        .map(|r| {
+            vec![
+                r.class.clone(),
+                num(r.rounds, 2),
+                opt(reference(&r.class, |d| d.rounds), 2, ""),
+            ]
+        })
+        .collect();
+    s.push_str(&markdown_table(&["class", "rounds", "dissertation"], &body));
+    let corr = correlation(
+        &auto
+            .iter()
+            .map(|r| (r.class.clone(), r.rounds))
+            .collect::<Vec<_>>(),
+        |c| dissertation(c).map(|d| d.rounds),
+    );
+    let _ = writeln!(
+        s,
+        "\nCorrelation across classes with the dissertation: {}\n",
+        num(corr, 2)
+    );
+    let (known, positive, agree_auto, agree_topo, topo_n) = loops;
+    let _ = writeln!(
+        s,
+        "## Skeleton loops vs surface genus\n\n\
+         {known} meshes with a known genus, {positive} of genus > 0. Loops = genus: \
+         AutoBFG {agree_auto} of {known} ({}%), TopoBFG seed 0 {agree_topo} of {topo_n} ({}%). \
+         Per mesh in loops.csv.",
+        num(pct(agree_auto, known), 1),
+        num(pct(agree_topo, topo_n), 1),
+    );
+    s
+}
+
+/// `100 a / b`, NaN when `b = 0`.
+pub fn pct(a: usize, b: usize) -> f64 {
+    if b == 0 {
+        f64::NAN
+    } else {
+        100.0 * a as f64 / b as f64
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn skeleton_tables_carry_the_dissertation() {
+        use crate::psb::skeleton_measures::{inside_table, part_table, BfgCounts};
+        let t = inside_table(&[("Cup", (100, 40))]);
+        let csv = table6_1_csv(&t);
+        assert_eq!(csv.lines().nth(1), Some("Cup,1,100.000,40.000,39.580"));
+        assert!(csv
+            .lines()
+            .nth(2)
+            .unwrap()
+            .starts_with("ALL,1,100.000,40.000,"));
+        let c = BfgCounts {
+            fronts: 3,
+            junctions: 0,
+            caps: 2,
+            distill_rounds: 2,
+            loops: 1,
+        };
+        let p = part_table(&[("Teddy", c)]);
+        assert_eq!(table4_1_csv(&p).lines().nth(1), Some("Teddy,1,2.000,1.90"));
+        assert_eq!(
+            parts_csv(&p, true).lines().nth(1),
+            Some("Teddy,1,3.000,0.000,2.000,100.0,100.0,55,40")
+        );
+        let md = skeleton_md(&t, &p, &p, (1, 1, 0, 1, 1));
+        assert!(md.contains("| Cup | 1 | 100.0 | 40.00 | 39.58 |"));
+        assert!(md.contains("AutoBFG 0 of 1 (0.0%), TopoBFG seed 0 1 of 1 (100.0%)"));
+        assert_eq!(pct(59, 380), 100.0 * 59.0 / 380.0);
+        assert!(pct(1, 0).is_nan());
+    }
+}
