@@ -13,108 +13,50 @@
 
 use bfg_eval::aggregation::Aggregation;
 use bfg_eval::metrics::{MeshEvaluator, Scores};
-use bfg_mesh::write::read_seg;
+use bfg_eval::psb::dataset::Dataset;
+use bfg_eval::psb::run::CpuClock;
 use rayon::prelude::*;
-use std::path::{Path, PathBuf};
-use std::time::{Duration, Instant};
-
-/// The human segmentations `seg/N/N_k.seg` of mesh `id`, in order of `k`.
-fn read_humans(root: &Path, id: u32, faces: usize) -> Result<Vec<Vec<u32>>, String> {
-    let dir = root.join("seg").join(id.to_string());
-    let mut files: Vec<(u32, PathBuf)> = std::fs::read_dir(&dir)
-        .map_err(|e| format!("{}: {e}", dir.display()))?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter_map(|p| {
-            let stem = p.file_stem()?.to_str()?;
-            let k = stem.strip_prefix(&format!("{id}_"))?.parse().ok()?;
-            (p.extension()? == "seg").then_some((k, p))
-        })
-        .collect();
-    files.sort();
-    files
-        .iter()
-        .map(|(_, p)| {
-            let f = std::fs::File::open(p).map_err(|e| format!("{}: {e}", p.display()))?;
-            read_seg(std::io::BufReader::new(f), p, Some(faces)).map_err(|e| e.to_string())
-        })
-        .collect()
-}
-
-/// A stopwatch of the calling thread's CPU time (Linux
-/// `/proc/thread-self/schedstat`, nanoseconds on the CPU), so that other
-/// processes on a shared machine do not inflate the figures; wall time where
-/// that file is missing.
-struct Clock {
-    cpu: Option<u64>,
-    wall: Instant,
-}
-
-fn thread_cpu_ns() -> Option<u64> {
-    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    s.split_whitespace().next()?.parse().ok()
-}
-
-impl Clock {
-    fn start() -> Clock {
-        Clock {
-            cpu: thread_cpu_ns(),
-            wall: Instant::now(),
-        }
-    }
-    fn elapsed(&self) -> Duration {
-        match (self.cpu, thread_cpu_ns()) {
-            (Some(a), Some(b)) => Duration::from_nanos(b.saturating_sub(a)),
-            _ => self.wall.elapsed(),
-        }
-    }
-}
+use std::time::Instant;
 
 struct MeshResult {
     class: String,
     none: Scores,
     every: Scores,
     humans: usize,
-    t_read: Duration,
-    t_prepare: Duration,
-    t_none: Duration,
-    t_every: Duration,
+    /// CPU seconds of each phase.
+    t_read: f64,
+    t_prepare: f64,
+    t_none: f64,
+    t_every: f64,
 }
 
 fn main() {
     let Some(root) = bfg_eval::data::psb_or_skip("psb_trivial") else {
         return;
     };
-    let classes = std::fs::read_to_string(root.join("classes.csv")).expect("classes.csv");
-    let meshes: Vec<(u32, String)> = classes
-        .lines()
-        .skip(1)
-        .filter_map(|l| {
-            let (id, class) = l.split_once(',')?;
-            Some((id.trim().parse().ok()?, class.trim().to_string()))
-        })
-        .collect();
-    println!("{} meshes in {}", meshes.len(), root.display());
+    let data = Dataset::open(&root).unwrap_or_else(|e| panic!("{e}"));
+    println!("{} meshes in {}", data.meshes.len(), root.display());
     let wall = Instant::now();
-    let results: Vec<MeshResult> = meshes
+    let results: Vec<MeshResult> = data
+        .meshes
         .par_iter()
-        .map(|(id, class)| {
-            let t = Clock::start();
-            let path = root.join("off").join(format!("{id}.off"));
-            let mesh = bfg_mesh::read_mesh(&path, &Default::default()).unwrap();
-            let humans = read_humans(&root, *id, mesh.face_count()).unwrap();
-            let t_read = t.elapsed();
-            let t = Clock::start();
-            let ev = MeshEvaluator::with_humans(&mesh, &humans);
-            let t_prepare = t.elapsed();
+        .map(|entry| {
+            let mut clock = CpuClock::start();
+            let mesh = bfg_mesh::read_mesh(&data.mesh_path(entry.id), &Default::default())
+                .unwrap_or_else(|e| panic!("{e}"));
             let n = mesh.face_count();
-            let t = Clock::start();
+            let humans = data
+                .read_humans(entry.id, n)
+                .unwrap_or_else(|e| panic!("{e}"));
+            let t_read = clock.lap();
+            let ev = MeshEvaluator::with_humans(&mesh, &humans);
+            let t_prepare = clock.lap();
             let none = ev.evaluate(&vec![0; n], &humans);
-            let t_none = t.elapsed();
-            let t = Clock::start();
+            let t_none = clock.lap();
             let every = ev.evaluate(&(0..n as u32).collect::<Vec<_>>(), &humans);
-            let t_every = t.elapsed();
+            let t_every = clock.lap();
             MeshResult {
-                class: class.clone(),
+                class: entry.class.clone(),
                 none,
                 every,
                 humans: humans.len(),
@@ -126,10 +68,10 @@ fn main() {
         })
         .collect();
     let wall = wall.elapsed();
-    let sum = |f: fn(&MeshResult) -> Duration| results.iter().map(f).sum::<Duration>();
+    let sum = |f: fn(&MeshResult) -> f64| results.iter().map(f).sum::<f64>();
     println!(
-        "{} human segmentations; thread CPU time summed over meshes: read {:.2?}, prepare {:.2?}, \
-         evaluate None {:.2?}, evaluate Every {:.2?}; wall {:.2?} on {} threads",
+        "{} human segmentations; thread CPU seconds summed over meshes: read {:.2}, prepare {:.2}, \
+         evaluate None {:.2}, evaluate Every {:.2}; wall {:.2?} on {} threads",
         results.iter().map(|r| r.humans).sum::<usize>(),
         sum(|r| r.t_read),
         sum(|r| r.t_prepare),

@@ -325,6 +325,20 @@ mod tests {
         TriMesh::new(positions, triangles).unwrap()
     }
 
+    /// The unit square in the x-z plane (facing the camera at zero yaw and
+    /// pitch with +z up), as two triangles.
+    fn unit_square() -> TriMesh {
+        mesh(
+            vec![
+                [0.0, 0.0, 0.0],
+                [1.0, 0.0, 0.0],
+                [1.0, 0.0, 1.0],
+                [0.0, 0.0, 1.0],
+            ],
+            vec![[0, 1, 2], [0, 2, 3]],
+        )
+    }
+
     fn covered(img: &Image, bg: [u8; 3]) -> usize {
         img.rgb.chunks(3).filter(|c| *c != bg).count()
     }
@@ -437,15 +451,7 @@ mod tests {
     #[test]
     fn skeleton_is_drawn_on_top_of_nearer_faces() {
         // Square at y = 0; the skeleton lies behind it at y = 1.
-        let m = mesh(
-            vec![
-                [0.0, 0.0, 0.0],
-                [1.0, 0.0, 0.0],
-                [1.0, 0.0, 1.0],
-                [0.0, 0.0, 1.0],
-            ],
-            vec![[0, 1, 2], [0, 2, 3]],
-        );
+        let m = unit_square();
         let nodes = [[0.2, 1.0, 0.5], [0.8, 1.0, 0.5]];
         let colors = [[0, 255, 0], [0, 0, 255]];
         let sk = SkeletonOverlay {
@@ -481,15 +487,7 @@ mod tests {
 
     #[test]
     fn outline_darkens_the_silhouette_only() {
-        let m = mesh(
-            vec![
-                [0.0, 0.0, 0.0],
-                [1.0, 0.0, 0.0],
-                [1.0, 0.0, 1.0],
-                [0.0, 0.0, 1.0],
-            ],
-            vec![[0, 1, 2], [0, 2, 3]],
-        );
+        let m = unit_square();
         let view = View {
             outline: true,
             ..flat_view(Up::Z)

@@ -25,30 +25,22 @@ pub struct MethodRow {
     pub median_ms: Option<f64>,
 }
 
-/// The seven figures as CSV fields (CD empty when undefined).
+/// The seven figures as CSV fields, 6 decimals, CD empty when undefined.
 fn score_fields(s: &Scores) -> String {
-    format!(
-        "{},{},{},{},{},{},{}",
-        opt(s.cd, 6, ""),
-        num(s.hd, 6),
-        num(s.rm, 6),
-        num(s.rf, 6),
-        num(s.ri, 6),
-        num(s.gce, 6),
-        num(s.lce, 6)
-    )
+    score_cells_with(s, 6, "").join(",")
 }
 
+/// The seven figures as Markdown cells, 3 decimals, CD `–` when undefined.
 fn score_cells(s: &Scores) -> Vec<String> {
-    vec![
-        opt(s.cd, 3, "–"),
-        num(s.hd, 3),
-        num(s.rm, 3),
-        num(s.rf, 3),
-        num(s.ri, 3),
-        num(s.gce, 3),
-        num(s.lce, 3),
-    ]
+    score_cells_with(s, 3, "–")
+}
+
+/// CD, HD, Rm, Rf, 1 − RI, GCE, LCE with `prec` decimals; an undefined CD
+/// is `missing`.
+fn score_cells_with(s: &Scores, prec: usize, missing: &str) -> Vec<String> {
+    let mut cells = vec![opt(s.cd, prec, missing)];
+    cells.extend([s.hd, s.rm, s.rf, s.ri, s.gce, s.lce].map(|x| num(x, prec)));
+    cells
 }
 
 /// `segmentation.csv`: [`SEGMENTATION_HEADER`], then per method (in the

@@ -125,15 +125,21 @@ pub fn loops_csv(results: &[MeshResult]) -> String {
     s
 }
 
-/// Correlation across classes of our column with the dissertation's
-/// (`ALL` left out); NaN if fewer than two classes match.
-fn correlation(rows: &[(String, f64)], theirs: fn(&str) -> Option<f64>) -> f64 {
-    let (a, b): (Vec<f64>, Vec<f64>) = rows
-        .iter()
-        .filter(|(c, _)| c != "ALL")
-        .filter_map(|(c, v)| theirs(c).map(|t| (*v, t)))
+/// The Markdown line with the correlation across classes of our column
+/// (`class`, value) with the dissertation's column `f` (`ALL` left out; NaN,
+/// printed empty, if fewer than two classes match).
+fn correlation_line<'a>(
+    ours: impl Iterator<Item = (&'a str, f64)>,
+    f: fn(&Dissertation) -> f64,
+) -> String {
+    let (a, b): (Vec<f64>, Vec<f64>) = ours
+        .filter(|(c, _)| *c != "ALL")
+        .filter_map(|(c, v)| dissertation(c).map(|d| (v, f(d))))
         .unzip();
-    pearson(&a, &b)
+    format!(
+        "\nCorrelation across classes with the dissertation: {}\n",
+        num(pearson(&a, &b), 2)
+    )
 }
 
 /// The loops-vs-genus figures: `(meshes with known genus, of which genus > 0,
@@ -178,17 +184,13 @@ pub fn skeleton_md(
         &["class", "meshes", "samples", "% inside", "dissertation"],
         &rows,
     ));
-    let corr = correlation(
-        &inside
-            .iter()
-            .map(|r| (r.class.clone(), r.pct_inside))
-            .collect::<Vec<_>>(),
-        |c| dissertation(c).map(|d| d.inside),
-    );
     let _ = writeln!(
         s,
-        "\nCorrelation across classes with the dissertation: {}\n",
-        num(corr, 2)
+        "{}",
+        correlation_line(
+            inside.iter().map(|r| (r.class.as_str(), r.pct_inside)),
+            |d| d.inside
+        )
     );
     for (title, rows, topo) in [
         ("Table 6.2: AutoBFG part structure", auto, false),
@@ -236,17 +238,11 @@ pub fn skeleton_md(
         })
         .collect();
     s.push_str(&markdown_table(&["class", "rounds", "dissertation"], &body));
-    let corr = correlation(
-        &auto
-            .iter()
-            .map(|r| (r.class.clone(), r.rounds))
-            .collect::<Vec<_>>(),
-        |c| dissertation(c).map(|d| d.rounds),
-    );
     let _ = writeln!(
         s,
-        "\nCorrelation across classes with the dissertation: {}\n",
-        num(corr, 2)
+        "{}",
+        correlation_line(auto.iter().map(|r| (r.class.as_str(), r.rounds)), |d| d
+            .rounds)
     );
     let (known, positive, agree_auto, agree_topo, topo_n) = loops;
     let _ = writeln!(
