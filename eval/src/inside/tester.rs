@@ -73,7 +73,15 @@ pub struct InsideTester {
 
 impl InsideTester {
     /// Precomputes the flat triangle array, the closedness check and, for a
-    /// closed mesh, the ray-casting grid. Cost O(F + V) time and memory.
+    /// closed mesh with finite coordinates, the ray-casting grid. Cost
+    /// O(F + V) time and memory (the grid may be rebuilt coarser a few times
+    /// when triangles are large, still O(F) each). Unused vertices do not
+    /// count towards the bounding box. A mesh without triangles answers 0
+    /// everywhere.
+    ///
+    /// # Panics
+    /// If a triangle names a vertex that does not exist (which
+    /// [`TriMesh::new`] rules out).
     pub fn new(mesh: &TriMesh) -> InsideTester {
         let corners: Vec<[f64; 9]> = mesh
             .triangles
@@ -112,7 +120,8 @@ impl InsideTester {
     }
 
     /// Whether the mesh is a closed surface (each edge used equally often in
-    /// both directions; a mesh without triangles counts as closed).
+    /// both directions; a mesh without triangles counts as closed). O(1):
+    /// decided by [`InsideTester::new`].
     pub fn is_closed(&self) -> bool {
         self.closed
     }
@@ -140,7 +149,8 @@ impl InsideTester {
 
     /// Whether `p` is inside by SPEC §7.3: winding number `≥ 0.5`. A point on
     /// a flat face of a closed outward-oriented mesh (winding number ½) is
-    /// inside. A NaN coordinate gives `false`.
+    /// inside. A NaN coordinate gives `false`. Cost as
+    /// [`InsideTester::winding_number`].
     pub fn is_inside(&self, p: [f64; 3]) -> bool {
         self.winding_number(p) >= 0.5
     }

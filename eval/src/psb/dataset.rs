@@ -1,5 +1,21 @@
 //! The benchmark's files (SPEC §7.1): `classes.csv`, `off/N.off` and the
 //! human segmentations `seg/N/N_k.seg`, and where to find the data folder.
+//!
+//! [`Dataset`] is the one reader of that layout: the benchmark run, the
+//! `psb_trivial` example and the data tests all go through it.
+//!
+//! ```
+//! use bfg_eval::psb::dataset::Dataset;
+//! // With the data present (see bfg_eval::data); otherwise this says why.
+//! if let Some(root) = bfg_eval::data::psb_or_skip("dataset doctest") {
+//!     let mut data = Dataset::open(&root).unwrap();
+//!     data.limit_per_class(1);
+//!     let first = &data.meshes[0];
+//!     let mesh = bfg_mesh::read_mesh(&data.mesh_path(first.id), &Default::default()).unwrap();
+//!     let humans = data.read_humans(first.id, mesh.face_count()).unwrap();
+//!     assert!(humans.iter().all(|h| h.len() == mesh.face_count()));
+//! }
+//! ```
 
 use std::path::{Path, PathBuf};
 
@@ -16,7 +32,9 @@ pub struct MeshEntry {
     pub class: String,
 }
 
-/// The benchmark folder and its list of meshes.
+/// The benchmark folder and its list of meshes (from `classes.csv`), with
+/// the paths of each mesh's files. Opening reads only `classes.csv`; the
+/// meshes and segmentations are read on demand.
 #[derive(Clone, Debug)]
 pub struct Dataset {
     /// The data folder (holds `classes.csv`, `off/`, `seg/`).
@@ -106,7 +124,12 @@ impl Dataset {
     }
 
     /// Keeps only the meshes of `classes` (exact names). Unknown names are
-    /// an error, so that a typo does not silently run nothing.
+    /// an error, so that a typo does not silently run nothing. Cost
+    /// O(meshes · classes).
+    ///
+    /// # Errors
+    /// A name that is no class of the dataset (the message lists the
+    /// classes); the dataset is then unchanged.
     pub fn retain_classes(&mut self, classes: &[String]) -> Result<(), BenchError> {
         for c in classes {
             if !self.meshes.iter().any(|m| &m.class == c) {
@@ -121,7 +144,8 @@ impl Dataset {
         Ok(())
     }
 
-    /// Keeps the first `n` meshes (by id) of each class.
+    /// Keeps the first `n` meshes (by id) of each class; `n = 0` keeps
+    /// none. Cost O(meshes · classes).
     ///
     /// ```
     /// use bfg_eval::psb::dataset::{Dataset, MeshEntry};
@@ -145,7 +169,7 @@ impl Dataset {
             });
     }
 
-    /// The distinct class names, sorted (byte order).
+    /// The distinct class names, sorted (byte order). O(m log m).
     pub fn classes(&self) -> Vec<String> {
         let mut c: Vec<String> = self.meshes.iter().map(|m| m.class.clone()).collect();
         c.sort();
@@ -153,13 +177,14 @@ impl Dataset {
         c
     }
 
-    /// `root/off/N.off`.
+    /// `root/off/N.off` (whether or not it exists). O(1).
     pub fn mesh_path(&self, id: u32) -> PathBuf {
         self.root.join("off").join(format!("{id}.off"))
     }
 
     /// The human segmentation files `root/seg/N/N_k.seg` of mesh `id`,
-    /// sorted by `k` (numerically). Files not named `N_k.seg` are ignored.
+    /// sorted by `k` (numerically). Files not named `N_k.seg` are ignored;
+    /// an empty folder gives an empty list. Cost: one directory listing.
     ///
     /// # Errors
     /// A missing or unreadable folder.
@@ -187,8 +212,9 @@ impl Dataset {
         Ok(files.into_iter().map(|(_, p)| p).collect())
     }
 
-    /// The human segmentations of mesh `id` (one label per face each), in
-    /// the order of [`Dataset::human_paths`].
+    /// The human segmentations of mesh `id` (one label per face each, for
+    /// `faces` faces), in the order of [`Dataset::human_paths`]. Cost
+    /// O(faces) per file.
     ///
     /// # Errors
     /// No segmentation at all, or a file that [`read_seg`] rejects (with its

@@ -14,7 +14,13 @@ pub struct BenchError {
 }
 
 impl BenchError {
-    /// An error with this message.
+    /// An error with this message and no source.
+    ///
+    /// ```
+    /// let e = bfg_eval::psb::BenchError::new("classes.csv: cannot read".into());
+    /// assert_eq!(e.to_string(), "classes.csv: cannot read");
+    /// assert!(std::error::Error::source(&e).is_none());
+    /// ```
     pub fn new(message: String) -> BenchError {
         BenchError {
             message,

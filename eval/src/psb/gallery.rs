@@ -11,15 +11,16 @@ use crate::psb::dataset::Dataset;
 use crate::psb::BenchError;
 
 /// Renders the first mesh of every class of `data` (the lowest id) segmented
-/// with `options`, as `cols` tiles of `tile` pixels per row with a caption
-/// (class, id, segment count), and writes the PNG to `out`.
+/// with `options`, in rows of 5 tiles of `tile × tile` pixels, each with a
+/// caption (class, id, segment count) under a title naming `method`, and
+/// writes the PNG to `out`.
 ///
 /// Cost: one analysis and one render per class (about a second for the 19
 /// classes). A mesh that cannot be read leaves its tile blank with the error
 /// in the caption.
 ///
 /// # Errors
-/// When `out` cannot be written.
+/// When `out` cannot be written, or `tile` is 0 (an empty picture).
 pub fn write_gallery(
     data: &Dataset,
     options: &AnalyseOptions,

@@ -29,7 +29,13 @@ pub const DOMAINS: [(&str, Domain); 4] = [
     ("vertex", Domain::Faces(DualKind::Vertex)),
 ];
 
-/// The name of a domain (`primal`, `edge`, `fan`, `vertex`).
+/// The name of a domain (`primal`, `edge`, `fan`, `vertex`). O(1).
+///
+/// ```
+/// use bfg_mesh::{analyse::Domain, dual::DualKind};
+/// assert_eq!(bfg_eval::psb::methods::domain_name(Domain::Vertices), "primal");
+/// assert_eq!(bfg_eval::psb::methods::domain_name(Domain::Faces(DualKind::Fan)), "fan");
+/// ```
 pub fn domain_name(d: Domain) -> &'static str {
     DOMAINS
         .iter()
@@ -73,7 +79,8 @@ pub struct TopoGroup {
 }
 
 /// The TopoBFG groups: the literal algorithm on the fan dual and the primal
-/// mesh graph, and the refined segmentation on the vertex dual.
+/// mesh graph, and the refined segmentation on the vertex dual. Each runs
+/// once per seed in [`variants`] and is reported as the mean over them.
 pub fn topo_groups() -> [TopoGroup; 3] {
     [
         TopoGroup {

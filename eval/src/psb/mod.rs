@@ -82,7 +82,14 @@ pub struct BenchOptions {
 }
 
 impl BenchOptions {
-    /// The full benchmark on `data`, writing to `out`, all cores, 6 seeds.
+    /// The full benchmark on `data`, writing to `out`, all cores, 6 seeds;
+    /// change fields for a partial run.
+    ///
+    /// ```
+    /// use bfg_eval::psb::BenchOptions;
+    /// let quick = BenchOptions { limit: Some(2), ..BenchOptions::new("psb".into(), "out".into()) };
+    /// assert_eq!((quick.limit, quick.topo_seeds, quick.jobs), (Some(2), 6, None));
+    /// ```
     pub fn new(data: PathBuf, out: PathBuf) -> BenchOptions {
         BenchOptions {
             data,
@@ -106,7 +113,7 @@ pub struct Summary {
     pub failed: Vec<(u32, String)>,
     /// Every method's aggregated scores, in table order.
     pub rows: Vec<MethodRow>,
-    /// The best AutoBFG variant by `ALL` 1 − RI.
+    /// The best AutoBFG variant by `ALL` 1 − RI (empty if none ran).
     pub best: String,
     /// Wall seconds of the whole run.
     pub wall_seconds: f64,

@@ -48,7 +48,14 @@ pub struct PhaseTimes {
 }
 
 impl PhaseTimes {
-    /// The field-wise sum.
+    /// The field-wise sum (all zero for none). O(n).
+    ///
+    /// ```
+    /// use bfg_eval::psb::run::PhaseTimes;
+    /// let a = PhaseTimes { read: 1.0, score: 2.0, ..Default::default() };
+    /// let s = PhaseTimes::sum([a, a]);
+    /// assert_eq!((s.read, s.score, s.total()), (2.0, 4.0, 6.0));
+    /// ```
     pub fn sum(all: impl IntoIterator<Item = PhaseTimes>) -> PhaseTimes {
         all.into_iter()
             .fold(PhaseTimes::default(), |a, b| PhaseTimes {
@@ -61,13 +68,21 @@ impl PhaseTimes {
             })
     }
 
-    /// The total of the phases.
+    /// The total of the phases. O(1).
     pub fn total(&self) -> f64 {
         self.read + self.prepare + self.analyse + self.score + self.write + self.skeleton
     }
 }
 
-/// A stopwatch of the calling thread's CPU time (see [`PhaseTimes`]).
+/// A stopwatch of the calling thread's CPU time (see [`PhaseTimes`]):
+/// Linux `/proc/thread-self/schedstat`, else wall time. Each reading is one
+/// small file read (a few µs); time on other threads is not counted.
+///
+/// ```
+/// let mut clock = bfg_eval::psb::run::CpuClock::start();
+/// let busy: u64 = (0..100_000u64).sum();
+/// assert!(busy > 0 && clock.lap() >= 0.0 && clock.seconds() >= 0.0);
+/// ```
 #[derive(Clone, Copy, Debug)]
 pub struct CpuClock {
     cpu_ns: Option<u64>,
@@ -80,7 +95,7 @@ fn thread_cpu_ns() -> Option<u64> {
 }
 
 impl CpuClock {
-    /// Starts the stopwatch.
+    /// Starts the stopwatch (reads the thread's CPU time once).
     pub fn start() -> CpuClock {
         CpuClock {
             cpu_ns: thread_cpu_ns(),
@@ -140,9 +155,15 @@ pub struct MeshResult {
 /// meshes that succeeded, sorted by id, and `(id, message)` of the others.
 /// `progress` is called once per mesh as it finishes, from worker threads.
 ///
+/// A mesh fails — and the others go on — when its files cannot be read,
+/// its human segmentations do not fit it, a `.seg` file cannot be written,
+/// or its run panics (the panic message is kept).
+///
 /// Cost: per mesh, the analyses (O(V + F) each plus their traversals), one
 /// Dijkstra per human and per scored segmentation, and the inside test
-/// (O(F) per skeleton sample inside the bounding box).
+/// (O(1) per skeleton sample on a closed mesh, O(F) when a ray is not
+/// certain or the mesh is open); meshes run in parallel on the current
+/// rayon pool, one mesh per task.
 pub fn run_meshes(
     data: &Dataset,
     variants: &[Variant],
@@ -220,6 +241,26 @@ fn has_cut(adjacency: &[[u32; 2]], labels: &[u32]) -> bool {
 /// `n / (n − 1)`; for the Cut Discrepancy, averaged over defined pairs only,
 /// the self-pair counts when the human has a cut (`d + 1` defined pairs for
 /// `d` other humans with a cut), and the figure is undefined when `d = 0`.
+/// `cuts[k]` says whether human `k` cuts some edge.
+///
+/// Cost: `n` evaluations against `n` prepared humans, one Dijkstra and
+/// O(n (F + E)) each.
+///
+/// # Panics
+/// If `cuts` is shorter than `humans` or a human does not have one label
+/// per face.
+///
+/// ```
+/// use bfg_eval::metrics::MeshEvaluator;
+/// use bfg_eval::psb::run::human_baseline;
+/// let mesh = bfg_mesh::shapes::tetrahedron();
+/// let humans = vec![vec![0, 0, 1, 1], vec![0, 0, 1, 1]];
+/// let ev = MeshEvaluator::with_humans(&mesh, &humans);
+/// // Two humans that agree: every figure 0.
+/// let s = human_baseline(&ev, &humans, &[true, true]).unwrap();
+/// assert_eq!((s.cd, s.hd, s.ri), (Some(0.0), 0.0, 0.0));
+/// assert!(human_baseline(&ev, &humans[..1], &[true]).is_none());
+/// ```
 pub fn human_baseline(ev: &MeshEvaluator, humans: &[Vec<u32>], cuts: &[bool]) -> Option<Scores> {
     let n = humans.len();
     if n < 2 {

@@ -30,7 +30,12 @@ pub struct MethodTable {
 /// `rule`: a row per variant with its mean segment count and median
 /// analysis time; a row per TopoBFG group of [`topo_groups`] whose seeds
 /// ran, from the per-mesh mean over its seeds; the baselines None, Every and
-/// Human. Cost O(methods · meshes · log meshes).
+/// Human (Human from the meshes with at least two human segmentations, and
+/// left out when there is none). Cost O(methods · meshes · log meshes).
+///
+/// # Panics
+/// If a result has fewer scores, segment counts or times than there are
+/// `variants`.
 pub fn method_table(
     results: &[MeshResult],
     variants: &[Variant],
@@ -151,8 +156,11 @@ fn metric(s: &Scores, m: &str) -> Option<f64> {
 /// `classes` and `ALL`, one series per charted method present in `table`
 /// (the best AutoBFG variant, `auto-fan`, `topo-fan`, None, Every, Human).
 ///
+/// A class missing from a method's rows leaves a gap in its series. Cost
+/// O(metrics · methods · classes²), negligible.
+///
 /// # Errors
-/// A chart that cannot be written.
+/// A chart that cannot be written (the folder must exist).
 pub fn write_charts(dir: &Path, table: &MethodTable, classes: &[String]) -> Result<(), BenchError> {
     let mut chosen: Vec<&str> = vec![table.best.as_str()];
     for m in ["auto-fan", "topo-fan", "None", "Every", "Human"] {

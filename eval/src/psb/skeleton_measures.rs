@@ -28,6 +28,14 @@ pub struct BfgCounts {
 impl BfgCounts {
     /// The counts of an analysis: fronts, `kind_counts()` (lone, cap, pipe,
     /// junction), rounds and skeleton loops. O(fronts).
+    ///
+    /// ```
+    /// use bfg_mesh::analyse::{analyse, AnalyseOptions};
+    /// let a = analyse(&bfg_mesh::shapes::figure(2_000), &AnalyseOptions::default());
+    /// let c = bfg_eval::psb::skeleton_measures::BfgCounts::of(&a);
+    /// assert!(c.caps >= 2 && c.junctions <= c.fronts && c.distill_rounds >= 1);
+    /// assert_eq!(c.loops, 0); // the figure has genus 0
+    /// ```
     pub fn of(a: &MeshAnalysis) -> BfgCounts {
         let k = a.analysis.bfg.kind_counts();
         BfgCounts {
@@ -92,6 +100,19 @@ pub fn inside_samples(positions: &[[f64; 3]], edges: &[[u32; 2]], step: f64) -> 
 /// mesh each is a ray-crossing count over one grid cell (O(F) only for a
 /// ray through an edge or vertex, see [`InsideTester`]). A zero or
 /// non-finite diagonal (a degenerate mesh) tests the nodes only.
+///
+/// # Panics
+/// If an edge names a missing node.
+///
+/// ```
+/// use bfg_eval::{inside::InsideTester, psb::skeleton_measures::inside_count};
+/// let mesh = bfg_mesh::shapes::tetrahedron();
+/// let tester = InsideTester::new(&mesh);
+/// // A node at the centre and one far outside, no edge.
+/// let nodes = [[0.0; 3], [9.0, 9.0, 9.0]];
+/// let (samples, inside, _cpu) = inside_count(&tester, &nodes, &[], mesh.bounding_box_diagonal());
+/// assert_eq!((samples, inside), (2, 1));
+/// ```
 pub fn inside_count(
     tester: &InsideTester,
     positions: &[[f64; 3]],

@@ -1,6 +1,7 @@
 //! CSV and Markdown writers of the benchmark's tables. Every function
 //! returns the text (deterministic: fixed decimals, fixed row order); the
-//! caller writes it to a file.
+//! caller writes it to a file. Each costs time linear in its rows and
+//! never fails; NaN figures print as empty cells.
 //!
 //! CSV numbers have 6 decimals, Markdown ones 3 (percentages 1); an
 //! undefined value (the Cut Discrepancy of None) is an empty CSV field and

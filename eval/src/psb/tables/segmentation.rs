@@ -102,6 +102,13 @@ pub fn spread_csv(per_domain: &[(String, Vec<Scores>)]) -> String {
 }
 
 /// Sample standard deviation (`n − 1`); NaN with fewer than two values.
+/// O(n).
+///
+/// ```
+/// use bfg_eval::psb::tables::std_dev;
+/// assert_eq!(std_dev(&[1.0, 3.0]), 2f64.sqrt());
+/// assert!(std_dev(&[1.0]).is_nan());
+/// ```
 pub fn std_dev(v: &[f64]) -> f64 {
     if v.len() < 2 {
         return f64::NAN;
@@ -131,7 +138,7 @@ pub fn median(v: &[f64]) -> f64 {
 }
 
 /// `timing.csv`: per mesh `id,class,faces`, then the analysis seconds of
-/// each variant (`names`, in the results' variant order).
+/// each variant (`names`, in the results' variant order), 6 decimals.
 pub fn timing_csv(names: &[String], results: &[MeshResult]) -> String {
     let mut s = String::from("id,class,faces");
     for n in names {
@@ -165,7 +172,18 @@ pub const PEERS: [(&str, [f64; 7]); 2] = [
 const SCORE_HEADER: [&str; 7] = ["CD", "HD", "Rm", "Rf", "1−RI", "GCE", "LCE"];
 
 /// The `ALL` table sorted by `1 − RI` (then by name), with mean segments
-/// per mesh and median analysis ms, as Markdown rows.
+/// per mesh and median analysis ms, as Markdown rows (a missing figure is
+/// an empty cell, an undefined CD `–`).
+///
+/// ```
+/// use bfg_eval::aggregation::Aggregation;
+/// use bfg_eval::metrics::Scores;
+/// use bfg_eval::psb::tables::{all_table, MethodRow};
+/// let s = Scores { cd: None, hd: 0.25, rm: 0.0, rf: 0.5, ri: 0.5, gce: 0.0, lce: 0.0 };
+/// let row = MethodRow { method: "None".into(), agg: Aggregation::BENCHMARK.aggregate(&[("Ant", s)]), segments: Some(1.0), median_ms: None };
+/// let t = all_table(&[row]);
+/// assert_eq!(t.lines().nth(2), Some("| None | – | 0.250 | 0.000 | 0.500 | 0.500 | 0.000 | 0.000 | 1.0 |  |"));
+/// ```
 pub fn all_table(rows: &[MethodRow]) -> String {
     let mut order: Vec<&MethodRow> = rows.iter().collect();
     order.sort_by(|a, b| {

@@ -10,7 +10,14 @@ use crate::psb::skeleton_measures::{
     dissertation, dissertation_mean, pearson, Dissertation, InsideRow, PartRow,
 };
 
-/// `table6_1.csv`: `class,meshes,mean_samples,pct_inside,dissertation_pct_inside`.
+/// `table6_1.csv`: `class,meshes,mean_samples,pct_inside,dissertation_pct_inside`
+/// (3 decimals; the dissertation's figure empty for a class it lacks).
+///
+/// ```
+/// use bfg_eval::psb::skeleton_measures::inside_table;
+/// let csv = bfg_eval::psb::tables::table6_1_csv(&inside_table(&[("Cup", (100, 40))]));
+/// assert_eq!(csv.lines().nth(1), Some("Cup,1,100.000,40.000,39.580"));
+/// ```
 pub fn table6_1_csv(rows: &[InsideRow]) -> String {
     let mut s = String::from("class,meshes,mean_samples,pct_inside,dissertation_pct_inside\n");
     for r in rows {
@@ -87,7 +94,8 @@ fn dissertation_parts(class: &str, topo: bool) -> (Option<f64>, Option<f64>) {
     }
 }
 
-/// `table4_1.csv`: `class,meshes,rounds,dissertation_rounds` (AutoBFG).
+/// `table4_1.csv`: `class,meshes,rounds,dissertation_rounds` (AutoBFG; 3
+/// and 2 decimals, the dissertation's figure empty for a class it lacks).
 pub fn table4_1_csv(rows: &[PartRow]) -> String {
     let mut s = String::from("class,meshes,rounds,dissertation_rounds\n");
     for r in rows {
@@ -258,6 +266,11 @@ pub fn skeleton_md(
 }
 
 /// `100 a / b`, NaN when `b = 0`.
+///
+/// ```
+/// assert_eq!(bfg_eval::psb::tables::pct(1, 4), 25.0);
+/// assert!(bfg_eval::psb::tables::pct(1, 0).is_nan());
+/// ```
 pub fn pct(a: usize, b: usize) -> f64 {
     if b == 0 {
         f64::NAN
