@@ -195,8 +195,6 @@ mod tests {
         (a - b).abs() < 1e-12
     }
 
-    const PER_MESH: [(&str, Scores); 0] = [];
-
     fn per_mesh() -> Vec<(&'static str, Scores)> {
         vec![
             ("B", s(Some(1.0), 0.1)),
@@ -244,7 +242,8 @@ mod tests {
 
     #[test]
     fn no_mesh_gives_no_class_and_nan() {
-        let agg = Aggregation::BENCHMARK.aggregate(&PER_MESH);
+        let no_scores: [(&str, Scores); 0] = [];
+        let agg = Aggregation::BENCHMARK.aggregate(&no_scores);
         assert!(agg.classes.is_empty());
         assert!(agg.all.hd.is_nan() && agg.all.cd.is_none());
         let none: [(&str, f64); 0] = [];
