@@ -97,6 +97,12 @@ fn limit_one_on_three_classes() {
     assert_eq!(fields(timing.lines().next().unwrap()).len(), 3 + 20 + 3 + 6);
     let loops = std::fs::read_to_string(out.join("loops.csv")).unwrap();
     assert_eq!(loops.lines().count(), 4);
+    // Tables 6.2 (AutoBFG) and 6.3 (TopoBFG seed 0): a row per class + ALL.
+    // Table 6.3 once came out empty because no variant matched its run.
+    for t in ["table6_2.csv", "table6_3.csv"] {
+        let csv = std::fs::read_to_string(out.join(t)).unwrap();
+        assert_eq!(csv.lines().count(), 1 + 3 + 1, "{t}:\n{csv}");
+    }
     let svg = std::fs::read_to_string(out.join("charts/RI.svg")).unwrap();
     assert!(svg.starts_with("<svg") && svg.contains("Glasses"));
     std::fs::remove_dir_all(&out).unwrap();

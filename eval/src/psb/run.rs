@@ -301,12 +301,18 @@ fn distinct(labels: &[u32]) -> usize {
     v.len()
 }
 
+/// Whether a variant's BFG and skeleton are the ones the skeleton tables
+/// measure: `method` on the mesh graph with the default seeding and skeleton
+/// options. The segmentation method is not compared — it changes neither the
+/// BFG nor the skeleton — so the literal `topo-primal-s0` run serves Table
+/// 6.3 (comparing whole options once matched no TopoBFG run, and the table
+/// came out empty).
 fn is_skeleton_run(o: &AnalyseOptions, method: Method) -> bool {
-    *o == AnalyseOptions {
-        method,
-        domain: Domain::Vertices,
-        ..AnalyseOptions::default()
-    }
+    let d = AnalyseOptions::default();
+    o.method == method
+        && o.domain == Domain::Vertices
+        && o.seeding == d.seeding
+        && o.skeleton == d.skeleton
 }
 
 fn run_mesh(
