@@ -41,7 +41,7 @@ impl Components {
             while head < queue.len() {
                 let u = queue[head] as usize;
                 head += 1;
-                for &w in g.neighbors(u) {
+                for &w in g.neighbors_slice(u) {
                     if of[w as usize] == NONE {
                         of[w as usize] = count;
                         queue.push(w);

@@ -99,7 +99,7 @@ impl Csr {
     ///
     /// ```
     /// let g = bfg::Csr::from_edges(3, [(0, 1), (1, 2), (2, 1), (2, 2)]).unwrap();
-    /// assert_eq!(g.neighbors(1), &[0, 2]);
+    /// assert_eq!(g.neighbors_slice(1), &[0, 2]);
     /// assert_eq!(g.edge_count(), 2);
     /// ```
     pub fn from_edges(
@@ -229,12 +229,21 @@ impl Csr {
         self.targets.len() / 2
     }
 
-    /// Neighbours of `v`, sorted ascending.
+    /// Neighbours of `v`, sorted ascending, as the stored `u32` slice: the
+    /// same vertices [`Graph::neighbors`] yields as `usize` (the name follows
+    /// petgraph's `neighbors_slice`). O(1), no allocation.
     ///
     /// # Panics
     /// When `v >= vertex_count()`.
+    ///
+    /// ```
+    /// use bfg::{Csr, Graph};
+    /// let g = Csr::from_edges(3, [(0, 1), (1, 2)]).unwrap();
+    /// assert_eq!(g.neighbors_slice(1), &[0, 2]);
+    /// assert_eq!(g.neighbors(1).collect::<Vec<_>>(), vec![0, 2]);
+    /// ```
     #[inline]
-    pub fn neighbors(&self, v: usize) -> &[u32] {
+    pub fn neighbors_slice(&self, v: usize) -> &[u32] {
         &self.targets[self.offsets[v]..self.offsets[v + 1]]
     }
 
@@ -254,7 +263,7 @@ impl Csr {
     /// lexicographic order.
     pub fn edges(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
         (0..self.vertex_count()).flat_map(move |u| {
-            self.neighbors(u)
+            self.neighbors_slice(u)
                 .iter()
                 .map(|&v| v as usize)
                 .filter(move |&v| v > u)
@@ -273,7 +282,7 @@ impl Graph for Csr {
         Csr::vertex_count(self)
     }
     fn neighbors(&self, v: usize) -> impl Iterator<Item = usize> + '_ {
-        Csr::neighbors(self, v).iter().map(|&w| w as usize)
+        Csr::neighbors_slice(self, v).iter().map(|&w| w as usize)
     }
     fn as_csr(&self) -> Option<&Csr> {
         Some(self)
@@ -320,10 +329,10 @@ mod tests {
     #[test]
     fn from_edges_dedups_and_symmetrises() {
         let g = Csr::from_edges(4, [(0, 1), (1, 0), (1, 2), (3, 3), (2, 1)]).unwrap();
-        assert_eq!(g.neighbors(0), &[1]);
-        assert_eq!(g.neighbors(1), &[0, 2]);
-        assert_eq!(g.neighbors(2), &[1]);
-        assert_eq!(g.neighbors(3), &[] as &[u32]);
+        assert_eq!(g.neighbors_slice(0), &[1]);
+        assert_eq!(g.neighbors_slice(1), &[0, 2]);
+        assert_eq!(g.neighbors_slice(2), &[1]);
+        assert_eq!(g.neighbors_slice(3), &[] as &[u32]);
         assert_eq!(g.edge_count(), 2);
         assert_eq!(g.edges().collect::<Vec<_>>(), vec![(0, 1), (1, 2)]);
     }
@@ -353,8 +362,8 @@ mod tests {
     #[test]
     fn from_graph_symmetrises_asymmetric_input() {
         let g = Csr::from_graph(&Directed);
-        assert_eq!(g.neighbors(0), &[1]);
-        assert_eq!(g.neighbors(1), &[0, 2]);
-        assert_eq!(g.neighbors(2), &[1]);
+        assert_eq!(g.neighbors_slice(0), &[1]);
+        assert_eq!(g.neighbors_slice(1), &[0, 2]);
+        assert_eq!(g.neighbors_slice(2), &[1]);
     }
 }

@@ -198,7 +198,7 @@ fn absorb(g: &Csr, s: Segmentation) -> Segmentation {
             continue;
         }
         let mut best = NONE;
-        for &w in g.neighbors(v) {
+        for &w in g.neighbors_slice(v) {
             let l = old[w as usize];
             if l != NONE && !is_junction(l) && l < best {
                 best = l;
@@ -218,7 +218,7 @@ fn absorb(g: &Csr, s: Segmentation) -> Segmentation {
         next.clear();
         for &v in &frontier {
             let v = v as usize;
-            for &u in g.neighbors(v) {
+            for &u in g.neighbors_slice(v) {
                 let u = u as usize;
                 if done[u] || old[u] != old[v] {
                     continue;

@@ -393,8 +393,8 @@ mod tests {
         // Closed cycle around vertex 0 of the octahedron is faces 0..4; the
         // fan adds the chord 0–2 (1–3 is not added).
         let g = dual_graph(&octahedron(), DualKind::Fan);
-        assert!(g.neighbors(0).contains(&2));
-        assert!(!g.neighbors(1).contains(&3));
+        assert!(g.neighbors_slice(0).contains(&2));
+        assert!(!g.neighbors_slice(1).contains(&3));
     }
 
     #[test]
@@ -410,7 +410,7 @@ mod tests {
         let m = TriMesh::new(p, vec![[0, 1, 2], [0, 2, 3], [0, 3, 4]]).unwrap();
         assert_eq!(counts(&m), [2, 3, 3]);
         let fan = dual_graph(&m, DualKind::Fan);
-        assert_eq!(fan.neighbors(0), &[1, 2]);
+        assert_eq!(fan.neighbors_slice(0), &[1, 2]);
     }
 
     #[test]
@@ -427,8 +427,8 @@ mod tests {
         // Edge: the 6-cycle. Fan: plus chords 0–2, 0–3, 0–4. Vertex: K6.
         assert_eq!(counts(&m), [6, 9, 15]);
         let fan = dual_graph(&m, DualKind::Fan);
-        assert_eq!(fan.neighbors(0), &[1, 2, 3, 4, 5]);
-        assert_eq!(fan.neighbors(3), &[0, 2, 4]);
+        assert_eq!(fan.neighbors_slice(0), &[1, 2, 3, 4, 5]);
+        assert_eq!(fan.neighbors_slice(3), &[0, 2, 4]);
     }
 
     #[test]
@@ -443,7 +443,7 @@ mod tests {
         let m = TriMesh::new(p, vec![[0, 1, 2], [1, 0, 3], [0, 1, 4]]).unwrap();
         assert_eq!(counts(&m), [3, 3, 3]);
         let e = dual_graph(&m, DualKind::Edge);
-        assert_eq!(e.neighbors(1), &[0, 2]);
+        assert_eq!(e.neighbors_slice(1), &[0, 2]);
     }
 
     #[test]
@@ -471,7 +471,7 @@ mod tests {
         for k in DualKind::ALL {
             let g = dual_graph(&m, k);
             assert_eq!(g.vertex_count(), 3);
-            assert_eq!(g.neighbors(0), &[1], "{k}");
+            assert_eq!(g.neighbors_slice(0), &[1], "{k}");
             assert_eq!(g.degree(2), 0, "{k}");
         }
     }

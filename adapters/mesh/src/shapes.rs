@@ -955,7 +955,7 @@ mod tests {
         let mut queue = std::collections::VecDeque::from([seed]);
         dist[seed] = 0;
         while let Some(v) = queue.pop_front() {
-            for &w in g.neighbors(v) {
+            for &w in g.neighbors_slice(v) {
                 if dist[w as usize] == u32::MAX {
                     dist[w as usize] = dist[v] + 1;
                     queue.push_back(w as usize);
@@ -990,7 +990,10 @@ mod tests {
         ];
         for &t in &tips {
             // A local maximum of the distance, and far from the seed.
-            assert!(g.neighbors(t).iter().all(|&w| dist[w as usize] <= dist[t]));
+            assert!(g
+                .neighbors_slice(t)
+                .iter()
+                .all(|&w| dist[w as usize] <= dist[t]));
             assert!(dist[t] > 40, "tip {t} at distance {}", dist[t]);
         }
     }

@@ -57,7 +57,7 @@ impl<G> BfgGraph for PetGraph<'_, G> {
         self.csr.vertex_count()
     }
     fn neighbors(&self, v: usize) -> impl Iterator<Item = usize> + '_ {
-        self.csr.neighbors(v).iter().map(|&w| w as usize)
+        self.csr.neighbors_slice(v).iter().map(|&w| w as usize)
     }
     fn as_csr(&self) -> Option<&Csr> {
         Some(&self.csr)
