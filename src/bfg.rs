@@ -542,6 +542,25 @@ impl Bfg {
         self.edges.len() + self.component_count() - self.front_count()
     }
 
+    /// The front graph as a [`Graph`] (vertices are fronts, edges are
+    /// [`Bfg::edges`]): a borrowed view, O(1) to make.
+    ///
+    /// ```
+    /// use bfg::{Bfg, Csr, Graph};
+    /// // The path 0 – 1 – 2 – 3 – 4 seeded at 2: fronts {2}, {1}, {3}, {0}, {4}.
+    /// let g = Csr::from_edges(5, [(0, 1), (1, 2), (2, 3), (3, 4)]).unwrap();
+    /// let b = Bfg::new(&g, &[2]).unwrap();
+    /// let fg = b.front_graph();
+    /// assert_eq!(fg.vertex_count(), 5); // fronts, while b.vertex_count() is 5 vertices
+    /// assert_eq!(fg.neighbors(0).collect::<Vec<_>>(), vec![1, 2]);
+    /// // A BFG of the BFG, seeded at front 3 (the cap {0}): a path of 5 fronts.
+    /// let bb = Bfg::new(&fg, &[3]).unwrap();
+    /// assert_eq!(bb.front_count(), 5);
+    /// ```
+    pub fn front_graph(&self) -> FrontGraph<'_> {
+        FrontGraph { bfg: self }
+    }
+
     pub(crate) fn group_count(&self) -> u32 {
         self.group_count
     }
@@ -602,14 +621,36 @@ pub(crate) struct BfgParts {
     pub unreached: Vec<u32>,
 }
 
-/// The BFG as a graph whose vertices are fronts (so a BFG of a BFG, or any
-/// algorithm of this crate, runs on it).
-impl Graph for Bfg {
-    fn vertex_count(&self) -> usize {
-        self.front_count()
+/// The fronts of a [`Bfg`] as a [`Graph`]: vertex `f` is front `f`, its
+/// neighbours are [`Bfg::front_neighbors`]. Made by [`Bfg::front_graph`], so
+/// every algorithm of this crate (a BFG of the BFG, [`crate::Components`],
+/// [`crate::bfs_levels`]) runs on the front graph without copying it.
+///
+/// A view rather than `impl Graph for Bfg`, because a [`Bfg`]'s own
+/// [`Bfg::vertex_count`] counts the *graph's* vertices, not its fronts.
+#[derive(Clone, Copy, Debug)]
+pub struct FrontGraph<'a> {
+    bfg: &'a Bfg,
+}
+
+impl<'a> FrontGraph<'a> {
+    /// The BFG this view reads.
+    pub fn bfg(&self) -> &'a Bfg {
+        self.bfg
     }
+}
+
+impl Graph for FrontGraph<'_> {
+    /// [`Bfg::front_count`].
+    fn vertex_count(&self) -> usize {
+        self.bfg.front_count()
+    }
+    /// [`Bfg::front_neighbors`] as `usize`, ascending. O(1) to start.
+    ///
+    /// # Panics
+    /// When `v >= vertex_count()`.
     fn neighbors(&self, v: usize) -> impl Iterator<Item = usize> + '_ {
-        self.front_neighbors(v).iter().map(|&w| w as usize)
+        self.bfg.front_neighbors(v).iter().map(|&w| w as usize)
     }
 }
 

@@ -46,7 +46,7 @@ mod skeleton;
 mod union_find;
 pub mod vec3;
 
-pub use crate::bfg::{Bfg, BfgError, FrontKind};
+pub use crate::bfg::{Bfg, BfgError, FrontGraph, FrontKind};
 pub use bfs::bfs_levels;
 pub use components::Components;
 pub use distill::{Distilled, RoundTrace};
