@@ -5,7 +5,7 @@
 //! edges): O(F + E_bfg) per round plus one O(V) pass at the end that moves
 //! trimmed fronts' vertices to their anchors.
 
-use crate::bfg::Bfg;
+use crate::bfg::{Bfg, BfgParts};
 use crate::graph::NONE;
 
 /// One round of distillation in one group (a graph component for the
@@ -406,16 +406,18 @@ fn compact(bfg: Bfg, st: &mut State) -> Bfg {
         .filter(|&x| st.alive[x])
         .map(|x| p.front_group[x])
         .collect();
-    Bfg::from_parts(
-        p.seeds,
-        p.level,
+    Bfg::from_parts(BfgParts {
+        seeds: p.seeds,
+        level: p.level,
         owner,
         front_level,
         front_group,
-        p.group_count,
-        (core_offsets, core),
-        (abs_offsets, absorbed),
+        group_count: p.group_count,
+        core_offsets,
+        core,
+        absorbed_offsets: abs_offsets,
+        absorbed,
         edges,
-        p.unreached,
-    )
+        unreached: p.unreached,
+    })
 }
