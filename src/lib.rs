@@ -11,11 +11,11 @@
 //! only AutoBFG's primer seed and the skeleton embedding read them.
 //!
 //! Data flows one way: graph → [`Bfg`] → [`Bfg::distill`] → [`segment`]
-//! (literally, or re-cut by front sizes with [`refine`]) / [`Skeleton`];
+//! (literally, or re-cut by front sizes: [`SegmentMethod`]) / [`Skeleton`];
 //! [`auto_bfg`] and [`topo_bfg`] run the first steps.
 //!
 //! ```
-//! use bfg::{auto_bfg, segment, Csr, SeedOptions, SegmentOptions, Skeleton, SkeletonOptions};
+//! use bfg::{auto_bfg, segment, Csr, SeedOptions, SegmentMethod, Skeleton, SkeletonOptions};
 //! // A "T": a bar 0..=6 along x with a stem 7..=9 hanging from vertex 3.
 //! let mut edges: Vec<(usize, usize)> = (0..6).map(|i| (i, i + 1)).collect();
 //! edges.extend([(3, 7), (7, 8), (8, 9)]);
@@ -26,7 +26,7 @@
 //! let a = auto_bfg(&g, &pos, &SeedOptions::default());
 //! let [_lone, caps, _pipes, junctions] = a.bfg.kind_counts();
 //! assert_eq!((caps, junctions), (3, 1));
-//! let seg = segment(&g, &a.bfg, &SegmentOptions::default());
+//! let seg = segment(&g, &a.bfg, &SegmentMethod::Literal);
 //! assert_eq!(seg.segment_count(), 4); // three arms and the junction
 //! let sk = Skeleton::new(&a.bfg, &pos, &SkeletonOptions::default());
 //! assert_eq!(sk.loops(), 0);
@@ -38,7 +38,6 @@ mod bfs;
 mod components;
 mod distill;
 mod graph;
-mod refine;
 mod rng;
 mod seeding;
 mod segment;
@@ -51,10 +50,9 @@ pub use bfs::bfs_levels;
 pub use components::Components;
 pub use distill::{Distilled, RoundTrace};
 pub use graph::{Csr, Geometry, Graph, GraphError, NONE};
-pub use refine::{refine, RefineOptions};
 pub use rng::SplitMix64;
 pub use seeding::{auto_bfg, topo_bfg, Analysis, ComponentRun, SeedOptions, TipRule};
-pub use segment::{segment, PartKind, SegmentOptions, Segmentation};
+pub use segment::{segment, PartKind, RefineOptions, SegmentMethod, Segmentation};
 pub use skeleton::{NodePosition, Skeleton, SkeletonOptions};
 pub use union_find::UnionFind;
 

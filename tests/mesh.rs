@@ -2,7 +2,7 @@
 //! invariance of AutoBFG, determinism, and the Princeton benchmark when it is
 //! present.
 
-use bfg::{auto_bfg, segment, topo_bfg, SeedOptions, SegmentOptions, Skeleton, SkeletonOptions};
+use bfg::{auto_bfg, segment, topo_bfg, SeedOptions, SegmentMethod, Skeleton, SkeletonOptions};
 use bfg_mesh::analyse::{analyse, AnalyseOptions, Domain};
 use bfg_mesh::{shapes, DualKind, TriMesh};
 
@@ -175,7 +175,7 @@ fn psb_one_mesh_of_every_class() {
         let a = auto_bfg(&g, &mesh.positions, &SeedOptions::default());
         assert!(a.bfg.unreached().is_empty());
         assert!(a.distill_rounds >= 1);
-        let s = segment(&g, &a.bfg, &SegmentOptions::default());
+        let s = segment(&g, &a.bfg, &SegmentMethod::Literal);
         assert!(s.labels.iter().all(|&l| (l as usize) < s.segment_count()));
         let t = topo_bfg(&g, 0, &SeedOptions::default());
         assert!(t.bfg.unreached().is_empty());

@@ -8,7 +8,7 @@ use std::process::ExitCode;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use anyhow::{bail, Context, Result};
-use bfg::{NodePosition, SeedOptions, SegmentOptions, SkeletonOptions, TipRule};
+use bfg::{NodePosition, SeedOptions, SegmentMethod, SkeletonOptions, TipRule};
 use bfg_mesh::analyse::{analyse, AnalyseOptions, Domain, Method};
 use bfg_mesh::dual::DualKind;
 use bfg_mesh::read::{read_mesh, ReadOptions};
@@ -208,13 +208,12 @@ impl AnalysisArgs {
                     TipsArg::Deepest => TipRule::Deepest,
                 },
             },
-            segment: if self.literal || self.absorb_junctions {
-                SegmentOptions {
-                    absorb_junctions: self.absorb_junctions,
-                    ..SegmentOptions::literal()
-                }
+            segment: if self.absorb_junctions {
+                SegmentMethod::AbsorbJunctions
+            } else if self.literal {
+                SegmentMethod::Literal
             } else {
-                SegmentOptions::refined()
+                SegmentMethod::refined()
             },
             skeleton: SkeletonOptions {
                 position: match self.centroid {

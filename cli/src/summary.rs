@@ -2,6 +2,7 @@
 
 use std::path::Path;
 
+use bfg::SegmentMethod;
 use bfg_mesh::analyse::{AnalyseOptions, Domain, MeshAnalysis, Method};
 use bfg_mesh::report::MeshReport;
 use serde_json::{json, Value};
@@ -52,7 +53,7 @@ pub fn analysis_json(
         "method": opts.method.name(),
         "seed": match opts.method { Method::Topo(s) => Some(s), Method::Auto => None },
         "tips": opts.seeding.tips.name(),
-        "absorb_junctions": opts.segment.absorb_junctions,
+        "absorb_junctions": opts.segment == SegmentMethod::AbsorbJunctions,
         "fronts": b.front_count(),
         "junctions": junctions,
         "caps": caps,

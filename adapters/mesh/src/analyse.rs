@@ -5,8 +5,8 @@ use std::borrow::Cow;
 use std::time::Instant;
 
 use bfg::{
-    auto_bfg, segment, topo_bfg, Analysis, Csr, SeedOptions, SegmentOptions, Segmentation,
-    Skeleton, SkeletonOptions,
+    auto_bfg, segment, topo_bfg, Analysis, Csr, SeedOptions, SegmentMethod, Segmentation, Skeleton,
+    SkeletonOptions,
 };
 
 use crate::dual::{dual_graph, DualKind};
@@ -49,15 +49,15 @@ pub struct AnalyseOptions {
     pub domain: Domain,
     /// Tip rule.
     pub seeding: SeedOptions,
-    /// Junction absorption.
-    pub segment: SegmentOptions,
+    /// Segmentation method: literal, junctions absorbed, or refined.
+    pub segment: SegmentMethod,
     /// Skeleton placement and smoothing.
     pub skeleton: SkeletonOptions,
 }
 
 /// The defaults are the settings that measured best on the Princeton
 /// benchmark: AutoBFG with core tips and the refined segmentation
-/// ([`SegmentOptions::refined`]) on the mesh vertices, whose
+/// ([`SegmentMethod::refined`]) on the mesh vertices, whose
 /// [`MeshAnalysis::face_labels`] (majority of the corners) were also the
 /// best face segmentation, ahead of every dual graph.
 /// [`AnalyseOptions::literal`] is the dissertation's algorithm.
@@ -67,7 +67,7 @@ impl Default for AnalyseOptions {
             method: Method::Auto,
             domain: Domain::Vertices,
             seeding: SeedOptions::default(),
-            segment: SegmentOptions::refined(),
+            segment: SegmentMethod::refined(),
             skeleton: SkeletonOptions::default(),
         }
     }
@@ -78,7 +78,7 @@ impl AnalyseOptions {
     /// segmentation (SPEC §5.1), on the mesh vertices.
     pub fn literal() -> AnalyseOptions {
         AnalyseOptions {
-            segment: SegmentOptions::literal(),
+            segment: SegmentMethod::Literal,
             ..AnalyseOptions::default()
         }
     }

@@ -3,12 +3,12 @@
 //! | name | what |
 //! |---|---|
 //! | `auto-<domain>[-<tips>][-absorb]` | AutoBFG on `primal` (vertex labels → faces by majority), `edge`, `fan` or `vertex` dual; tips `core` (default, no suffix), `vert`, `deepest`; `-absorb` = junction absorption |
-//! | `auto-<domain>-refine` | AutoBFG, the literal parts re-cut by `bfg::refine` |
+//! | `auto-<domain>-refine` | AutoBFG, the literal parts re-cut by front sizes (`bfg::SegmentMethod::Refined`) |
 //! | `topo-<group>-s<k>` | TopoBFG with SplitMix64 seed `k` ([`topo_groups`]: `topo-fan`, `topo-primal` literal, `topo-vertex-refine`) |
 //! | `topo-<group>` | the mean over the seeds (an aggregate row, not run) |
 //! | `None`, `Every`, `Human` | one segment; a segment per face; each human against the other humans |
 
-use bfg::{SeedOptions, SegmentOptions, SkeletonOptions, TipRule};
+use bfg::{SeedOptions, SegmentMethod, SkeletonOptions, TipRule};
 use bfg_mesh::analyse::{AnalyseOptions, Domain, Method};
 use bfg_mesh::dual::DualKind;
 
@@ -68,8 +68,8 @@ pub struct TopoGroup {
     pub name: &'static str,
     /// Where it runs.
     pub domain: Domain,
-    /// Segmentation options.
-    pub segment: SegmentOptions,
+    /// Segmentation method.
+    pub segment: SegmentMethod,
 }
 
 /// The TopoBFG groups: the literal algorithm on the fan dual and the primal
@@ -79,17 +79,17 @@ pub fn topo_groups() -> [TopoGroup; 3] {
         TopoGroup {
             name: "topo-fan",
             domain: Domain::Faces(DualKind::Fan),
-            segment: SegmentOptions::literal(),
+            segment: SegmentMethod::Literal,
         },
         TopoGroup {
             name: "topo-primal",
             domain: Domain::Vertices,
-            segment: SegmentOptions::literal(),
+            segment: SegmentMethod::Literal,
         },
         TopoGroup {
             name: "topo-vertex-refine",
             domain: Domain::Faces(DualKind::Vertex),
-            segment: SegmentOptions::refined(),
+            segment: SegmentMethod::refined(),
         },
     ]
 }
@@ -98,7 +98,7 @@ pub fn topo_groups() -> [TopoGroup; 3] {
 /// - the literal algorithm (SPEC §5.1): AutoBFG for every domain ×
 ///   absorption {off, on} × tips {core, vert, deepest} (the edge dual, a
 ///   negative control, with core tips only): 20;
-/// - the refined segmentation ([`bfg::refine`]), AutoBFG on the primal graph,
+/// - the refined segmentation ([`bfg::SegmentMethod::Refined`]), AutoBFG on the primal graph,
 ///   fan and vertex duals (`auto-<domain>-refine`): 3;
 /// - the [`topo_groups`] with seeds `0..topo_seeds`.
 ///
@@ -126,9 +126,10 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
                         method: Method::Auto,
                         domain,
                         seeding: SeedOptions { tips },
-                        segment: SegmentOptions {
-                            absorb_junctions: absorb,
-                            refine: None,
+                        segment: if absorb {
+                            SegmentMethod::AbsorbJunctions
+                        } else {
+                            SegmentMethod::Literal
                         },
                         skeleton: SkeletonOptions::default(),
                     },
@@ -146,7 +147,7 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
                 method: Method::Auto,
                 domain,
                 seeding: SeedOptions::default(),
-                segment: SegmentOptions::refined(),
+                segment: SegmentMethod::refined(),
                 skeleton: SkeletonOptions::default(),
             },
         });
@@ -180,7 +181,7 @@ mod tests {
         names.dedup();
         assert_eq!(names.len(), 41);
         let plain = v.iter().find(|x| x.name == "auto-primal").unwrap();
-        assert_eq!(plain.options.segment, SegmentOptions::literal());
+        assert_eq!(plain.options.segment, SegmentMethod::Literal);
         let best = v.iter().find(|x| x.name == "auto-primal-refine").unwrap();
         assert_eq!(best.options, AnalyseOptions::default());
         let t = v.iter().find(|x| x.name == "topo-primal-s3").unwrap();

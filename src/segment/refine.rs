@@ -1,6 +1,6 @@
-//! Refinement of a BFG segmentation (beyond the dissertation; SPEC §5.1
-//! invites improvements as options): the literal parts of
-//! [`crate::segment`] are re-cut where the *size* of the fronts changes.
+//! Refinement of a BFG segmentation, [`SegmentMethod::Refined`](crate::SegmentMethod::Refined)
+//! (beyond the dissertation; SPEC §5.1 invites improvements as options): the
+//! literal parts are re-cut where the *size* of the fronts changes.
 //!
 //! The literal algorithm has two main losses on the Princeton benchmark:
 //! tip parts grow from the tips into the trunk until their fronts meet, and
@@ -32,11 +32,13 @@
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
+use super::types::{PartKind, Segmentation};
 use crate::bfg::{Bfg, FrontKind};
 use crate::graph::{Graph, NONE};
-use crate::segment::{PartKind, Segmentation};
 
-/// Parameters of [`refine`]. The defaults are the ones measured best on the
+/// Parameters of [`SegmentMethod::Refined`](crate::SegmentMethod::Refined)
+/// (the four steps are in the module documentation of `segment/refine.rs`,
+/// summarised at [`crate::segment`]). The defaults are the ones measured best on the
 /// Princeton benchmark (AutoBFG, tips = core; tuned on the fan and vertex
 /// duals, then `min_fraction` on the primal graph, whose corner-majority face
 /// labels scored best: 1 − RI 0.249). They were tuned on the benchmark
@@ -221,36 +223,24 @@ fn chain_splits(s: &[usize], w: usize, r: f64, m: usize, scratch: &mut Vec<usize
     cuts
 }
 
-/// Refines a BFG segmentation by front sizes (see the module documentation
-/// for the four steps and [`RefineOptions`] for the parameters).
+/// Refines the literal segmentation `initial` of `bfg` by front sizes (see
+/// the module documentation for the four steps and [`RefineOptions`] for
+/// the parameters).
 ///
-/// `initial` must be the literal segmentation of `bfg` (from
-/// [`crate::segment`] without junction absorption); only its part kinds and
-/// front → part map are read. Junctions end up inside body segments, so
-/// absorption is not needed. The result numbers segments `0..k` in order of
-/// their smallest vertex; kinds are [`PartKind::Tip`] for the part of a tip
-/// chain before its cut (and pieces merged into it) and [`PartKind::Body`]
-/// for everything else; `front_segment` maps each front to the segment that
-/// holds its vertices. Unreached vertices keep [`NONE`].
+/// `initial` must be the literal segmentation of `bfg` (what
+/// `literal::literal` returns): only its part kinds and front → part map are
+/// read. Junctions end up inside body segments. The result numbers segments
+/// `0..k` in order of their smallest vertex; kinds are [`PartKind::Tip`] for
+/// the part of a tip chain before its cut (and pieces merged into it) and
+/// [`PartKind::Body`] for everything else; `front_segment` maps each front to
+/// the segment that holds its vertices. Unreached vertices keep [`NONE`].
 ///
 /// Deterministic; cost O(V + E log E + F log F), plus the small-segment
 /// merging (a heap over segments with small-to-large neighbour lists).
 ///
 /// # Panics
 /// When `graph`, `bfg` and `initial` disagree on the vertex or front count.
-///
-/// ```
-/// use bfg::{refine, segment, Bfg, Csr, PartKind, RefineOptions, SegmentOptions};
-/// // A path of 12 vertices seeded at vertex 0: no junction, one tip part.
-/// // Refinement finds nothing to cut in a constant-size chain.
-/// let g = Csr::from_edges(12, (0..11).map(|i| (i, i + 1))).unwrap();
-/// let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
-/// let s = segment(&g, &b, &SegmentOptions::default());
-/// let r = refine(&g, &b, &s, &RefineOptions::default());
-/// assert_eq!(r.segment_count(), 1);
-/// assert_eq!(r.kinds, vec![PartKind::Tip]);
-/// ```
-pub fn refine<G: Graph + ?Sized>(
+pub(super) fn refine<G: Graph + ?Sized>(
     graph: &G,
     bfg: &Bfg,
     initial: &Segmentation,
@@ -493,7 +483,7 @@ fn merge_small<G: Graph + ?Sized>(graph: &G, labels: &[u32], k: usize, min: usiz
 mod tests {
     use super::*;
     use crate::graph::Csr;
-    use crate::segment::{segment, SegmentOptions};
+    use crate::segment::literal::literal;
 
     #[test]
     fn tip_cut_finds_the_first_jump() {
@@ -557,7 +547,7 @@ mod tests {
         // every front has one core vertex.
         let g = Csr::from_edges(7, [(0, 1), (1, 2), (0, 3), (3, 4), (0, 5), (5, 6)]).unwrap();
         let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
-        let s = segment(&g, &b, &SegmentOptions::default());
+        let s = literal(&b);
         // Thick-tip rule off: arms of 2 fronts are shorter than
         // tip_min_fronts, so nothing is cut; the junction is the body.
         let o = RefineOptions {
@@ -605,7 +595,7 @@ mod tests {
         // Fronts: 12 single vertices (levels 0..11), then 5 rows of 5.
         assert_eq!(b.front_count(), 17);
         assert_eq!(b.kind_counts()[3], 0);
-        let s = segment(&g, &b, &SegmentOptions::default());
+        let s = literal(&b);
         assert_eq!(s.segment_count(), 1);
         let o = RefineOptions {
             min_fraction: 0.0,

@@ -1,0 +1,158 @@
+//! BFG segmentation (SPEC §5.1, the dissertation's Section 4.2): the vertices
+//! of a graph cut into parts by its distilled BFG, with one of three
+//! [`SegmentMethod`]s.
+//!
+//! - [`SegmentMethod::Literal`] — the dissertation's algorithm: adjacent
+//!   non-junction fronts merge into one segment, every junction is a segment
+//!   of its own (`literal.rs`).
+//! - [`SegmentMethod::AbsorbJunctions`] — the literal parts, then each
+//!   junction's vertices given to the neighbouring segments (`absorb.rs`).
+//! - [`SegmentMethod::Refined`] — the literal parts re-cut where the size of
+//!   the fronts changes, then small segments merged (`refine.rs`): the
+//!   setting that measured best on the Princeton benchmark.
+//!
+//! Every method starts from the literal parts; the files import only
+//! downwards (`mod.rs` → a method → `types.rs`), and a [`Segmentation`] is
+//! the one result type.
+
+mod absorb;
+mod literal;
+mod refine;
+mod types;
+
+pub use refine::RefineOptions;
+pub use types::{PartKind, Segmentation};
+
+use crate::bfg::Bfg;
+use crate::graph::Graph;
+
+/// Which segmentation [`segment`] computes. The default is
+/// [`SegmentMethod::Literal`], the dissertation's algorithm.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum SegmentMethod {
+    /// The literal algorithm of the dissertation (SPEC §5.1): adjacent
+    /// non-junction fronts merge into one segment, every junction front is
+    /// a segment of its own. Reads only the BFG.
+    #[default]
+    Literal,
+    /// The literal parts with every junction absorbed by its neighbouring
+    /// non-junction segments (SPEC §5.1 **\[decision\]**): all junctions at
+    /// once, the seeds being the junction vertices with a graph neighbour in
+    /// a non-junction segment (each takes the smallest such label), then a
+    /// BFS confined to each junction gives each vertex, at step `d + 1`, the
+    /// smallest label among its step-`d` neighbours. Junction vertices the
+    /// BFS does not reach keep their junction's label; segments are
+    /// renumbered compactly in their old order.
+    AbsorbJunctions,
+    /// The literal parts re-cut by front sizes, with these parameters:
+    /// every connected set of non-tip fronts becomes one body segment, tip
+    /// chains are cut where their fronts start to grow, other chains are
+    /// split at strong size changes, and small segments merge into the
+    /// neighbour they share most edges with (see [`RefineOptions`]).
+    /// Junctions end up inside body segments.
+    Refined(RefineOptions),
+}
+
+impl SegmentMethod {
+    /// [`SegmentMethod::Literal`], the same as `SegmentMethod::default()`.
+    pub fn literal() -> SegmentMethod {
+        SegmentMethod::Literal
+    }
+
+    /// [`SegmentMethod::AbsorbJunctions`].
+    pub fn absorb_junctions() -> SegmentMethod {
+        SegmentMethod::AbsorbJunctions
+    }
+
+    /// [`SegmentMethod::Refined`] with [`RefineOptions::default`]: the
+    /// setting that measured best on the Princeton benchmark.
+    pub fn refined() -> SegmentMethod {
+        SegmentMethod::Refined(RefineOptions::default())
+    }
+}
+
+/// Segments the vertices of `graph` by the (distilled) BFG `bfg` of it, with
+/// `method`.
+///
+/// Every graph vertex gets the segment of the front holding it (core or
+/// absorbed, after junction absorption the segment it was given); vertices
+/// the BFG did not reach get [`NONE`](crate::NONE). With
+/// [`SegmentMethod::Literal`] and [`SegmentMethod::AbsorbJunctions`],
+/// segments are numbered `0..k` by their smallest front id (after
+/// absorption, renumbered compactly in the same order); with
+/// [`SegmentMethod::Refined`], by their smallest vertex. A BFG without
+/// fronts gives no segments. Deterministic.
+///
+/// `graph` is read only by junction absorption and refinement.
+///
+/// Cost: O(F + E_bfg + V) for the literal parts; absorption adds O(V + E),
+/// refinement O(V + E log E + F log F); either adds a CSR copy of `graph`
+/// when it is not a [`Csr`](crate::Csr) (absorption) or reads it through
+/// [`Graph::neighbors`] (refinement).
+///
+/// # Panics
+/// When `graph` and `bfg` have different vertex counts.
+///
+/// ```
+/// use bfg::{segment, Bfg, Csr, PartKind, SegmentMethod};
+/// // A star of three 2-vertex arms around vertex 0, seeded at the centre.
+/// let g = Csr::from_edges(7, [(0, 1), (1, 2), (0, 3), (3, 4), (0, 5), (5, 6)]).unwrap();
+/// let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
+/// let s = segment(&g, &b, &SegmentMethod::Literal);
+/// assert_eq!(s.kinds, vec![PartKind::Junction, PartKind::Tip, PartKind::Tip, PartKind::Tip]);
+/// assert_eq!(s.labels, vec![0, 1, 1, 2, 2, 3, 3]);
+/// let s = segment(&g, &b, &SegmentMethod::AbsorbJunctions);
+/// assert_eq!(s.labels, vec![0, 0, 0, 1, 1, 2, 2]); // the centre joins arm 0
+/// // Refined: each one-vertex arm is as thick as the centre, so the
+/// // arms join the body whole: one segment.
+/// let s = segment(&g, &b, &SegmentMethod::refined());
+/// assert_eq!(s.kinds, vec![PartKind::Body]);
+/// ```
+pub fn segment<G: Graph + ?Sized>(graph: &G, bfg: &Bfg, method: &SegmentMethod) -> Segmentation {
+    assert_eq!(
+        graph.vertex_count(),
+        bfg.vertex_count(),
+        "segment: the graph and its BFG differ in vertex count"
+    );
+    let parts = literal::literal(bfg);
+    match method {
+        SegmentMethod::Literal => parts,
+        SegmentMethod::AbsorbJunctions => absorb::absorb_junctions(graph, parts),
+        SegmentMethod::Refined(opts) => refine::refine(graph, bfg, &parts, opts),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::graph::Csr;
+
+    #[test]
+    fn default_is_literal_and_constructors_match_variants() {
+        assert_eq!(SegmentMethod::default(), SegmentMethod::Literal);
+        assert_eq!(SegmentMethod::literal(), SegmentMethod::Literal);
+        assert_eq!(
+            SegmentMethod::absorb_junctions(),
+            SegmentMethod::AbsorbJunctions
+        );
+        assert_eq!(
+            SegmentMethod::refined(),
+            SegmentMethod::Refined(RefineOptions::default())
+        );
+    }
+
+    #[test]
+    fn empty_graph_has_no_segments() {
+        let g = Csr::from_edges(0, []).unwrap();
+        let b = Bfg::empty();
+        for m in [
+            SegmentMethod::Literal,
+            SegmentMethod::AbsorbJunctions,
+            SegmentMethod::refined(),
+        ] {
+            let s = segment(&g, &b, &m);
+            assert_eq!(s.segment_count(), 0);
+            assert!(s.labels.is_empty());
+        }
+    }
+}
