@@ -1,11 +1,14 @@
 //! Disjoint sets (union–find): the one copy the core and the adapters use.
 //!
-//! Roots are always the *smallest* element of their set, so the partition's
-//! representatives do not depend on the order of unions — a property the
-//! BFG's front numbering relies on (`docs/algorithms.md`, "Fronts"). Finds
-//! halve paths; with union by minimum a sequence of `m` operations on `n`
-//! elements costs O(m log n) in the worst case and close to O(m) in
-//! practice (the sets here are mesh levels and patches).
+//! With [`union`], roots are always the *smallest* element of their set, so
+//! the partition's representatives do not depend on the order of unions — a
+//! property the BFG's front numbering relies on (`docs/algorithms.md`,
+//! "Fronts"). Finds halve paths; with union by minimum a sequence of `m`
+//! operations on `n` elements costs O(m log n) in the worst case and close
+//! to O(m) in practice (the sets here are mesh levels and patches).
+//! [`UnionFind::union_into`] is the one exception: a directed union that
+//! keeps a chosen root, for merges where the representative carries
+//! meaning (refinement merging a small segment into a chosen neighbour).
 //!
 //! The functions work on any parent storage through [`Parents`], so the BFG
 //! construction can keep each vertex's parent packed beside its level (one
@@ -72,7 +75,9 @@ pub fn union<P: Parents + ?Sized>(uf: &mut P, a: u32, b: u32) -> bool {
     ra != rb
 }
 
-/// Disjoint sets over `0..n`, each represented by its smallest element.
+/// Disjoint sets over `0..n`, each represented by its smallest element
+/// (unless joined with [`UnionFind::union_into`], which keeps the root it is
+/// given).
 ///
 /// ```
 /// let mut uf = bfg::UnionFind::new(5);
@@ -128,6 +133,33 @@ impl UnionFind {
     #[inline]
     pub fn union(&mut self, a: usize, b: usize) -> bool {
         union(&mut self.parent[..], a as u32, b as u32)
+    }
+
+    /// Joins the set of `a` *into* the set of `b`: the root of `b`'s set
+    /// becomes the root of both, whichever is smaller (so, unlike
+    /// [`UnionFind::union`], the smallest-element property no longer holds
+    /// for that set). `true` when they were apart; nothing changes when
+    /// they were together. O(log n) amortised.
+    ///
+    /// # Panics
+    /// When `a` or `b` is `>= len()`.
+    ///
+    /// ```
+    /// let mut uf = bfg::UnionFind::new(4);
+    /// assert!(uf.union_into(0, 3));
+    /// assert_eq!(uf.find(0), 3); // the root of 3's set, not the smallest
+    /// assert!(uf.union_into(3, 2));
+    /// assert_eq!((uf.find(0), uf.find(3)), (2, 2));
+    /// assert!(!uf.union_into(2, 0)); // already together: roots unchanged
+    /// assert_eq!(uf.find(0), 2);
+    /// ```
+    #[inline]
+    pub fn union_into(&mut self, a: usize, b: usize) -> bool {
+        let (ra, rb) = (self.find(a), self.find(b));
+        if ra != rb {
+            self.parent[ra] = rb as u32;
+        }
+        ra != rb
     }
 
     /// Number of disjoint sets. O(n).

@@ -35,6 +35,7 @@ use std::collections::BinaryHeap;
 use super::types::{PartKind, Segmentation};
 use crate::bfg::{Bfg, FrontKind};
 use crate::graph::{Graph, NONE};
+use crate::union_find::UnionFind;
 
 /// Parameters of [`SegmentMethod::Refined`](crate::SegmentMethod::Refined)
 /// (the four steps are in the module documentation of `segment/refine.rs`,
@@ -383,9 +384,8 @@ pub(super) fn refine<G: Graph + ?Sized>(
 /// segment first (ties: smallest id); returns each label's final segment.
 /// A segment without neighbours stays.
 fn merge_small<G: Graph + ?Sized>(graph: &G, labels: &[u32], k: usize, min: usize) -> Vec<u32> {
-    let mut root: Vec<u32> = (0..k as u32).collect();
     if min == 0 || k < 2 {
-        return root;
+        return (0..k as u32).collect();
     }
     let mut size = vec![0usize; k];
     for &l in labels {
@@ -394,7 +394,7 @@ fn merge_small<G: Graph + ?Sized>(graph: &G, labels: &[u32], k: usize, min: usiz
         }
     }
     if size.iter().all(|&s| s == 0 || s >= min) {
-        return root;
+        return (0..k as u32).collect();
     }
     // Shared-edge counts between segments, by sorting label pairs.
     let mut pairs: Vec<(u32, u32)> = Vec::new();
@@ -421,14 +421,8 @@ fn merge_small<G: Graph + ?Sized>(graph: &G, labels: &[u32], k: usize, min: usiz
         nbrs[pairs[i].0 as usize].push((pairs[i].1, j - i));
         i = j;
     }
-    fn find(root: &mut [u32], mut x: u32) -> u32 {
-        while root[x as usize] != x {
-            let p = root[x as usize];
-            root[x as usize] = root[p as usize];
-            x = p;
-        }
-        x
-    }
+    // Merged segments: each set's root is the segment it was merged into.
+    let mut uf = UnionFind::new(k);
     let mut heap: BinaryHeap<Reverse<(usize, u32)>> = (0..k as u32)
         .filter(|&s| size[s as usize] > 0 && size[s as usize] < min)
         .map(|s| Reverse((size[s as usize], s)))
@@ -436,14 +430,14 @@ fn merge_small<G: Graph + ?Sized>(graph: &G, labels: &[u32], k: usize, min: usiz
     let mut count: Vec<usize> = vec![0; k];
     let mut touched: Vec<u32> = Vec::new();
     while let Some(Reverse((sz, s))) = heap.pop() {
-        if root[s as usize] != s || size[s as usize] != sz {
+        if uf.find(s as usize) != s as usize || size[s as usize] != sz {
             continue; // stale
         }
         // Shared edges with each current neighbour.
         let list = std::mem::take(&mut nbrs[s as usize]);
         touched.clear();
         for &(t, c) in &list {
-            let t = find(&mut root, t);
+            let t = uf.find(t as usize) as u32;
             if t == s {
                 continue;
             }
@@ -463,7 +457,7 @@ fn merge_small<G: Graph + ?Sized>(graph: &G, labels: &[u32], k: usize, min: usiz
             nbrs[s as usize] = list;
             continue;
         };
-        root[s as usize] = best;
+        uf.union_into(s as usize, best as usize);
         size[best as usize] += sz;
         let mut other = std::mem::take(&mut nbrs[best as usize]);
         let mut list = list;
@@ -476,7 +470,7 @@ fn merge_small<G: Graph + ?Sized>(graph: &G, labels: &[u32], k: usize, min: usiz
             heap.push(Reverse((size[best as usize], best)));
         }
     }
-    (0..k as u32).map(|s| find(&mut root, s)).collect()
+    (0..k).map(|s| uf.find(s) as u32).collect()
 }
 
 #[cfg(test)]
