@@ -7,6 +7,7 @@ use std::collections::BinaryHeap;
 
 use crate::bfg::{Bfg, FrontKind};
 use crate::graph::Geometry;
+use crate::vec3::dist;
 
 /// Which vertices a skeleton node is the centroid of.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -41,28 +42,38 @@ impl Default for SkeletonOptions {
 
 /// A curve-skeleton: nodes (one per front) with positions, kinds and radii,
 /// and edges (one per front edge).
+///
+/// Built only by [`Skeleton::new`], so its parts always agree: one position,
+/// kind and radius per node, edges between existing nodes, and the
+/// adjacency lists ([`Skeleton::neighbors`]) matching the edges. Read it
+/// through the accessors.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Skeleton {
-    /// Node positions (smoothed).
-    pub positions: Vec<[f64; 3]>,
-    /// Edges `[a, b]`, `a < b`, as in the BFG.
-    pub edges: Vec<[u32; 2]>,
-    /// Kind of each node's front.
-    pub kinds: Vec<FrontKind>,
-    /// Mean distance from each node's (unsmoothed) centroid to the vertices
-    /// it is the centroid of: a rough tube radius.
-    pub radii: Vec<f64>,
+    positions: Vec<[f64; 3]>,
+    edges: Vec<[u32; 2]>,
+    kinds: Vec<FrontKind>,
+    radii: Vec<f64>,
     adj_offsets: Vec<usize>,
     adj: Vec<u32>,
 }
 
 impl Skeleton {
-    /// The skeleton of a (distilled) BFG embedded by `geometry`.
+    /// The skeleton of a (distilled) BFG embedded by `geometry`: node `f` at
+    /// the centroid of front `f`'s core vertices (or of all of `vert(f)`,
+    /// by [`SkeletonOptions::position`]), one edge per front edge, and as
+    /// radius the mean distance from that (unsmoothed) centroid to those
+    /// vertices.
     ///
-    /// Pipe nodes are smoothed `iterations` times (all at once per
+    /// Pipe nodes are then smoothed `iterations` times (all at once per
     /// iteration); caps, junctions and lone nodes stay where they are.
+    /// `geometry` is read only at the BFG's reached vertices; non-finite
+    /// positions propagate (as NaN or infinite coordinates) to the nodes
+    /// that average them. A BFG without fronts gives an empty skeleton.
     ///
     /// Cost: O(V + iterations · (F + E_bfg)).
+    ///
+    /// # Panics
+    /// When `geometry` has no position for a reached vertex.
     ///
     /// ```
     /// use bfg::{Bfg, Csr, Skeleton, SkeletonOptions};
@@ -70,7 +81,9 @@ impl Skeleton {
     /// let pos = vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]];
     /// let b = Bfg::new(&g, &[0]).unwrap();
     /// let s = Skeleton::new(&b, &pos, &SkeletonOptions::default());
-    /// assert_eq!(s.positions, pos);
+    /// assert_eq!(s.positions(), &pos[..]);
+    /// assert_eq!(s.edges(), &[[0, 1], [1, 2]]);
+    /// assert_eq!(s.radii(), &[0.0; 3]);
     /// assert_eq!(s.loops(), 0);
     /// assert_eq!(s.distances_from(0), vec![0.0, 1.0, 2.0]);
     /// ```
@@ -150,28 +163,56 @@ impl Skeleton {
         }
     }
 
-    /// Number of nodes.
+    /// Number of nodes (the BFG's fronts). O(1).
     pub fn node_count(&self) -> usize {
         self.positions.len()
     }
 
-    /// Nodes adjacent to `i`, ascending.
+    /// Node positions, smoothed, indexed by node (front id). O(1).
+    pub fn positions(&self) -> &[[f64; 3]] {
+        &self.positions
+    }
+
+    /// Edges `[a, b]` with `a < b`, sorted, as in [`Bfg::edges`]. O(1).
+    pub fn edges(&self) -> &[[u32; 2]] {
+        &self.edges
+    }
+
+    /// Kind of each node's front (lone, cap, pipe, junction), indexed by
+    /// node. O(1).
+    pub fn kinds(&self) -> &[FrontKind] {
+        &self.kinds
+    }
+
+    /// Mean distance from each node's (unsmoothed) centroid to the vertices
+    /// it is the centroid of, a rough tube radius, indexed by node. O(1).
+    pub fn radii(&self) -> &[f64] {
+        &self.radii
+    }
+
+    /// Nodes adjacent to `i`, ascending. O(1).
+    ///
+    /// # Panics
+    /// When `i >= node_count()`.
     pub fn neighbors(&self, i: usize) -> &[u32] {
         &self.adj[self.adj_offsets[i]..self.adj_offsets[i + 1]]
     }
 
-    /// Euclidean length of edge `e`.
+    /// Euclidean length of edge `e` (between the smoothed positions). O(1).
+    ///
+    /// # Panics
+    /// When `e >= edges().len()`.
     pub fn edge_length(&self, e: usize) -> f64 {
         let [a, b] = self.edges[e];
         dist(self.positions[a as usize], self.positions[b as usize])
     }
 
-    /// Total length of all edges.
+    /// Total length of all edges, summed in edge order. O(E).
     pub fn total_length(&self) -> f64 {
         (0..self.edges.len()).map(|e| self.edge_length(e)).sum()
     }
 
-    /// Number of connected components.
+    /// Number of connected components (an isolated node is one). O(F + E).
     pub fn component_count(&self) -> usize {
         let n = self.node_count();
         let mut seen = vec![false; n];
@@ -197,15 +238,20 @@ impl Skeleton {
     }
 
     /// Independent loops `E − V + C`: 0 for a genus-0 surface, `g` for a
-    /// surface of genus `g` (usually; see SPEC §2 I5).
+    /// surface of genus `g` (usually; see SPEC §2 I5). O(F + E).
     pub fn loops(&self) -> usize {
         self.edges.len() + self.component_count() - self.node_count()
     }
 
     /// Graph distance `gd(source, ·)` along skeleton edges with Euclidean
     /// lengths (Dijkstra); `f64::INFINITY` for nodes in other components.
+    /// Ties are settled by node id, so the result is deterministic; NaN
+    /// edge lengths (from non-finite positions) never improve a distance.
     ///
     /// Cost: O((F + E) log F).
+    ///
+    /// # Panics
+    /// When `source >= node_count()`.
     pub fn distances_from(&self, source: usize) -> Vec<f64> {
         let n = self.node_count();
         let mut d = vec![f64::INFINITY; n];
@@ -228,11 +274,6 @@ impl Skeleton {
         }
         d
     }
-}
-
-#[inline]
-fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
-    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
 }
 
 /// Min-heap entry ordered by distance, then node id (deterministic).
@@ -258,6 +299,20 @@ mod tests {
     use super::*;
     use crate::Csr;
 
+    /// `vec3::dist` replaced a local `powi(2)` sum: the same operations in
+    /// the same order (`powi(2)` is one multiplication), so bit-identical.
+    #[test]
+    fn dist_matches_the_powi_formula_bit_for_bit() {
+        let mut r = crate::SplitMix64::new(7);
+        let mut x = || (r.next_u64() as i64 as f64) * 1e-12 / (1.0 + (r.next_u64() % 1000) as f64);
+        for _ in 0..10_000 {
+            let (a, b) = ([x(), x(), x()], [x(), x(), x()]);
+            let old =
+                ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt();
+            assert_eq!(dist(a, b).to_bits(), old.to_bits());
+        }
+    }
+
     #[test]
     fn smoothing_moves_pipes_only() {
         // Path 0-1-2 seeded at 0 with vertex 1 off the line: the pipe node
@@ -273,10 +328,10 @@ mod tests {
                 ..Default::default()
             },
         );
-        assert_eq!(s.positions[0], [0.0, 0.0, 0.0]);
-        assert_eq!(s.positions[2], [2.0, 0.0, 0.0]);
+        assert_eq!(s.positions()[0], [0.0, 0.0, 0.0]);
+        assert_eq!(s.positions()[2], [2.0, 0.0, 0.0]);
         // y: 4 → 2 → 1.
-        assert_eq!(s.positions[1], [1.0, 1.0, 0.0]);
+        assert_eq!(s.positions()[1], [1.0, 1.0, 0.0]);
     }
 
     #[test]
@@ -300,6 +355,6 @@ mod tests {
         assert_eq!(s.loops(), 1);
         // Fronts {0}, {1}, {3}, {2}: distance to {2} is 2 either way.
         assert_eq!(s.distances_from(0), vec![0.0, 1.0, 1.0, 2.0]);
-        assert_eq!(s.radii, vec![0.0; 4]);
+        assert_eq!(s.radii(), &[0.0; 4]);
     }
 }

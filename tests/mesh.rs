@@ -56,12 +56,12 @@ fn figure_segments_into_five_limbs() {
     let sk = &a.skeleton;
     let r = |p: [f64; 3]| (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
     let min_cap = (0..sk.node_count())
-        .filter(|&i| sk.kinds[i] == bfg::FrontKind::Cap)
-        .map(|i| r(sk.positions[i]))
+        .filter(|&i| sk.kinds()[i] == bfg::FrontKind::Cap)
+        .map(|i| r(sk.positions()[i]))
         .fold(f64::INFINITY, f64::min);
     let max_junction = (0..sk.node_count())
-        .filter(|&i| sk.kinds[i] == bfg::FrontKind::Junction)
-        .map(|i| r(sk.positions[i]))
+        .filter(|&i| sk.kinds()[i] == bfg::FrontKind::Junction)
+        .map(|i| r(sk.positions()[i]))
         .fold(0.0, f64::max);
     assert!(min_cap > 2.0 * max_junction, "{min_cap} vs {max_junction}");
 }

@@ -399,12 +399,12 @@ fn flush(mut w: std::io::BufWriter<std::fs::File>) -> Result<()> {
 /// Writes a skeleton as PLY, OBJ or SWC (`ext`), nodes coloured by kind
 /// (the writers' codes: 0 lone, 1 cap, 2 pipe, 3 junction).
 fn write_skeleton(path: &Path, s: &bfg::Skeleton, ext: &str) -> Result<()> {
-    let kinds: Vec<u8> = s.kinds.iter().map(|&k| k as u8).collect();
+    let kinds: Vec<u8> = s.kinds().iter().map(|&k| k as u8).collect();
     let sk = SkeletonData {
-        positions: &s.positions,
-        edges: &s.edges,
+        positions: s.positions(),
+        edges: s.edges(),
         kinds: Some(&kinds),
-        radii: Some(&s.radii),
+        radii: Some(s.radii()),
     };
     let mut w = write::create(path)?;
     match ext {
@@ -434,7 +434,7 @@ fn skeleton(a: SkeletonArgs) -> Result<ExitCode> {
         "{}: {} nodes, {} edges, {} loops -> {}",
         a.mesh.display(),
         result.skeleton.node_count(),
-        result.skeleton.edges.len(),
+        result.skeleton.edges().len(),
         result.skeleton.loops(),
         a.output.display()
     );

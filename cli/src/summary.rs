@@ -66,7 +66,7 @@ pub fn analysis_json(
         "segments": a.segmentation.segment_count(),
         "segment_kinds": { "tip": tip_parts, "junction": junction_parts, "body": body_parts },
         "skeleton_nodes": a.skeleton.node_count(),
-        "skeleton_edges": a.skeleton.edges.len(),
+        "skeleton_edges": a.skeleton.edges().len(),
         "skeleton_loops": a.skeleton.loops(),
     });
     // `seconds` is always present (other programs read it); with

@@ -958,12 +958,12 @@ pub fn render_segmented(
 ) -> Image {
     let colors = face_colors_from_labels(face_labels);
     let node_colors: Vec<[u8; 3]> = skeleton
-        .kinds
+        .kinds()
         .iter()
         .map(|&k| bfg_mesh::write::kind_color(k as u8))
         .collect();
     let node_radii: Vec<f64> = skeleton
-        .kinds
+        .kinds()
         .iter()
         .map(|&k| {
             if k == bfg::FrontKind::Pipe {
@@ -974,8 +974,8 @@ pub fn render_segmented(
         })
         .collect();
     let overlay = SkeletonOverlay {
-        positions: &skeleton.positions,
-        edges: &skeleton.edges,
+        positions: skeleton.positions(),
+        edges: skeleton.edges(),
         node_colors: Some(&node_colors),
         node_radii: Some(&node_radii),
     };

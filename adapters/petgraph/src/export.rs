@@ -59,7 +59,7 @@ pub struct SkeletonNode {
 }
 
 /// The skeleton as a petgraph graph: node `i` is skeleton node `i`, and edge
-/// `i` is `skeleton.edges[i]` weighted by its Euclidean length, so petgraph's
+/// `i` is `skeleton.edges()[i]` weighted by its Euclidean length, so petgraph's
 /// shortest-path algorithms measure along the skeleton.
 ///
 /// Cost: O(nodes + edges) time and memory.
@@ -82,19 +82,19 @@ pub struct SkeletonNode {
 /// assert_eq!(d[&NodeIndex::new(2)], 6.0); // 5 + 1
 /// ```
 pub fn skeleton_to_petgraph(skeleton: &Skeleton) -> UnGraph<SkeletonNode, f64> {
-    let n = skeleton.positions.len();
-    let mut g = UnGraph::with_capacity(n, skeleton.edges.len());
+    let n = skeleton.node_count();
+    let mut g = UnGraph::with_capacity(n, skeleton.edges().len());
     for i in 0..n {
         g.add_node(SkeletonNode {
-            position: skeleton.positions[i],
-            kind: skeleton.kinds[i],
-            radius: skeleton.radii[i],
+            position: skeleton.positions()[i],
+            kind: skeleton.kinds()[i],
+            radius: skeleton.radii()[i],
         });
     }
-    for &[a, b] in &skeleton.edges {
+    for &[a, b] in skeleton.edges() {
         let (pa, pb) = (
-            skeleton.positions[a as usize],
-            skeleton.positions[b as usize],
+            skeleton.positions()[a as usize],
+            skeleton.positions()[b as usize],
         );
         let len =
             ((pa[0] - pb[0]).powi(2) + (pa[1] - pb[1]).powi(2) + (pa[2] - pb[2]).powi(2)).sqrt();

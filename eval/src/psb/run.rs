@@ -319,8 +319,8 @@ fn run_mesh(
             cpu.skeleton += clock.lap();
             let counted = inside_count(
                 &tester,
-                &a.skeleton.positions,
-                &a.skeleton.edges,
+                a.skeleton.positions(),
+                a.skeleton.edges(),
                 mesh.bounding_box_diagonal(),
             );
             (samples, inside) = (counted.0, counted.1);
