@@ -51,11 +51,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     let labels = &a.segmentation.labels;
     let faces = a.face_labels(&mesh, Domain::Vertices);
-    let kinds: Vec<u8> = a.skeleton.kinds().iter().map(|&k| k as u8).collect();
     let sk = SkeletonData {
         positions: a.skeleton.positions(),
         edges: a.skeleton.edges(),
-        kinds: Some(&kinds),
+        kinds: Some(a.skeleton.kinds()),
         radii: Some(a.skeleton.radii()),
     };
     let summary = serde_json::json!({

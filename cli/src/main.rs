@@ -397,13 +397,12 @@ fn flush(mut w: std::io::BufWriter<std::fs::File>) -> Result<()> {
 }
 
 /// Writes a skeleton as PLY, OBJ or SWC (`ext`), nodes coloured by kind
-/// (the writers' codes: 0 lone, 1 cap, 2 pipe, 3 junction).
+/// ([`write::kind_color`]).
 fn write_skeleton(path: &Path, s: &bfg::Skeleton, ext: &str) -> Result<()> {
-    let kinds: Vec<u8> = s.kinds().iter().map(|&k| k as u8).collect();
     let sk = SkeletonData {
         positions: s.positions(),
         edges: s.edges(),
-        kinds: Some(&kinds),
+        kinds: Some(s.kinds()),
         radii: Some(s.radii()),
     };
     let mut w = write::create(path)?;

@@ -960,7 +960,7 @@ pub fn render_segmented(
     let node_colors: Vec<[u8; 3]> = skeleton
         .kinds()
         .iter()
-        .map(|&k| bfg_mesh::write::kind_color(k as u8))
+        .map(|&k| bfg_mesh::write::kind_color(k))
         .collect();
     let node_radii: Vec<f64> = skeleton
         .kinds()

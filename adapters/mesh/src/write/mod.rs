@@ -4,8 +4,8 @@
 //! summaries.
 //!
 //! The writers take plain data (a [`TriMesh`], label slices, a
-//! [`SkeletonData`] of slices), so they do not depend on the core's
-//! segmentation or skeleton types. Every writer takes any `impl Write`
+//! [`SkeletonData`] of slices with [`bfg::FrontKind`] node kinds), so they
+//! do not depend on the core's segmentation or skeleton types. Every writer takes any `impl Write`
 //! (`&mut File`, `&mut Vec<u8>`…), buffers internally and flushes at the end;
 //! [`create`] opens a file with an error that names it.
 //!
@@ -35,7 +35,8 @@ pub use palette::{segment_color, UNLABELLED_COLOR};
 pub use ply::{write_ply, write_ply_segmented, write_ply_with, Labels, PlyOptions};
 pub use seg::{read_seg, write_seg};
 pub use skeleton::{
-    kind_color, swc_type, write_skeleton_obj, write_skeleton_ply, write_swc, SkeletonData,
+    kind_code, kind_color, swc_type, write_skeleton_obj, write_skeleton_ply, write_swc,
+    SkeletonData,
 };
 
 use std::fs::File;

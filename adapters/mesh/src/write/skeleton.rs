@@ -3,6 +3,8 @@
 use std::collections::VecDeque;
 use std::io::{self, Write};
 
+use bfg::FrontKind;
+
 use super::{buffered, invalid_input};
 
 /// A curve-skeleton as plain data: nodes (positions, optionally kinds and
@@ -17,54 +19,74 @@ pub struct SkeletonData<'a> {
     pub positions: &'a [[f64; 3]],
     /// Edges as pairs of node indices (`< positions.len()`).
     pub edges: &'a [[u32; 2]],
-    /// Node kinds, one per node, for colouring: 0 lone, 1 cap, 2 pipe,
-    /// 3 junction (other values are written as "unknown").
-    pub kinds: Option<&'a [u8]>,
+    /// Node kinds, one per node ([`bfg::Skeleton::kinds`]), for colouring
+    /// ([`kind_color`]), SWC types ([`swc_type`]) and PLY's `kind` property
+    /// ([`kind_code`]).
+    pub kinds: Option<&'a [FrontKind]>,
     /// Node radii, one per node (SWC's radius column, PLY's `radius`).
     pub radii: Option<&'a [f64]>,
 }
 
 /// The colour of a skeleton node kind: lone purple `[145, 30, 180]`, cap red
 /// `[230, 25, 75]`, pipe blue `[67, 99, 216]`, junction green
-/// `[60, 180, 75]`, anything else mid grey. Cost O(1).
+/// `[60, 180, 75]`. Cost O(1).
 ///
 /// ```
-/// assert_eq!(bfg_mesh::write::kind_color(3), [60, 180, 75]);
-/// assert_eq!(bfg_mesh::write::kind_color(9), [128, 128, 128]);
+/// use bfg::FrontKind;
+/// assert_eq!(bfg_mesh::write::kind_color(FrontKind::Junction), [60, 180, 75]);
+/// assert_eq!(bfg_mesh::write::kind_color(FrontKind::Cap), [230, 25, 75]);
 /// ```
-pub fn kind_color(kind: u8) -> [u8; 3] {
+pub fn kind_color(kind: FrontKind) -> [u8; 3] {
     match kind {
-        0 => [145, 30, 180],
-        1 => [230, 25, 75],
-        2 => [67, 99, 216],
-        3 => [60, 180, 75],
-        _ => [128, 128, 128],
+        FrontKind::Lone => [145, 30, 180],
+        FrontKind::Cap => [230, 25, 75],
+        FrontKind::Pipe => [67, 99, 216],
+        FrontKind::Junction => [60, 180, 75],
+    }
+}
+
+/// The number a skeleton PLY stores in its `kind` property (and its header
+/// comment names): 0 lone, 1 cap, 2 pipe, 3 junction. Cost O(1).
+///
+/// ```
+/// use bfg::FrontKind;
+/// assert_eq!(bfg_mesh::write::kind_code(FrontKind::Lone), 0);
+/// assert_eq!(bfg_mesh::write::kind_code(FrontKind::Junction), 3);
+/// ```
+pub fn kind_code(kind: FrontKind) -> u8 {
+    match kind {
+        FrontKind::Lone => 0,
+        FrontKind::Cap => 1,
+        FrontKind::Pipe => 2,
+        FrontKind::Junction => 3,
     }
 }
 
 /// The SWC structure type of a skeleton node kind, using the standard SWC
-/// codes (Cannon et al. 1998, as NeuroMorpho documents them): lone (0) → 1
-/// *soma* (a blob on its own), cap (1) → 6 *end point*, pipe (2) → 3
-/// *dendrite*, junction (3) → 5 *fork point*, any other kind → 7 *custom*.
-/// Nodes without a kind are written as 0 *undefined*. Cost O(1).
+/// codes (Cannon et al. 1998, as NeuroMorpho documents them): lone → 1
+/// *soma* (a blob on its own), cap → 6 *end point*, pipe → 3 *dendrite*,
+/// junction → 5 *fork point*. Nodes without a kind are written as 0
+/// *undefined*. (The SWC header also names 7 *custom* for "other kind",
+/// which no [`FrontKind`] maps to; the line stays so written files do not
+/// change.) Cost O(1).
 ///
 /// ```
-/// assert_eq!(bfg_mesh::write::swc_type(3), 5);
-/// assert_eq!(bfg_mesh::write::swc_type(1), 6);
+/// use bfg::FrontKind;
+/// assert_eq!(bfg_mesh::write::swc_type(FrontKind::Junction), 5);
+/// assert_eq!(bfg_mesh::write::swc_type(FrontKind::Cap), 6);
 /// ```
-pub fn swc_type(kind: u8) -> u8 {
+pub fn swc_type(kind: FrontKind) -> u8 {
     match kind {
-        0 => 1,
-        1 => 6,
-        2 => 3,
-        3 => 5,
-        _ => 7,
+        FrontKind::Lone => 1,
+        FrontKind::Cap => 6,
+        FrontKind::Pipe => 3,
+        FrontKind::Junction => 5,
     }
 }
 
 /// Writes the skeleton as ASCII PLY (skeletons are small): `element vertex`
 /// with `float x y z`, then `uchar red green blue` ([`kind_color`]) and
-/// `uchar kind` when kinds are given, then `float radius` when radii are
+/// `uchar kind` ([`kind_code`]) when kinds are given, then `float radius` when radii are
 /// given; and `element edge` with `int vertex1`, `int vertex2` (0-based), one
 /// per edge in order. MeshLab and Blender show the edges.
 ///
@@ -77,11 +99,12 @@ pub fn swc_type(kind: u8) -> u8 {
 /// Otherwise any I/O error of `w`.
 ///
 /// ```
+/// use bfg::FrontKind;
 /// use bfg_mesh::write::{write_skeleton_ply, SkeletonData};
 /// let s = SkeletonData {
 ///     positions: &[[0.0, 0.0, 0.0], [0.0, 0.0, 2.0]],
 ///     edges: &[[0, 1]],
-///     kinds: Some(&[1, 1]),
+///     kinds: Some(&[FrontKind::Cap, FrontKind::Cap]),
 ///     radii: None,
 /// };
 /// let mut out = Vec::new();
@@ -119,7 +142,7 @@ pub fn write_skeleton_ply(w: impl Write, s: &SkeletonData<'_>) -> io::Result<()>
         write!(w, "{x} {y} {z}")?;
         if let Some(kinds) = s.kinds {
             let [r, g, b] = kind_color(kinds[v]);
-            write!(w, " {r} {g} {b} {}", kinds[v])?;
+            write!(w, " {r} {g} {b} {}", kind_code(kinds[v]))?;
         }
         if let Some(radii) = s.radii {
             write!(w, " {}", radii[v] as f32)?;
@@ -404,7 +427,10 @@ mod tests {
         [5.0, 5.0, 5.0],
     ];
     const TREE_EDGES: [[u32; 2]; 4] = [[4, 3], [2, 0], [1, 2], [2, 4]];
-    const TREE_KINDS: [u8; 6] = [1, 1, 3, 1, 2, 0];
+    const TREE_KINDS: [FrontKind; 6] = {
+        use FrontKind::*;
+        [Cap, Cap, Junction, Cap, Pipe, Lone]
+    };
     const TREE_RADII: [f64; 6] = [0.5, 0.5, 2.0, 0.25, 1.0, 3.0];
 
     #[test]
@@ -529,12 +555,12 @@ mod tests {
         let s = SkeletonData {
             positions: &p,
             edges: &[[1, 0]],
-            kinds: Some(&[3, 7]),
+            kinds: Some(&[FrontKind::Junction, FrontKind::Lone]),
             radii: Some(&[1.0, 1.0]),
         };
         let expected = "# written by bfg-mesh: curve-skeleton\n\
             v 0.5 0 0 0.235294 0.705882 0.294118\n\
-            v 0 0 0.001 0.501961 0.501961 0.501961\n\
+            v 0 0 0.001 0.568627 0.117647 0.705882\n\
             l 2 1\n";
         assert_eq!(to_string(|w| write_skeleton_obj(w, &s)), expected);
     }
@@ -577,7 +603,7 @@ mod tests {
         );
         check(
             SkeletonData {
-                kinds: Some(&[1]),
+                kinds: Some(&[FrontKind::Cap]),
                 ..base
             },
             "expected 2 node kinds (one per node), got 1",
@@ -614,12 +640,15 @@ mod tests {
 
     #[test]
     fn kind_mappings() {
+        use FrontKind::*;
+        let all = [Lone, Cap, Pipe, Junction];
+        assert_eq!(all.map(swc_type), [1, 6, 3, 5]);
+        assert_eq!(all.map(kind_code), [0, 1, 2, 3]);
+        // The codes are the enum's order (as Bfg::kind_counts indexes it).
+        assert!(all.iter().all(|&k| kind_code(k) == k as u8));
         assert_eq!(
-            (0..5).map(swc_type).collect::<Vec<_>>(),
-            vec![1, 6, 3, 5, 7]
+            all.map(kind_color),
+            [[145, 30, 180], [230, 25, 75], [67, 99, 216], [60, 180, 75]]
         );
-        assert_eq!(kind_color(0), [145, 30, 180]);
-        assert_eq!(kind_color(1), [230, 25, 75]);
-        assert_eq!(kind_color(2), [67, 99, 216]);
     }
 }
