@@ -15,7 +15,9 @@ pub struct Components {
 }
 
 impl Components {
-    /// Labels the components of `g` by an iterative BFS (no recursion).
+    /// Labels the components of `g` by an iterative BFS (no recursion); an
+    /// isolated vertex is a component of its own, a graph without vertices
+    /// has none.
     ///
     /// Cost: O(V + E) time, `12 V` bytes.
     ///
@@ -67,12 +69,15 @@ impl Components {
         }
     }
 
-    /// Number of components.
+    /// Number of components. O(1).
     pub fn count(&self) -> usize {
         self.offsets.len() - 1
     }
 
-    /// Vertices of component `c`, ascending.
+    /// Vertices of component `c`, ascending. O(1).
+    ///
+    /// # Panics
+    /// When `c >= count()`.
     pub fn vertices_of(&self, c: usize) -> &[u32] {
         &self.vertices[self.offsets[c]..self.offsets[c + 1]]
     }

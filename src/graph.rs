@@ -38,7 +38,8 @@ pub trait Graph {
 ///
 /// Implemented for slices and vectors of `[f64; 3]`.
 pub trait Geometry {
-    /// Position of vertex `v`.
+    /// Position of vertex `v`. The slice and `Vec` implementations panic
+    /// when `v` is out of range.
     fn position(&self, v: usize) -> [f64; 3];
 }
 
@@ -83,7 +84,9 @@ pub struct Csr {
     targets: Vec<u32>,
 }
 
-/// The sentinel the crate uses for "none" in `u32` per-vertex arrays.
+/// The sentinel the crate uses for "none" in `u32` per-vertex arrays
+/// (unreached levels, unlabelled vertices, absent fronts): `u32::MAX`, never
+/// a valid id because graphs have fewer than `u32::MAX` vertices.
 pub const NONE: u32 = u32::MAX;
 
 impl Csr {
@@ -136,10 +139,27 @@ impl Csr {
     /// `u → v` makes `v` a neighbour of `u` and `u` of `v`), dropping
     /// self-loops, repeated neighbours and ids `>= vertex_count()`.
     ///
+    /// A graph that already is a [`Csr`] ([`Graph::as_csr`]) is cloned.
+    ///
     /// Cost: O(V + E) time, calling `neighbors` twice per vertex.
     ///
     /// # Panics
     /// When `vertex_count() >= u32::MAX`.
+    ///
+    /// ```
+    /// use bfg::{Csr, Graph};
+    /// /// Arcs 0 → 1 and 1 → 2 only, plus a self-loop and an id out of range.
+    /// struct Arcs;
+    /// impl Graph for Arcs {
+    ///     fn vertex_count(&self) -> usize { 3 }
+    ///     fn neighbors(&self, v: usize) -> impl Iterator<Item = usize> + '_ {
+    ///         [v + 1, v, 9].into_iter()
+    ///     }
+    /// }
+    /// let g = Csr::from_graph(&Arcs);
+    /// assert_eq!(g.neighbors_slice(1), &[0, 2]); // symmetrised, cleaned
+    /// assert_eq!(g.edge_count(), 2);
+    /// ```
     pub fn from_graph<G: Graph + ?Sized>(g: &G) -> Csr {
         if let Some(csr) = g.as_csr() {
             return csr.clone();
@@ -219,12 +239,12 @@ impl Csr {
         }
     }
 
-    /// Number of vertices.
+    /// Number of vertices. O(1).
     pub fn vertex_count(&self) -> usize {
         self.offsets.len().saturating_sub(1)
     }
 
-    /// Number of undirected edges.
+    /// Number of undirected edges (each counted once). O(1).
     pub fn edge_count(&self) -> usize {
         self.targets.len() / 2
     }
@@ -247,20 +267,24 @@ impl Csr {
         &self.targets[self.offsets[v]..self.offsets[v + 1]]
     }
 
-    /// Degree of `v` (number of distinct neighbours).
+    /// Degree of `v` (number of distinct neighbours). O(1).
+    ///
+    /// # Panics
+    /// When `v >= vertex_count()`.
     #[inline]
     pub fn degree(&self, v: usize) -> usize {
         self.offsets[v + 1] - self.offsets[v]
     }
 
     /// The row offsets (`vertex_count() + 1` entries) and the concatenated
-    /// neighbour lists, for callers that want raw access.
+    /// neighbour lists, for callers that want raw access: the neighbours of
+    /// `v` are `targets[offsets[v]..offsets[v + 1]]`. O(1).
     pub fn raw_parts(&self) -> (&[usize], &[u32]) {
         (&self.offsets, &self.targets)
     }
 
     /// Iterates every undirected edge once, as `(u, v)` with `u < v`, in
-    /// lexicographic order.
+    /// lexicographic order. Lazy; O(V + E) to exhaust.
     pub fn edges(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
         (0..self.vertex_count()).flat_map(move |u| {
             self.neighbors_slice(u)
@@ -271,7 +295,7 @@ impl Csr {
         })
     }
 
-    /// Heap memory held, in bytes.
+    /// Heap memory held, in bytes (capacities). O(1).
     pub fn heap_bytes(&self) -> usize {
         self.offsets.capacity() * std::mem::size_of::<usize>() + self.targets.capacity() * 4
     }
@@ -289,7 +313,13 @@ impl Graph for Csr {
     }
 }
 
-/// Errors from building a graph.
+/// Errors from building a graph ([`Csr::from_edges`]); `Display` names the
+/// offending vertex or count.
+///
+/// ```
+/// let e = bfg::Csr::from_edges(2, [(0, 2)]).unwrap_err();
+/// assert_eq!(e, bfg::GraphError::VertexOutOfRange { vertex: 2, vertex_count: 2 });
+/// ```
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum GraphError {
     /// An edge names a vertex outside `0..vertex_count`.

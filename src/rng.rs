@@ -13,12 +13,12 @@ pub struct SplitMix64 {
 }
 
 impl SplitMix64 {
-    /// A generator seeded with `seed`.
+    /// A generator seeded with `seed` (any value, 0 included). O(1).
     pub fn new(seed: u64) -> Self {
         SplitMix64 { state: seed }
     }
 
-    /// The next 64-bit output.
+    /// The next 64-bit output; the sequence has period 2⁶⁴. O(1).
     pub fn next_u64(&mut self) -> u64 {
         self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.state;

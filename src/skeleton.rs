@@ -19,14 +19,18 @@ pub enum NodePosition {
     Vert,
 }
 
-/// Options of [`Skeleton::new`].
+/// Options of [`Skeleton::new`]; the defaults are SPEC §5.2's (core
+/// centroids, 10 iterations, λ = 0.5).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SkeletonOptions {
-    /// Node placement.
+    /// Node placement (default [`NodePosition::Core`]).
     pub position: NodePosition,
-    /// Smoothing iterations (pipe nodes only).
+    /// Smoothing iterations, pipe nodes only (default 10; 0 keeps the
+    /// centroids).
     pub iterations: u32,
-    /// Smoothing weight λ in `p ← (1 − λ) p + λ · mean(neighbours)`.
+    /// Smoothing weight λ in `p ← (1 − λ) p + λ · mean(neighbours)`
+    /// (default 0.5). Not clamped: 0 leaves nodes in place, 1 moves them to
+    /// the mean, values outside `[0, 1]` overshoot.
     pub lambda: f64,
 }
 

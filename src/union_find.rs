@@ -107,17 +107,18 @@ impl UnionFind {
         }
     }
 
-    /// Number of elements.
+    /// Number of elements. O(1).
     pub fn len(&self) -> usize {
         self.parent.len()
     }
 
-    /// `true` when there are no elements.
+    /// `true` when there are no elements. O(1).
     pub fn is_empty(&self) -> bool {
         self.parent.is_empty()
     }
 
-    /// The smallest element of the set holding `x`.
+    /// The root of the set holding `x`: its smallest element unless the set
+    /// was joined by [`UnionFind::union_into`]. O(log n) amortised.
     ///
     /// # Panics
     /// When `x >= len()`.
@@ -126,7 +127,8 @@ impl UnionFind {
         find(&mut self.parent[..], x as u32) as usize
     }
 
-    /// Joins the sets of `a` and `b`; `true` when they were apart.
+    /// Joins the sets of `a` and `b` under the smaller of their roots;
+    /// `true` when they were apart. O(log n) amortised.
     ///
     /// # Panics
     /// When `a` or `b` is `>= len()`.

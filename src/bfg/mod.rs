@@ -27,7 +27,14 @@ pub enum FrontKind {
 }
 
 impl FrontKind {
-    /// The kind of a front with BFG degree `d`.
+    /// The kind of a front with BFG degree `d`: 0 lone, 1 cap, 2 pipe,
+    /// anything larger junction. O(1).
+    ///
+    /// ```
+    /// use bfg::FrontKind;
+    /// assert_eq!(FrontKind::from_degree(1), FrontKind::Cap);
+    /// assert_eq!(FrontKind::from_degree(7), FrontKind::Junction);
+    /// ```
     #[inline]
     pub fn from_degree(d: usize) -> FrontKind {
         match d {
@@ -38,7 +45,11 @@ impl FrontKind {
         }
     }
 
-    /// Lower-case name: `lone`, `cap`, `pipe` or `junction`.
+    /// Lower-case name: `lone`, `cap`, `pipe` or `junction`. O(1).
+    ///
+    /// ```
+    /// assert_eq!(bfg::FrontKind::Pipe.name(), "pipe");
+    /// ```
     pub fn name(self) -> &'static str {
         match self {
             FrontKind::Lone => "lone",
@@ -49,7 +60,13 @@ impl FrontKind {
     }
 }
 
-/// Why a BFG could not be built.
+/// Why a BFG could not be built ([`Bfg::new`]); `Display` names the seed.
+///
+/// ```
+/// let g = bfg::Csr::from_edges(2, [(0, 1)]).unwrap();
+/// let e = bfg::Bfg::new(&g, &[5]).unwrap_err();
+/// assert_eq!(e.to_string(), "seed 5 is not a vertex (the graph has 2 vertices)");
+/// ```
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum BfgError {
     /// The seed set is empty.
@@ -87,8 +104,14 @@ impl std::error::Error for BfgError {}
 ///
 /// Fronts are numbered in BFS order — by level, and within a level by the
 /// smallest vertex id they contain (per component first, for the
-/// per-component drivers of [`crate::auto_bfg`] and [`crate::topo_bfg`]) — so the same graph and seeds
-/// give the same BFG on every run and thread count.
+/// per-component drivers of [`crate::auto_bfg`] and [`crate::topo_bfg`]) —
+/// so the same graph and seeds give the same BFG on every run and thread
+/// count.
+///
+/// The accessors are O(1) and borrow (no copies) unless their docs say
+/// otherwise. Those taking a graph vertex `v` panic when
+/// `v >= vertex_count()`, those taking a front `f` when `f >= front_count()`.
+/// As a [`Graph`] whose vertices are the fronts, use [`Bfg::front_graph`].
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Bfg {
     seeds: Vec<u32>,
@@ -190,7 +213,8 @@ impl Bfg {
         self.adj = adj;
     }
 
-    /// Number of vertices of the underlying graph.
+    /// Number of vertices of the underlying graph (reached or not); the
+    /// number of fronts is [`Bfg::front_count`].
     pub fn vertex_count(&self) -> usize {
         self.level.len()
     }
@@ -244,7 +268,7 @@ impl Bfg {
         &self.kinds
     }
 
-    /// Number of fronts of each kind, as `[lone, cap, pipe, junction]`.
+    /// Number of fronts of each kind, as `[lone, cap, pipe, junction]`. O(F).
     pub fn kind_counts(&self) -> [usize; 4] {
         let mut c = [0; 4];
         for k in &self.kinds {
@@ -264,7 +288,8 @@ impl Bfg {
         &self.absorbed[self.absorbed_offsets[f]..self.absorbed_offsets[f + 1]]
     }
 
-    /// `vert(f)`: core then absorbed vertices of front `f`.
+    /// `vert(f)`: core then absorbed vertices of front `f`. Lazy, O(1) to
+    /// start.
     pub fn vert(&self, f: usize) -> impl Iterator<Item = u32> + '_ {
         self.core(f).iter().chain(self.absorbed(f)).copied()
     }
@@ -301,9 +326,9 @@ impl Bfg {
         self.front_group[f]
     }
 
-    /// Number of connected components of the BFG.
+    /// Number of connected components of the BFG (0 without fronts).
     ///
-    /// Cost: O(F + E_bfg).
+    /// Cost: O(F + E_bfg) time, O(F) scratch.
     pub fn component_count(&self) -> usize {
         let f = self.front_count();
         let mut seen = vec![false; f];
@@ -328,7 +353,8 @@ impl Bfg {
         count
     }
 
-    /// Number of independent loops (cycle rank) `E − V + C` of the BFG.
+    /// Number of independent loops (cycle rank) `E − V + C` of the BFG
+    /// (0 without fronts). O(F + E_bfg), as [`Bfg::component_count`].
     ///
     /// ```
     /// // A 4-cycle seeded at 0: fronts {0}, {1}, {3}, {2} form a loop.
@@ -383,7 +409,7 @@ impl Bfg {
         }
     }
 
-    /// Heap memory held, in bytes.
+    /// Heap memory held, in bytes (capacities, not lengths). O(1).
     pub fn heap_bytes(&self) -> usize {
         4 * (self.seeds.capacity()
             + self.level.capacity()

@@ -43,7 +43,20 @@ use crate::union_find::UnionFind;
 /// Princeton benchmark (AutoBFG, tips = core; tuned on the fan and vertex
 /// duals, then `min_fraction` on the primal graph, whose corner-majority face
 /// labels scored best: 1 − RI 0.249). They were tuned on the benchmark
-/// itself, without a held-out split.
+/// itself, without a held-out split. A NaN ratio or fraction turns its step
+/// off (no tip cut, no thick-tip join, no split, no merging); a negative
+/// `min_fraction` is 0.
+///
+/// ```
+/// use bfg::{segment, Bfg, Csr, RefineOptions, SegmentMethod};
+/// // A path of 12 vertices seeded at vertex 0: one tip part with fronts of
+/// // constant size, so refinement finds nothing to cut.
+/// let g = Csr::from_edges(12, (0..11).map(|i| (i, i + 1))).unwrap();
+/// let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
+/// let keep_all = RefineOptions { min_fraction: 0.0, ..RefineOptions::default() };
+/// let s = segment(&g, &b, &SegmentMethod::Refined(keep_all));
+/// assert_eq!(s.segment_count(), 1);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RefineOptions {
     /// Growth factor that ends a tip part (default 1.5). `f64::INFINITY`
