@@ -19,8 +19,8 @@ pub enum NodePosition {
     Vert,
 }
 
-/// Options of [`Skeleton::new`]; the defaults are SPEC §5.2's (core
-/// centroids, 10 iterations, λ = 0.5).
+/// Options of [`Skeleton::new`]; the defaults are core centroids, 10
+/// iterations, λ = 0.5.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SkeletonOptions {
     /// Node placement (default [`NodePosition::Core`]).

@@ -1,6 +1,6 @@
-//! Junction absorption (SPEC §5.1 **\[decision\]**, beyond the literal
-//! algorithm): each junction's vertices go to the neighbouring non-junction
-//! segments, by a BFS inside the junction.
+//! Junction absorption, an option beyond the literal algorithm (which keeps
+//! every junction as a segment): each junction's vertices go to the
+//! neighbouring non-junction segments, by a BFS inside the junction.
 
 use std::borrow::Cow;
 
