@@ -2,11 +2,13 @@
 //! structure of Tables 6.2 and 6.3, the distillation rounds of Table 4.1 and
 //! skeleton loops against surface genus; with the dissertation's figures.
 
+use crate::aggregation::by_class;
 use crate::inside::{sample_segment, InsideTester};
 use bfg_mesh::analyse::MeshAnalysis;
 use rayon::prelude::*;
 
-use crate::psb::run::CpuClock;
+use crate::psb::run::{CpuClock, MeshResult};
+use crate::psb::tables::LoopsSummary;
 
 /// The shape of one final distilled BFG and its skeleton.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -26,6 +28,14 @@ pub struct BfgCounts {
 impl BfgCounts {
     /// The counts of an analysis: fronts, `kind_counts()` (lone, cap, pipe,
     /// junction), rounds and skeleton loops. O(fronts).
+    ///
+    /// ```
+    /// use bfg_mesh::analyse::{analyse, AnalyseOptions};
+    /// let a = analyse(&bfg_mesh::shapes::figure(2_000), &AnalyseOptions::default());
+    /// let c = bfg_eval::psb::skeleton_measures::BfgCounts::of(&a);
+    /// assert!(c.caps >= 2 && c.junctions <= c.fronts && c.distill_rounds >= 1);
+    /// assert_eq!(c.loops, 0); // the figure has genus 0
+    /// ```
     pub fn of(a: &MeshAnalysis) -> BfgCounts {
         let k = a.analysis.bfg.kind_counts();
         BfgCounts {
@@ -90,6 +100,19 @@ pub fn inside_samples(positions: &[[f64; 3]], edges: &[[u32; 2]], step: f64) -> 
 /// mesh each is a ray-crossing count over one grid cell (O(F) only for a
 /// ray through an edge or vertex, see [`InsideTester`]). A zero or
 /// non-finite diagonal (a degenerate mesh) tests the nodes only.
+///
+/// # Panics
+/// If an edge names a missing node.
+///
+/// ```
+/// use bfg_eval::{inside::InsideTester, psb::skeleton_measures::inside_count};
+/// let mesh = bfg_mesh::shapes::tetrahedron();
+/// let tester = InsideTester::new(&mesh);
+/// // A node at the centre and one far outside, no edge.
+/// let nodes = [[0.0; 3], [9.0, 9.0, 9.0]];
+/// let (samples, inside, _cpu) = inside_count(&tester, &nodes, &[], mesh.bounding_box_diagonal());
+/// assert_eq!((samples, inside), (2, 1));
+/// ```
 pub fn inside_count(
     tester: &InsideTester,
     positions: &[[f64; 3]],
@@ -146,20 +169,6 @@ pub struct PartRow {
     pub rounds: f64,
 }
 
-/// Groups `(class, value)` pairs by class (sorted by name, byte order).
-fn by_class<'a, T: Copy>(rows: &'a [(&'a str, T)]) -> Vec<(&'a str, Vec<T>)> {
-    let mut order: Vec<usize> = (0..rows.len()).collect();
-    order.sort_by(|&a, &b| rows[a].0.cmp(rows[b].0));
-    let mut out: Vec<(&str, Vec<T>)> = Vec::new();
-    for i in order {
-        match out.last_mut() {
-            Some((c, v)) if *c == rows[i].0 => v.push(rows[i].1),
-            _ => out.push((rows[i].0, vec![rows[i].1])),
-        }
-    }
-    out
-}
-
 fn mean(v: impl IntoIterator<Item = f64>) -> f64 {
     let (s, n) = v
         .into_iter()
@@ -167,8 +176,12 @@ fn mean(v: impl IntoIterator<Item = f64>) -> f64 {
     s / n as f64
 }
 
-/// Table 6.1 from per-mesh `(class, (samples, inside))`, plus an `ALL` row
-/// (the mean of the class rows). A mesh with no sample counts 0% inside.
+/// Table 6.1 from per-mesh `(class, (samples, inside))`: a row per class
+/// (sorted by name) and an `ALL` row, the mean of the class rows (the
+/// benchmark's rule, [`Aggregation::BENCHMARK`]). A mesh with no sample
+/// counts 0% inside. Cost O(m log m) for `m` meshes.
+///
+/// [`Aggregation::BENCHMARK`]: crate::aggregation::Aggregation::BENCHMARK
 ///
 /// ```
 /// let t = bfg_eval::psb::skeleton_measures::inside_table(&[("A", (10, 5)), ("A", (30, 30)), ("B", (4, 4))]);
@@ -202,9 +215,13 @@ pub fn inside_table(per_mesh: &[(&str, (usize, usize))]) -> Vec<InsideRow> {
     rows
 }
 
-/// Tables 6.2 / 6.3 / 4.1 from per-mesh `(class, counts)`, plus an `ALL`
-/// row (the mean of the class rows). `J±1` counts a mesh when
+/// Tables 6.2 / 6.3 / 4.1 from per-mesh `(class, counts)`: a row per class
+/// (sorted by name) and an `ALL` row, the mean of the class rows (the
+/// benchmark's rule, [`Aggregation::BENCHMARK`]). `J±1` counts a mesh when
 /// `|junctions − avg_j| ≤ 1` with the unrounded class mean; `C±1` likewise.
+/// Cost O(m log m) for `m` meshes.
+///
+/// [`Aggregation::BENCHMARK`]: crate::aggregation::Aggregation::BENCHMARK
 ///
 /// ```
 /// use bfg_eval::psb::skeleton_measures::{part_table, BfgCounts};
@@ -253,6 +270,67 @@ pub fn part_table(per_mesh: &[(&str, BfgCounts)]) -> Vec<PartRow> {
     };
     rows.push(total);
     rows
+}
+
+/// The skeleton tables of a run (Tables 6.1, 6.2, 6.3, 4.1 and loops vs
+/// genus), from its per-mesh results.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SkeletonTables {
+    /// Table 6.1, [`inside_table`] of the AutoBFG skeletons.
+    pub inside: Vec<InsideRow>,
+    /// Tables 6.2 and 4.1, [`part_table`] of the AutoBFG runs.
+    pub auto: Vec<PartRow>,
+    /// Table 6.3, [`part_table`] of the TopoBFG seed-0 runs; empty when
+    /// they did not run.
+    pub topo: Vec<PartRow>,
+    /// Loops vs genus ([`loops_agreement`] of AutoBFG and of TopoBFG).
+    pub loops: LoopsSummary,
+}
+
+impl SkeletonTables {
+    /// The tables of `results`. Cost O(m log m) for `m` meshes.
+    pub fn of(results: &[MeshResult]) -> SkeletonTables {
+        let inside = inside_table(
+            &results
+                .iter()
+                .map(|r| (r.class.as_str(), (r.skeleton.samples, r.skeleton.inside)))
+                .collect::<Vec<_>>(),
+        );
+        let auto = part_table(
+            &results
+                .iter()
+                .map(|r| (r.class.as_str(), r.skeleton.auto))
+                .collect::<Vec<_>>(),
+        );
+        let topo_counts: Vec<(&str, BfgCounts)> = results
+            .iter()
+            .filter_map(|r| r.skeleton.topo.map(|t| (r.class.as_str(), t)))
+            .collect();
+        let topo = if topo_counts.is_empty() {
+            Vec::new()
+        } else {
+            part_table(&topo_counts)
+        };
+        let (known, positive, agree_auto) = loops_agreement(
+            &results
+                .iter()
+                .map(|r| (r.skeleton.genus, r.skeleton.auto.loops))
+                .collect::<Vec<_>>(),
+        );
+        let (topo_n, _, agree_topo) = loops_agreement(
+            &results
+                .iter()
+                .filter_map(|r| r.skeleton.topo.map(|t| (r.skeleton.genus, t.loops)))
+                .collect::<Vec<_>>(),
+        );
+        let loops = (known, positive, agree_auto, agree_topo, topo_n);
+        SkeletonTables {
+            inside,
+            auto,
+            topo,
+            loops,
+        }
+    }
 }
 
 /// Loops against genus over meshes: `(meshes with a known genus, of which
@@ -364,9 +442,26 @@ pub const DISSERTATION: [Dissertation; 19] = [
     d("Vase", 93.68, 90.0, 85.0, 60.0, 95.0, 2.1),
 ];
 
-/// The dissertation's row of `class`, if it has one.
+/// The dissertation's row of `class`, if it has one. O(classes).
+///
+/// ```
+/// use bfg_eval::psb::skeleton_measures::dissertation;
+/// assert_eq!(dissertation("Ant").map(|d| d.rounds), Some(2.25));
+/// assert!(dissertation("Spaceship").is_none());
+/// ```
 pub fn dissertation(class: &str) -> Option<&'static Dissertation> {
     DISSERTATION.iter().find(|d| d.class == class)
+}
+
+/// The dissertation's `ALL` figure of column `f`: the mean over its 19
+/// classes (the benchmark's rule, like our `ALL` rows).
+///
+/// ```
+/// use bfg_eval::psb::skeleton_measures::dissertation_mean;
+/// assert!((dissertation_mean(|d| d.rounds) - 1.934).abs() < 1e-3);
+/// ```
+pub fn dissertation_mean(f: fn(&Dissertation) -> f64) -> f64 {
+    DISSERTATION.iter().map(f).sum::<f64>() / DISSERTATION.len() as f64
 }
 
 #[cfg(test)]
