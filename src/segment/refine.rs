@@ -19,7 +19,7 @@
 //! 3. **Chain split.** Every chain of non-junction fronts that is not a tip
 //!    chain (a chain between junctions, a junction-free path or cycle) is cut
 //!    at the boundaries where the median size of the `split_window` fronts
-//!    on one side differs by more than a factor `split_ratio` from the other
+//!    on one side differs by at least a factor `split_ratio` from the other
 //!    side, strongest first, no two cuts (nor a cut and a chain end) closer
 //!    than `split_min_fronts`.
 //! 4. **Small segments** with fewer than `min_fraction · n` vertices merge
