@@ -2,7 +2,7 @@
 //! invariance of AutoBFG, determinism, and the Princeton benchmark when it is
 //! present.
 
-use bfg::{auto_bfg, segment, topo_bfg, SeedOptions, SegmentOptions, Skeleton, SkeletonOptions};
+use bfg::{auto_bfg, segment, topo_bfg, SeedOptions, SegmentMethod, Skeleton, SkeletonOptions};
 use bfg_mesh::analyse::{analyse, AnalyseOptions, Domain};
 use bfg_mesh::{shapes, DualKind, TriMesh};
 
@@ -56,12 +56,12 @@ fn figure_segments_into_five_limbs() {
     let sk = &a.skeleton;
     let r = |p: [f64; 3]| (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
     let min_cap = (0..sk.node_count())
-        .filter(|&i| sk.kinds[i] == bfg::FrontKind::Cap)
-        .map(|i| r(sk.positions[i]))
+        .filter(|&i| sk.kinds()[i] == bfg::FrontKind::Cap)
+        .map(|i| r(sk.positions()[i]))
         .fold(f64::INFINITY, f64::min);
     let max_junction = (0..sk.node_count())
-        .filter(|&i| sk.kinds[i] == bfg::FrontKind::Junction)
-        .map(|i| r(sk.positions[i]))
+        .filter(|&i| sk.kinds()[i] == bfg::FrontKind::Junction)
+        .map(|i| r(sk.positions()[i]))
         .fold(0.0, f64::max);
     assert!(min_cap > 2.0 * max_junction, "{min_cap} vs {max_junction}");
 }
@@ -175,7 +175,7 @@ fn psb_one_mesh_of_every_class() {
         let a = auto_bfg(&g, mesh.positions(), &SeedOptions::default());
         assert!(a.bfg.unreached().is_empty());
         assert!(a.distill_rounds >= 1);
-        let s = segment(&g, &a.bfg, &SegmentOptions::default());
+        let s = segment(&g, &a.bfg, &SegmentMethod::Literal);
         assert!(s.labels.iter().all(|&l| (l as usize) < s.segment_count()));
         let t = topo_bfg(&g, 0, &SeedOptions::default());
         assert!(t.bfg.unreached().is_empty());

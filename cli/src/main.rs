@@ -8,7 +8,7 @@ use std::process::ExitCode;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use anyhow::{bail, Context, Result};
-use bfg::{NodePosition, SeedOptions, SegmentOptions, SkeletonOptions, TipRule};
+use bfg::{NodePosition, SeedOptions, SegmentMethod, SkeletonOptions, TipRule};
 use bfg_mesh::analyse::{analyse, AnalyseOptions, Domain, Method};
 use bfg_mesh::dual::DualKind;
 use bfg_mesh::read::{read_mesh, ReadOptions};
@@ -208,13 +208,12 @@ impl AnalysisArgs {
                     TipsArg::Deepest => TipRule::Deepest,
                 },
             },
-            segment: if self.literal || self.absorb_junctions {
-                SegmentOptions {
-                    absorb_junctions: self.absorb_junctions,
-                    ..SegmentOptions::literal()
-                }
+            segment: if self.absorb_junctions {
+                SegmentMethod::AbsorbJunctions
+            } else if self.literal {
+                SegmentMethod::Literal
             } else {
-                SegmentOptions::refined()
+                SegmentMethod::refined()
             },
             skeleton: SkeletonOptions {
                 position: match self.centroid {
@@ -398,14 +397,13 @@ fn flush(mut w: std::io::BufWriter<std::fs::File>) -> Result<()> {
 }
 
 /// Writes a skeleton as PLY, OBJ or SWC (`ext`), nodes coloured by kind
-/// (the writers' codes: 0 lone, 1 cap, 2 pipe, 3 junction).
+/// ([`write::kind_color`]).
 fn write_skeleton(path: &Path, s: &bfg::Skeleton, ext: &str) -> Result<()> {
-    let kinds: Vec<u8> = s.kinds.iter().map(|&k| k as u8).collect();
     let sk = SkeletonData {
-        positions: &s.positions,
-        edges: &s.edges,
-        kinds: Some(&kinds),
-        radii: Some(&s.radii),
+        positions: s.positions(),
+        edges: s.edges(),
+        kinds: Some(s.kinds()),
+        radii: Some(s.radii()),
     };
     let mut w = write::create(path)?;
     match ext {
@@ -435,7 +433,7 @@ fn skeleton(a: SkeletonArgs) -> Result<ExitCode> {
         "{}: {} nodes, {} edges, {} loops -> {}",
         a.mesh.display(),
         result.skeleton.node_count(),
-        result.skeleton.edges.len(),
+        result.skeleton.edges().len(),
         result.skeleton.loops(),
         a.output.display()
     );

@@ -2,6 +2,7 @@
 
 use std::path::Path;
 
+use bfg::SegmentMethod;
 use bfg_mesh::analyse::{AnalyseOptions, Domain, MeshAnalysis, Method};
 use bfg_mesh::report::MeshReport;
 use serde_json::{json, Value};
@@ -52,7 +53,7 @@ pub fn analysis_json(
         "method": opts.method.name(),
         "seed": match opts.method { Method::Topo(s) => Some(s), Method::Auto => None },
         "tips": opts.seeding.tips.name(),
-        "absorb_junctions": opts.segment.absorb_junctions,
+        "absorb_junctions": opts.segment == SegmentMethod::AbsorbJunctions,
         "fronts": b.front_count(),
         "junctions": junctions,
         "caps": caps,
@@ -65,7 +66,7 @@ pub fn analysis_json(
         "segments": a.segmentation.segment_count(),
         "segment_kinds": { "tip": tip_parts, "junction": junction_parts, "body": body_parts },
         "skeleton_nodes": a.skeleton.node_count(),
-        "skeleton_edges": a.skeleton.edges.len(),
+        "skeleton_edges": a.skeleton.edges().len(),
         "skeleton_loops": a.skeleton.loops(),
     });
     // `seconds` is always present (other programs read it); with

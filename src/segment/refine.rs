@@ -1,6 +1,6 @@
-//! Refinement of a BFG segmentation (beyond the dissertation; SPEC §5.1
-//! invites improvements as options): the literal parts of
-//! [`crate::segment`] are re-cut where the *size* of the fronts changes.
+//! Refinement of a BFG segmentation, [`SegmentMethod::Refined`](crate::SegmentMethod::Refined)
+//! (beyond the dissertation; SPEC §5.1 invites improvements as options): the
+//! literal parts are re-cut where the *size* of the fronts changes.
 //!
 //! The literal algorithm has two main losses on the Princeton benchmark:
 //! tip parts grow from the tips into the trunk until their fronts meet, and
@@ -19,7 +19,7 @@
 //! 3. **Chain split.** Every chain of non-junction fronts that is not a tip
 //!    chain (a chain between junctions, a junction-free path or cycle) is cut
 //!    at the boundaries where the median size of the `split_window` fronts
-//!    on one side differs by more than a factor `split_ratio` from the other
+//!    on one side differs by at least a factor `split_ratio` from the other
 //!    side, strongest first, no two cuts (nor a cut and a chain end) closer
 //!    than `split_min_fronts`.
 //! 4. **Small segments** with fewer than `min_fraction · n` vertices merge
@@ -32,15 +32,31 @@
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
+use super::types::{PartKind, Segmentation};
 use crate::bfg::{Bfg, FrontKind};
 use crate::graph::{Graph, NONE};
-use crate::segment::{PartKind, Segmentation};
+use crate::union_find::UnionFind;
 
-/// Parameters of [`refine`]. The defaults are the ones measured best on the
+/// Parameters of [`SegmentMethod::Refined`](crate::SegmentMethod::Refined)
+/// (the four steps are in the module documentation of `segment/refine.rs`,
+/// summarised at [`crate::segment`]). The defaults are the ones measured best on the
 /// Princeton benchmark (AutoBFG, tips = core; tuned on the fan and vertex
 /// duals, then `min_fraction` on the primal graph, whose corner-majority face
 /// labels scored best: 1 − RI 0.249). They were tuned on the benchmark
-/// itself, without a held-out split.
+/// itself, without a held-out split. A NaN ratio or fraction turns its step
+/// off (no tip cut, no thick-tip join, no split, no merging); a negative
+/// `min_fraction` is 0.
+///
+/// ```
+/// use bfg::{segment, Bfg, Csr, RefineOptions, SegmentMethod};
+/// // A path of 12 vertices seeded at vertex 0: one tip part with fronts of
+/// // constant size, so refinement finds nothing to cut.
+/// let g = Csr::from_edges(12, (0..11).map(|i| (i, i + 1))).unwrap();
+/// let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
+/// let keep_all = RefineOptions { min_fraction: 0.0, ..RefineOptions::default() };
+/// let s = segment(&g, &b, &SegmentMethod::Refined(keep_all));
+/// assert_eq!(s.segment_count(), 1);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RefineOptions {
     /// Growth factor that ends a tip part (default 1.5). `f64::INFINITY`
@@ -221,36 +237,24 @@ fn chain_splits(s: &[usize], w: usize, r: f64, m: usize, scratch: &mut Vec<usize
     cuts
 }
 
-/// Refines a BFG segmentation by front sizes (see the module documentation
-/// for the four steps and [`RefineOptions`] for the parameters).
+/// Refines the literal segmentation `initial` of `bfg` by front sizes (see
+/// the module documentation for the four steps and [`RefineOptions`] for
+/// the parameters).
 ///
-/// `initial` must be the literal segmentation of `bfg` (from
-/// [`crate::segment`] without junction absorption); only its part kinds and
-/// front → part map are read. Junctions end up inside body segments, so
-/// absorption is not needed. The result numbers segments `0..k` in order of
-/// their smallest vertex; kinds are [`PartKind::Tip`] for the part of a tip
-/// chain before its cut (and pieces merged into it) and [`PartKind::Body`]
-/// for everything else; `front_segment` maps each front to the segment that
-/// holds its vertices. Unreached vertices keep [`NONE`].
+/// `initial` must be the literal segmentation of `bfg` (what
+/// `literal::literal` returns): only its part kinds and front → part map are
+/// read. Junctions end up inside body segments. The result numbers segments
+/// `0..k` in order of their smallest vertex; kinds are [`PartKind::Tip`] for
+/// the part of a tip chain before its cut (and pieces merged into it) and
+/// [`PartKind::Body`] for everything else; `front_segment` maps each front to
+/// the segment that holds its vertices. Unreached vertices keep [`NONE`].
 ///
 /// Deterministic; cost O(V + E log E + F log F), plus the small-segment
 /// merging (a heap over segments with small-to-large neighbour lists).
 ///
 /// # Panics
 /// When `graph`, `bfg` and `initial` disagree on the vertex or front count.
-///
-/// ```
-/// use bfg::{refine, segment, Bfg, Csr, PartKind, RefineOptions, SegmentOptions};
-/// // A path of 12 vertices seeded at vertex 0: no junction, one tip part.
-/// // Refinement finds nothing to cut in a constant-size chain.
-/// let g = Csr::from_edges(12, (0..11).map(|i| (i, i + 1))).unwrap();
-/// let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
-/// let s = segment(&g, &b, &SegmentOptions::default());
-/// let r = refine(&g, &b, &s, &RefineOptions::default());
-/// assert_eq!(r.segment_count(), 1);
-/// assert_eq!(r.kinds, vec![PartKind::Tip]);
-/// ```
-pub fn refine<G: Graph + ?Sized>(
+pub(super) fn refine<G: Graph + ?Sized>(
     graph: &G,
     bfg: &Bfg,
     initial: &Segmentation,
@@ -393,9 +397,8 @@ pub fn refine<G: Graph + ?Sized>(
 /// segment first (ties: smallest id); returns each label's final segment.
 /// A segment without neighbours stays.
 fn merge_small<G: Graph + ?Sized>(graph: &G, labels: &[u32], k: usize, min: usize) -> Vec<u32> {
-    let mut root: Vec<u32> = (0..k as u32).collect();
     if min == 0 || k < 2 {
-        return root;
+        return (0..k as u32).collect();
     }
     let mut size = vec![0usize; k];
     for &l in labels {
@@ -404,7 +407,7 @@ fn merge_small<G: Graph + ?Sized>(graph: &G, labels: &[u32], k: usize, min: usiz
         }
     }
     if size.iter().all(|&s| s == 0 || s >= min) {
-        return root;
+        return (0..k as u32).collect();
     }
     // Shared-edge counts between segments, by sorting label pairs.
     let mut pairs: Vec<(u32, u32)> = Vec::new();
@@ -431,14 +434,8 @@ fn merge_small<G: Graph + ?Sized>(graph: &G, labels: &[u32], k: usize, min: usiz
         nbrs[pairs[i].0 as usize].push((pairs[i].1, j - i));
         i = j;
     }
-    fn find(root: &mut [u32], mut x: u32) -> u32 {
-        while root[x as usize] != x {
-            let p = root[x as usize];
-            root[x as usize] = root[p as usize];
-            x = p;
-        }
-        x
-    }
+    // Merged segments: each set's root is the segment it was merged into.
+    let mut uf = UnionFind::new(k);
     let mut heap: BinaryHeap<Reverse<(usize, u32)>> = (0..k as u32)
         .filter(|&s| size[s as usize] > 0 && size[s as usize] < min)
         .map(|s| Reverse((size[s as usize], s)))
@@ -446,14 +443,14 @@ fn merge_small<G: Graph + ?Sized>(graph: &G, labels: &[u32], k: usize, min: usiz
     let mut count: Vec<usize> = vec![0; k];
     let mut touched: Vec<u32> = Vec::new();
     while let Some(Reverse((sz, s))) = heap.pop() {
-        if root[s as usize] != s || size[s as usize] != sz {
+        if uf.find(s as usize) != s as usize || size[s as usize] != sz {
             continue; // stale
         }
         // Shared edges with each current neighbour.
         let list = std::mem::take(&mut nbrs[s as usize]);
         touched.clear();
         for &(t, c) in &list {
-            let t = find(&mut root, t);
+            let t = uf.find(t as usize) as u32;
             if t == s {
                 continue;
             }
@@ -473,7 +470,7 @@ fn merge_small<G: Graph + ?Sized>(graph: &G, labels: &[u32], k: usize, min: usiz
             nbrs[s as usize] = list;
             continue;
         };
-        root[s as usize] = best;
+        uf.union_into(s as usize, best as usize);
         size[best as usize] += sz;
         let mut other = std::mem::take(&mut nbrs[best as usize]);
         let mut list = list;
@@ -486,14 +483,14 @@ fn merge_small<G: Graph + ?Sized>(graph: &G, labels: &[u32], k: usize, min: usiz
             heap.push(Reverse((size[best as usize], best)));
         }
     }
-    (0..k as u32).map(|s| find(&mut root, s)).collect()
+    (0..k).map(|s| uf.find(s) as u32).collect()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::graph::Csr;
-    use crate::segment::{segment, SegmentOptions};
+    use crate::segment::literal::literal;
 
     #[test]
     fn tip_cut_finds_the_first_jump() {
@@ -557,7 +554,7 @@ mod tests {
         // every front has one core vertex.
         let g = Csr::from_edges(7, [(0, 1), (1, 2), (0, 3), (3, 4), (0, 5), (5, 6)]).unwrap();
         let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
-        let s = segment(&g, &b, &SegmentOptions::default());
+        let s = literal(&b);
         // Thick-tip rule off: arms of 2 fronts are shorter than
         // tip_min_fronts, so nothing is cut; the junction is the body.
         let o = RefineOptions {
@@ -605,7 +602,7 @@ mod tests {
         // Fronts: 12 single vertices (levels 0..11), then 5 rows of 5.
         assert_eq!(b.front_count(), 17);
         assert_eq!(b.kind_counts()[3], 0);
-        let s = segment(&g, &b, &SegmentOptions::default());
+        let s = literal(&b);
         assert_eq!(s.segment_count(), 1);
         let o = RefineOptions {
             min_fraction: 0.0,
