@@ -53,6 +53,7 @@ pub fn analysis_json(
         "method": opts.method.name(),
         "seed": match opts.method { Method::Topo(s) => Some(s), Method::Auto => None },
         "tips": opts.seeding.tips.name(),
+        "segmentation": opts.segment.name(),
         "absorb_junctions": opts.segment == SegmentMethod::AbsorbJunctions,
         "fronts": b.front_count(),
         "junctions": junctions,

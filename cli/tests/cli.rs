@@ -98,6 +98,8 @@ fn segment_writes_every_output_and_reports_bad_files() {
     }
     assert_eq!(json["genus"], 1);
     assert_eq!(json["faces"], 48 * 16 * 2);
+    assert_eq!(json["segmentation"], "refined"); // the default
+    assert_eq!(json["absorb_junctions"], false);
     let seg = std::fs::read_to_string(out_dir.join("torus.seg")).unwrap();
     assert_eq!(seg.lines().count(), 48 * 16 * 2);
     // The segmented PLY reads back as the same mesh.

@@ -69,6 +69,19 @@ impl SegmentMethod {
     pub fn refined() -> SegmentMethod {
         SegmentMethod::Refined(RefineOptions::default())
     }
+
+    /// `literal`, `absorb-junctions` or `refined` (parameters not shown).
+    ///
+    /// ```
+    /// assert_eq!(bfg::SegmentMethod::refined().name(), "refined");
+    /// ```
+    pub fn name(&self) -> &'static str {
+        match self {
+            SegmentMethod::Literal => "literal",
+            SegmentMethod::AbsorbJunctions => "absorb-junctions",
+            SegmentMethod::Refined(_) => "refined",
+        }
+    }
 }
 
 /// Segments the vertices of `graph` by the (distilled) BFG `bfg` of it, with
