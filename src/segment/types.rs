@@ -3,12 +3,16 @@
 /// What a segment (a *part*) is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum PartKind {
-    /// Holds a cap front: an appendage.
+    /// An appendage. Literal and absorbed segmentations: the part holding
+    /// a cap front. Refined: the end of a tip chain beyond its cut, so a
+    /// piece of a split chain may hold a cap and still be a body
+    /// (docs/segmentation.md#refined-numbering-and-kinds).
     Tip,
-    /// A junction front.
+    /// A junction front (literal segmentation only).
     Junction,
-    /// Any other non-junction segment (a trunk between junctions, a lone
-    /// front, a junction-free cycle).
+    /// Any other segment (a trunk between junctions, a lone front, a
+    /// junction-free cycle; in the refined segmentation also the bodies that
+    /// swallow junctions and the pieces of split chains).
     Body,
 }
 
