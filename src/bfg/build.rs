@@ -17,9 +17,12 @@ impl Bfg {
     /// [`BfgError::NoSeeds`] for an empty seed set and
     /// [`BfgError::SeedOutOfRange`] for a seed `>= vertex_count()`.
     ///
-    /// Cost: O(V + E) time (each adjacency list is read once; front edges are
+    /// Cost: O(V + E) time apart from the union–find of same-level edges
+    /// (O(E log V) in the worst case, near-linear in practice: see
+    /// `docs/algorithms.md#cost-of-the-bfg`). Each adjacency list is read
+    /// once; front edges are
     /// deduplicated with a bitmap per pair of levels, falling back to a sort
-    /// when two adjacent levels hold more than 65,536 front pairs). Memory:
+    /// when two adjacent levels hold more than 65,536 front pairs. Memory:
     /// the result keeps about `12 V` bytes (levels, owners, core lists);
     /// AutoBFG's measured peak, two of these plus distillation, is 24 bytes a
     /// vertex beyond the CSR (`tests/memory.rs`).
