@@ -1,4 +1,4 @@
-//! Distillation (SPEC §3, the dissertation's Algorithm 2): trimming short cap
+//! Distillation (the dissertation's Algorithm 2; docs/algorithms.md#distillation): trimming short cap
 //! segments into the junctions that anchor them.
 //!
 //! Works on the front graph only (never on positions, never on the graph's

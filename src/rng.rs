@@ -1,7 +1,7 @@
-//! SplitMix64, the generator SPEC §4 fixes for TopoBFG's random seeds.
+//! SplitMix64, the generator fixed for TopoBFG's random seeds (docs/algorithms.md#splitmix64).
 
 /// The standard SplitMix64 generator (Steele, Lea & Flood 2014), so that
-/// TopoBFG's draws agree with any other implementation of SPEC §4.
+/// TopoBFG's draws agree with any other implementation of the rule in docs/algorithms.md#topobfg.
 ///
 /// ```
 /// let mut r = bfg::SplitMix64::new(0);

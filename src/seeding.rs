@@ -1,4 +1,4 @@
-//! Automatic seeding (SPEC §4): AutoBFG (Algorithm 3) and TopoBFG
+//! Automatic seeding (docs/algorithms.md#automatic-seeding): AutoBFG (Algorithm 3) and TopoBFG
 //! (Algorithm 4). Both run a *primer* BFG from one vertex per connected
 //! component, distil it, and seed the *final* BFG at the tips of the primer's
 //! caps — two traversals in all.
@@ -11,7 +11,7 @@ use crate::distill::RoundTrace;
 use crate::graph::{Csr, Geometry, Graph};
 use crate::rng::SplitMix64;
 
-/// Which vertices of each primer cap seed the final BFG (SPEC §4 **\[decision\]**).
+/// Which vertices of each primer cap seed the final BFG (docs/algorithms.md#tip-rules).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum TipRule {
     /// The cap's own level-set vertices (the default).

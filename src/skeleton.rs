@@ -1,4 +1,4 @@
-//! The BFG curve-skeleton (SPEC §5.2, the dissertation's Section 4.3): one
+//! The BFG curve-skeleton (the dissertation's Section 4.3; docs/skeleton.md): one
 //! node per front at the centroid of its vertices, one edge per front edge,
 //! Laplacian-smoothed with caps and junctions locked.
 
@@ -242,7 +242,7 @@ impl Skeleton {
     }
 
     /// Independent loops `E − V + C`: 0 for a genus-0 surface, `g` for a
-    /// surface of genus `g` (usually; see SPEC §2 I5). O(F + E).
+    /// surface of genus `g` (usually; see docs/algorithms.md#loops-and-genus). O(F + E).
     pub fn loops(&self) -> usize {
         self.edges.len() + self.component_count() - self.node_count()
     }

@@ -195,6 +195,6 @@ fn psb_one_mesh_of_every_class() {
         );
     }
     assert_eq!(total, 19);
-    // SPEC §2 I5: the reference implementation agrees on 374 of 380 meshes.
+    // docs/algorithms.md#loops-and-genus: loops = genus on 374 of the 380 benchmark meshes.
     assert!(agree >= 17, "skeleton loops = genus on only {agree} of 19");
 }

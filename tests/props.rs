@@ -1,4 +1,4 @@
-//! Property tests of SPEC §2 (I1–I5) and §3 against the naive reference.
+//! Property tests of the BFG invariants I1–I5 and distillation (docs/algorithms.md#invariants) against the naive reference.
 
 use std::collections::BTreeSet;
 

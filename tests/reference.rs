@@ -1,4 +1,4 @@
-//! Naive reference implementations of SPEC §2 and §3, written for clarity
+//! Naive reference implementations of the BFG and its distillation (docs/algorithms.md), written for clarity
 //! with sets and maps, never for speed: the fast ones are checked against
 //! these.
 

@@ -1,6 +1,6 @@
 //! Scores the benchmark's trivial segmentations, None (one segment) and Every
 //! (a segment per face), on the Princeton segmentation benchmark and compares
-//! the `ALL` figures with the benchmark's own (SPEC §7.2).
+//! the `ALL` figures with the benchmark's own (docs/benchmark.md#reference-figures).
 //!
 //! ```text
 //! BFG_PSB=/path/to/psb cargo run --release -p bfg-eval --example psb_trivial

@@ -1,7 +1,7 @@
 //! How per-mesh figures become per-class figures and one overall figure,
 //! `ALL`: the aggregation rule, kept apart from the metrics.
 //!
-//! The Princeton benchmark (SPEC §7.2) aggregates in three levels:
+//! The Princeton benchmark (docs/benchmark.md#aggregation) aggregates in three levels:
 //!
 //! 1. per mesh, the mean over its human segmentations — that is the
 //!    metrics' part, [`MeshEvaluator::evaluate`];

@@ -1,4 +1,4 @@
-//! The breadth-first graph (SPEC §2, the dissertation's Algorithm 1).
+//! The breadth-first graph (the dissertation's Algorithm 1; docs/algorithms.md#the-breadth-first-graph).
 //!
 //! One multi-source breadth-first traversal assigns levels; while it runs, a
 //! union–find joins every edge inside a level (so each level's fronts are

@@ -1,4 +1,4 @@
-//! BFG segmentation (SPEC §5.1, the dissertation's Section 4.2): the vertices
+//! BFG segmentation (the dissertation's Section 4.2; docs/segmentation.md#literal-segmentation): the vertices
 //! of a graph cut into parts by its distilled BFG, with one of three
 //! [`SegmentMethod`]s.
 //!
@@ -30,13 +30,13 @@ use crate::graph::Graph;
 /// [`SegmentMethod::Literal`], the dissertation's algorithm.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum SegmentMethod {
-    /// The literal algorithm of the dissertation (SPEC §5.1): adjacent
+    /// The literal algorithm of the dissertation (docs/segmentation.md#literal-segmentation): adjacent
     /// non-junction fronts merge into one segment, every junction front is
     /// a segment of its own. Reads only the BFG.
     #[default]
     Literal,
     /// The literal parts with every junction absorbed by its neighbouring
-    /// non-junction segments (SPEC §5.1 **\[decision\]**): all junctions at
+    /// non-junction segments (docs/segmentation.md#junction-absorption): all junctions at
     /// once, the seeds being the junction vertices with a graph neighbour in
     /// a non-junction segment (each takes the smallest such label), then a
     /// BFS confined to each junction gives each vertex, at step `d + 1`, the

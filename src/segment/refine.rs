@@ -1,5 +1,5 @@
 //! Refinement of a BFG segmentation, [`SegmentMethod::Refined`](crate::SegmentMethod::Refined)
-//! (beyond the dissertation; SPEC §5.1 invites improvements as options): the
+//! (beyond the dissertation; see docs/segmentation.md#refined-segmentation): the
 //! literal parts are re-cut where the *size* of the fronts changes.
 //!
 //! The literal algorithm has two main losses on the Princeton benchmark:

@@ -34,9 +34,9 @@ impl Method {
 /// What is segmented: the mesh vertices, or its faces through a dual graph.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Domain {
-    /// The mesh graph (SPEC §1.2); labels are per vertex.
+    /// The mesh graph (docs/segmentation.md#mesh-graph); labels are per vertex.
     Vertices,
-    /// A dual graph (SPEC §1.3); labels are per face.
+    /// A dual graph (docs/segmentation.md#dual-graphs); labels are per face.
     Faces(DualKind),
 }
 
@@ -75,7 +75,7 @@ impl Default for AnalyseOptions {
 
 impl AnalyseOptions {
     /// The dissertation's algorithm, literally: AutoBFG, core tips, literal
-    /// segmentation (SPEC §5.1), on the mesh vertices.
+    /// segmentation (docs/segmentation.md#literal-segmentation), on the mesh vertices.
     pub fn literal() -> AnalyseOptions {
         AnalyseOptions {
             segment: SegmentMethod::Literal,
@@ -122,7 +122,7 @@ pub fn domain_graph(mesh: &TriMesh, domain: Domain) -> (Csr, Cow<'_, [[f64; 3]]>
 
 /// Runs the pipeline on `mesh`.
 ///
-/// Cost: O(V + F) plus the two traversals (SPEC §4).
+/// Cost: O(V + F) plus the two traversals (docs/algorithms.md#automatic-seeding).
 ///
 /// ```
 /// use bfg_mesh::analyse::{analyse, AnalyseOptions};

@@ -1,4 +1,4 @@
-//! Dual graphs for face segmentation (SPEC §1.3): graphs whose vertices are
+//! Dual graphs for face segmentation (docs/segmentation.md#dual-graphs): graphs whose vertices are
 //! the faces of a mesh.
 //!
 //! Vertex `f` of a dual graph is face `f` of the mesh; its position is the
@@ -12,7 +12,7 @@ use bfg::Csr;
 
 use crate::TriMesh;
 
-/// Which faces a dual graph joins (SPEC §1.3).
+/// Which faces a dual graph joins (docs/segmentation.md#dual-graphs).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum DualKind {
     /// Faces sharing a mesh edge; on a non-manifold edge every pair of its
@@ -251,7 +251,7 @@ impl FanScratch {
     }
 
     /// Whether the faces loaded by [`FanScratch::load`] (none repeating a
-    /// corner) form one closed cycle in the sense of SPEC §1.3.
+    /// corner) form one closed cycle in the sense of docs/segmentation.md#fan-dual.
     fn is_closed_cycle(&mut self) -> bool {
         let d = self.others.len();
         // Every corner must appear exactly twice: pairs match, and no pair

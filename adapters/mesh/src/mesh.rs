@@ -128,7 +128,7 @@ impl TriMesh {
         self.triangles.len()
     }
 
-    /// The mesh graph of SPEC §1.2: mesh vertices, joined by the sides of the
+    /// The mesh graph (docs/segmentation.md#mesh-graph): mesh vertices, joined by the sides of the
     /// triangles. Cost O(V + F).
     ///
     /// ```

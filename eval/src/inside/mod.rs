@@ -1,5 +1,5 @@
 //! Inside tests by the generalised winding number, and the sampling of
-//! skeleton edges used to score curve-skeletons (SPEC §7.3, Table 6.1).
+//! skeleton edges used to score curve-skeletons (Table 6.1, docs/benchmark.md#inside-test).
 //!
 //! - [`winding_number`]: the exact O(F) sum of signed solid angles, the
 //!   reference (`winding.rs`).

@@ -1,4 +1,4 @@
-//! Sampling of skeleton edges for the inside test (SPEC §7.3).
+//! Sampling of skeleton edges for the inside test (docs/benchmark.md#inside-samples).
 
 use bfg::vec3::{lerp, norm, sub};
 
@@ -10,7 +10,7 @@ use bfg::vec3::{lerp, norm, sub};
 /// `step` from `a`, plus `b`" would give. A zero-length segment (or one with
 /// a non-finite coordinate) yields only `a`.
 ///
-/// SPEC §7.3 samples every skeleton edge with `step` = 1/128 of the mesh's
+/// The benchmark (docs/benchmark.md#inside-samples) samples every skeleton edge with `step` = 1/128 of the mesh's
 /// bounding-box diagonal; the nodes are included, so a node shared by several
 /// edges is produced once per edge.
 ///

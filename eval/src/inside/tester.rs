@@ -147,7 +147,7 @@ impl InsideTester {
         self.solid_angle_sum(p)
     }
 
-    /// Whether `p` is inside by SPEC §7.3: winding number `≥ 0.5`. A point on
+    /// Whether `p` is inside by the benchmark's rule (docs/benchmark.md#inside-test): winding number `≥ 0.5`. A point on
     /// a flat face of a closed outward-oriented mesh (winding number ½) is
     /// inside. A NaN coordinate gives `false`. Cost as
     /// [`InsideTester::winding_number`].

@@ -30,7 +30,7 @@ pub(super) fn solid_angle(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> f64 {
 /// (counter-clockwise triangles seen from outside) it is 1 inside, 0 outside
 /// (−1 inside if the mesh is oriented inward, k inside k nested shells); for
 /// an open or damaged mesh it varies smoothly between, which is the point of
-/// the generalisation. SPEC §7.3 counts `p` as inside when it is `≥ 0.5`.
+/// the generalisation. The benchmark (docs/benchmark.md#inside-test) counts `p` as inside when it is `≥ 0.5`.
 ///
 /// On the surface itself the triangles whose plane contains `p` contribute
 /// 0, which gives the average of the two sides: 1/2 on a flat face of a

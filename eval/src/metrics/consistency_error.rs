@@ -3,7 +3,7 @@
 
 use super::{Contingency, Dense};
 
-/// The Global and Local Consistency Errors of SPEC §7.2.
+/// The Global and Local Consistency Errors (docs/benchmark.md#consistency-errors).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ConsistencyError {
     /// Global Consistency Error: `min(Σ_f E12(f), Σ_f E21(f)) / n`.

@@ -202,7 +202,7 @@ pub fn mean_radius(mesh: &TriMesh) -> f64 {
     r / total
 }
 
-/// Cut Discrepancy of SPEC §7.2 between face segmentations `s1` and `s2` of
+/// Cut Discrepancy (docs/benchmark.md#cut-discrepancy) between face segmentations `s1` and `s2` of
 /// `mesh`.
 ///
 /// Cut edges are the mesh edges whose faces lie in different segments (a

@@ -2,7 +2,7 @@
 
 use super::{Contingency, Dense};
 
-/// The Hamming distance of SPEC §7.2 and its two directional parts.
+/// The Hamming distance (docs/benchmark.md#hamming-distance) and its two directional parts.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Hamming {
     /// Missing rate `Rm = D12 / A`: the share of area the first segmentation

@@ -1,6 +1,7 @@
 //! Segmentation metrics of the Princeton benchmark (Chen, Golovinskiy &
-//! Funkhouser, *A Benchmark for 3D Mesh Segmentation*, SIGGRAPH 2009; SPEC
-//! §7.2). The inside test that scores curve-skeletons (§7.3) is
+//! Funkhouser, *A Benchmark for 3D Mesh Segmentation*, SIGGRAPH 2009; see
+//! docs/benchmark.md#segmentation-metrics). The inside test that scores
+//! curve-skeletons (docs/benchmark.md#inside-test) is
 //! [`crate::inside`].
 //!
 //! A *face segmentation* is one label per face of a [`TriMesh`]: a `&[u32]`
@@ -254,7 +255,7 @@ impl Scores {
     }
 }
 
-/// All metrics of SPEC §7.2 for a computed face segmentation against a
+/// All metrics of docs/benchmark.md#segmentation-metrics for a computed face segmentation against a
 /// reference (human) one of `mesh`.
 ///
 /// One-shot form of [`MeshEvaluator::score`]: it builds the per-mesh data
@@ -392,7 +393,7 @@ impl MeshEvaluator {
         self.score_prepared(&c, &h)
     }
 
-    /// The mean scores of `computed` over the references `humans` (SPEC §7.2:
+    /// The mean scores of `computed` over the references `humans` (docs/benchmark.md#per-mesh:
     /// the per-mesh figure of the benchmark). The Cut Discrepancy is the mean
     /// over the pairs where it is defined, `None` if it is defined for none.
     ///

@@ -8,7 +8,7 @@ fn pairs(x: u64) -> u128 {
     x * x.saturating_sub(1) / 2
 }
 
-/// `1 − RI`, the Rand index of SPEC §7.2 as a distance: the share of face
+/// `1 − RI`, the Rand index (docs/benchmark.md#rand-index) as a distance: the share of face
 /// pairs on which `s1` and `s2` disagree (one puts them in one segment, the
 /// other does not).
 ///

@@ -1,4 +1,4 @@
-//! The benchmark's files (SPEC §7.1): `classes.csv`, `off/N.off` and the
+//! The benchmark's files (docs/benchmark.md#data): `classes.csv`, `off/N.off` and the
 //! human segmentations `seg/N/N_k.seg`, and where to find the data folder.
 //!
 //! [`Dataset`] is the one reader of that layout: the benchmark run, the

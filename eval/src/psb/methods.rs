@@ -102,7 +102,7 @@ pub fn topo_groups() -> [TopoGroup; 3] {
 }
 
 /// All variants, in table order:
-/// - the literal algorithm (SPEC §5.1): AutoBFG for every domain ×
+/// - the literal algorithm (docs/segmentation.md#literal-segmentation): AutoBFG for every domain ×
 ///   absorption {off, on} × tips {core, vert, deepest} (the edge dual, a
 ///   negative control, with core tips only): 20;
 /// - the refined segmentation ([`bfg::SegmentMethod::Refined`]), AutoBFG on the primal graph,

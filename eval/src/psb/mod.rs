@@ -1,5 +1,5 @@
 //! The Princeton segmentation benchmark run of the dissertation's Chapter 6
-//! (SPEC §7): every BFG segmentation variant scored against the human
+//! (docs/benchmark.md): every BFG segmentation variant scored against the human
 //! segmentations, the trivial baselines, and the curve-skeleton measures
 //! (Tables 6.1–6.3, 4.1, loops vs genus), written as CSV, Markdown and SVG.
 //!
@@ -122,8 +122,8 @@ pub struct Summary {
     pub text: String,
 }
 
-/// How the run aggregates per-mesh figures: the benchmark's rule (SPEC
-/// §7.2), so that its `ALL` figures compare with the published ones.
+/// How the run aggregates per-mesh figures: the benchmark's rule
+/// (docs/benchmark.md#aggregation), so that its `ALL` figures compare with the published ones.
 const RULE: Aggregation = Aggregation::BENCHMARK;
 
 /// One line of CPU seconds per phase, summed over meshes.

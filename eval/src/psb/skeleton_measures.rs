@@ -1,4 +1,4 @@
-//! Skeleton measures of SPEC §7.3: the inside test of Table 6.1, the part
+//! Skeleton measures (docs/benchmark.md#skeleton-measures): the inside test of Table 6.1, the part
 //! structure of Tables 6.2 and 6.3, the distillation rounds of Table 4.1 and
 //! skeleton loops against surface genus; with the dissertation's figures.
 
@@ -380,7 +380,7 @@ pub fn pearson(a: &[f64], b: &[f64]) -> f64 {
     sab / (saa * sbb).sqrt()
 }
 
-/// One class of the dissertation's figures (SPEC §7.3).
+/// One class of the dissertation's figures (docs/benchmark.md#dissertation-figures).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Dissertation {
     /// Class name.
@@ -419,7 +419,7 @@ const fn d(
     }
 }
 
-/// The dissertation's figures per class, copied from SPEC §7.3.
+/// The dissertation's figures per class, copied from its Tables 4.1 and 6.1–6.3 (docs/benchmark.md#dissertation-figures).
 pub const DISSERTATION: [Dissertation; 19] = [
     d("Airplane", 98.66, 90.0, 50.0, 85.0, 60.0, 1.1),
     d("Ant", 97.5, 95.0, 90.0, 95.0, 95.0, 2.25),
@@ -510,7 +510,7 @@ mod tests {
         assert_eq!(DISSERTATION.len(), 19);
         assert_eq!(dissertation("Cup").unwrap().inside, 39.58);
         let m = mean(DISSERTATION.iter().map(|d| d.rounds));
-        assert!((m - 36.75 / 19.0).abs() < 1e-12, "{m}"); // SPEC: 1.93
+        assert!((m - 36.75 / 19.0).abs() < 1e-12, "{m}"); // docs/benchmark.md#dissertation-figures: 1.93
         assert!(pearson(&[1.0, 1.0], &[1.0, 2.0]).is_nan());
     }
 }

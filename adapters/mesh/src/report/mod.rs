@@ -1,4 +1,4 @@
-//! The mesh report of SPEC §1.4: what a triangle soup actually is.
+//! The mesh report (docs/formats.md#mesh-report): what a triangle soup actually is.
 //!
 //! [`report`] counts vertices, faces and edges, splits the mesh into connected
 //! components, finds boundary, non-manifold and inconsistently oriented edges,
@@ -175,7 +175,7 @@ impl fmt::Display for MeshReport {
     }
 }
 
-/// Reports what `mesh` is (SPEC §1.4).
+/// Reports what `mesh` is (docs/formats.md#mesh-report).
 ///
 /// Accepts any triangle soup: repeated corners, non-manifold edges and
 /// vertices, several components, isolated vertices (indices are always in

@@ -47,7 +47,7 @@ use crate::{MeshError, MeshErrorKind, TriMesh};
 
 /// Face labels from vertex labels: each face takes the label held by at least
 /// two of its three corners; when all three differ, the smallest
-/// (SPEC §5.1). `u32::MAX` (unlabelled) counts like any label, so a face with
+/// (docs/segmentation.md#corner-majority). `u32::MAX` (unlabelled) counts like any label, so a face with
 /// two unlabelled corners is unlabelled, and one with three different corner
 /// labels takes a real label over `u32::MAX`. Cost O(F).
 ///
