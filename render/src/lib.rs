@@ -48,7 +48,7 @@ use bfg::vec3::{cross, dot, lin, norm, sub};
 use bfg_mesh::write::segment_color;
 use bfg_mesh::TriMesh;
 
-use raster::{ZBuffer, EMPTY};
+use raster::{ZBuffer, EMPTY, SS};
 use skeleton::draw_skeleton;
 use view::Projection;
 
@@ -65,8 +65,6 @@ pub fn face_colors_from_labels(labels: &[u32]) -> Vec<[u8; 3]> {
     labels.iter().map(|&l| segment_color(l)).collect()
 }
 
-/// Supersampling factor per axis.
-const SS: u32 = 2;
 /// Light not from the lamp.
 const AMBIENT: f64 = 0.35;
 /// Weight of the Lambert term.

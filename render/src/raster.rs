@@ -6,6 +6,10 @@ use bfg_mesh::TriMesh;
 
 use crate::view::Projection;
 
+/// Supersampling factor per axis: pictures are rasterised at `SS ×` the
+/// requested size and box-filtered down.
+pub(crate) const SS: u32 = 2;
+
 /// Sub-pixel precision of projected vertices: 1/256 of a (supersampled) pixel.
 pub(crate) const SUB: i64 = 256;
 

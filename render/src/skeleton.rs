@@ -2,7 +2,7 @@
 //! shaded picture (halos, ink, node dots; not depth tested).
 
 use crate::view::{Projection, View};
-use crate::SS;
+use crate::raster::SS;
 
 /// A skeleton to draw over the mesh: node positions, edges between nodes and
 /// optionally one colour per node.
