@@ -52,7 +52,7 @@ impl Components {
             }
             count += 1;
         }
-        let (offsets, vertices) = crate::bfg::group_by_front(&of, count as usize);
+        let (offsets, vertices) = crate::grouping::group_by_owner(&of, count as usize);
         Components {
             of,
             offsets,

@@ -38,6 +38,7 @@ mod bfs;
 mod components;
 mod distill;
 mod graph;
+mod grouping;
 mod rng;
 mod seeding;
 mod segment;

@@ -1,9 +1,9 @@
-//! Algorithm 1: the traversal that builds a [`Bfg`], and the vertex
-//! grouping it shares with [`crate::Components`].
+//! Algorithm 1: the traversal that builds a [`Bfg`].
 
 use super::finalise::Finaliser;
 use super::{Bfg, BfgError, BfgParts};
 use crate::graph::{Csr, Graph, NONE};
+use crate::grouping::group_by_owner;
 use crate::union_find::union;
 
 impl Bfg {
@@ -198,7 +198,7 @@ impl Bfg {
         }
 
         // Core vertex lists by counting sort on the owner (ids ascending).
-        let (core_offsets, core) = group_by_front(&owner, front_count);
+        let (core_offsets, core) = group_by_owner(&owner, front_count);
         let group_count = group.map_or(1, |(_, c)| c);
         Ok(Bfg::from_parts(BfgParts {
             seeds: seed_list,
@@ -215,29 +215,6 @@ impl Bfg {
             unreached,
         }))
     }
-}
-
-/// Vertices grouped by `owner` (ascending ids within a group); entries equal
-/// to [`NONE`] are skipped. Returns CSR offsets and the flat list.
-pub(crate) fn group_by_front(owner: &[u32], groups: usize) -> (Vec<usize>, Vec<u32>) {
-    let mut offsets = vec![0usize; groups + 1];
-    for &o in owner {
-        if o != NONE {
-            offsets[o as usize + 1] += 1;
-        }
-    }
-    for i in 0..groups {
-        offsets[i + 1] += offsets[i];
-    }
-    let mut cursor = offsets.clone();
-    let mut list = vec![0u32; offsets[groups]];
-    for (v, &o) in owner.iter().enumerate() {
-        if o != NONE {
-            list[cursor[o as usize]] = v as u32;
-            cursor[o as usize] += 1;
-        }
-    }
-    (offsets, list)
 }
 
 // Inlined as it was when this lived in one module with `build` (callgrind:

@@ -9,7 +9,6 @@
 mod build;
 mod finalise;
 
-pub(crate) use build::group_by_front;
 
 use crate::graph::{Graph, NONE};
 
