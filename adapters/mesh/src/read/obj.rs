@@ -16,7 +16,8 @@
 
 use std::io::BufRead;
 
-use super::{fan, finish, parse_position, read_error, show, tokens, too_many_vertices, Lines};
+use super::assemble::{fan, finish, read_error, too_many_vertices};
+use super::lex::{parse_position, show, tokens, Lines};
 use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 
 /// Reads the vertices (`v`) and faces (`f`) of a Wavefront OBJ file.

@@ -2,10 +2,8 @@
 
 use std::io::BufRead;
 
-use super::{
-    cap, fan, finish, parse_int, parse_position, read_error, show, tokens, too_many_vertices, Int,
-    Lines,
-};
+use super::assemble::{cap, fan, finish, read_error, too_many_vertices};
+use super::lex::{parse_int, parse_position, show, tokens, Int, Lines};
 use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 
 /// Reads an OFF mesh.

@@ -2,7 +2,8 @@
 
 use std::io::{BufRead, Cursor};
 
-use super::{cap, read_error, weld};
+use super::assemble::{cap, read_error};
+use super::weld;
 use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 
 /// Reads an STL mesh, ASCII (`solid … endsolid`) or binary (80-byte header,

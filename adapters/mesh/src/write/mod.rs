@@ -24,6 +24,7 @@
 //! for Blender write face segmentations as OBJ + MTL, or as PLY with
 //! [`Labels::PerVertex`].
 
+mod checks;
 mod obj;
 mod palette;
 mod ply;
@@ -143,29 +144,6 @@ pub fn create(path: &Path) -> Result<BufWriter<File>, MeshError> {
     }
 }
 
-/// An `InvalidInput` I/O error (mismatched arguments of a writer).
-pub(crate) fn invalid_input(message: String) -> io::Error {
-    io::Error::new(io::ErrorKind::InvalidInput, message)
-}
-
-/// A writer's internal buffer (64 KiB): writers take `impl Write` that may be
-/// unbuffered.
-pub(crate) fn buffered<W: Write>(w: W) -> BufWriter<W> {
-    BufWriter::with_capacity(1 << 16, w)
-}
-
-/// Checks that a label slice has one entry per element.
-pub(crate) fn check_len(what: &str, labels: &[u32], expected: usize) -> io::Result<()> {
-    if labels.len() == expected {
-        Ok(())
-    } else {
-        Err(invalid_input(format!(
-            "expected {expected} {what} labels (one per {what}), got {}",
-            labels.len()
-        )))
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -234,15 +212,5 @@ mod tests {
         assert_eq!((err.kind(), err.location()), (MeshErrorKind::Io, None));
         assert!(std::error::Error::source(&err).is_some());
         assert!(err.to_string().starts_with(&bad.display().to_string()));
-    }
-
-    #[test]
-    fn check_len_message() {
-        let e = check_len("face", &[1, 2], 3).unwrap_err();
-        assert_eq!(e.kind(), io::ErrorKind::InvalidInput);
-        assert_eq!(
-            e.to_string(),
-            "expected 3 face labels (one per face), got 2"
-        );
     }
 }

@@ -3,7 +3,8 @@
 
 use std::io::{self, Write};
 
-use super::{buffered, check_len, invalid_input, segment_color};
+use super::checks::{buffered, check_len, invalid_input};
+use super::palette::segment_color;
 use crate::TriMesh;
 
 /// Writes `mesh` as OBJ without groups: `v x y z` lines then 1-based

@@ -2,7 +2,8 @@
 
 use std::io::{self, Write};
 
-use super::{buffered, check_len, invalid_input, segment_color};
+use super::checks::{buffered, check_len, invalid_input};
+use super::palette::segment_color;
 use crate::TriMesh;
 
 /// Segment labels to attach to a written mesh.

@@ -86,7 +86,12 @@ pub fn read_seg(mut r: impl BufRead, expected_faces: Option<usize>) -> Result<Ve
         let chunk = match r.fill_buf() {
             Ok(c) => c,
             Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
-            Err(e) => return Err(crate::read::read_error(Location::Line(st.line + 1), e)),
+            Err(e) => {
+                return Err(crate::read::assemble::read_error(
+                    Location::Line(st.line + 1),
+                    e,
+                ))
+            }
         };
         if chunk.is_empty() {
             break;

@@ -5,7 +5,7 @@ use std::io::{self, Write};
 
 use bfg::FrontKind;
 
-use super::{buffered, invalid_input};
+use super::checks::{buffered, invalid_input};
 
 /// A curve-skeleton as plain data: nodes (positions, optionally kinds and
 /// radii) and undirected edges between them.

@@ -6,8 +6,9 @@ use ply_rs_bw::parser::Parser;
 use ply_rs_bw::ply::{Header, Property, PropertyAccess, PropertyAccessResult};
 
 use super::header::{Layout, Skip};
-use super::{add_face, check_vertex, plural, singular, Soup};
-use crate::read::{cap, read_error, too_many_vertices, Lines};
+use super::shared::{add_face, check_vertex, plural, singular, Soup};
+use crate::read::assemble::{cap, read_error, too_many_vertices};
+use crate::read::lex::Lines;
 use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 
 /// Converts a `ply-rs-bw` face list to `i64` indices.

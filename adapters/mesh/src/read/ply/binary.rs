@@ -26,8 +26,8 @@ use std::io::BufRead;
 use ply_rs_bw::ply::{Header, PropertyType, ScalarType};
 
 use super::header::Layout;
-use super::{add_face, check_vertex, plural, singular, Counting, Soup};
-use crate::read::{read_error, too_many_vertices};
+use super::shared::{add_face, check_vertex, plural, singular, Counting, Soup};
+use crate::read::assemble::{read_error, too_many_vertices};
 use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 
 /// Byte size of a scalar type.
