@@ -1,7 +1,8 @@
 //! Global and Local Consistency Error (Martin et al. 2001) between two face
 //! segmentations, with face counts.
 
-use super::{Contingency, Dense};
+use super::contingency::Contingency;
+use super::dense::Dense;
 
 /// The Global and Local Consistency Errors (docs/benchmark.md#consistency-errors).
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -1,6 +1,7 @@
 //! Hamming distance between two face segmentations, weighted by face area.
 
-use super::{Contingency, Dense};
+use super::contingency::Contingency;
+use super::dense::Dense;
 
 /// The Hamming distance (docs/benchmark.md#hamming-distance) and its two directional parts.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -6,8 +6,9 @@
 //!
 //! A *face segmentation* is one label per face of a [`TriMesh`]: a `&[u32]`
 //! whose `i`-th entry is the segment of triangle `i`. Labels are arbitrary
-//! (they need not be `0..k`, nor contiguous); every metric first relabels them
-//! to `0..k−1` ([`relabel`]), so only the partition matters.
+//! (they need not be `0..k`, nor contiguous); the count- and area-based
+//! metrics first relabel them to `0..k−1` ([`relabel`]) and the Cut
+//! Discrepancy compares only label equality, so only the partition matters.
 //!
 //! | metric | function | weights | range |
 //! |---|---|---|---|
@@ -33,175 +34,25 @@
 //! a hash map) plus one multi-source Dijkstra, O(E log V), for the Cut
 //! Discrepancy.
 
+// `dense` (relabelling) and `contingency` (the shared table) hold what the
+// metric files need; this file only declares, re-exports and composes them.
 mod consistency_error;
+mod contingency;
 mod cut_discrepancy;
+mod dense;
 mod hamming;
-
 mod rand_index;
 
 pub use consistency_error::{consistency_error, ConsistencyError};
 pub use cut_discrepancy::{cut_discrepancy, mean_radius};
+pub use dense::relabel;
 pub use hamming::{hamming, Hamming};
-
 pub use rand_index::one_minus_rand_index;
 
 use bfg_mesh::TriMesh;
+use contingency::Contingency;
 use cut_discrepancy::{cut_vertices, distances_to, EdgeGraph};
-
-/// Relabels arbitrary segment ids to `0..k−1`, keeping their order: the
-/// smallest id becomes 0, the next smallest 1, and so on. Returns the new
-/// labels and `k`, the number of distinct ids.
-///
-/// Works for any ordered id type (`u32` labels of a computed segmentation,
-/// `i64` ids read from a `.seg` file…). Cost: O(n log n) time, O(n) memory.
-/// An empty slice gives `(vec![], 0)`.
-///
-/// # Panics
-/// If there are more than `u32::MAX` distinct ids.
-///
-/// ```
-/// let (labels, k) = bfg_eval::metrics::relabel(&[7i64, -1, 7, 40]);
-/// assert_eq!(labels, vec![1, 0, 1, 2]);
-/// assert_eq!(k, 3);
-/// ```
-pub fn relabel<L: Ord + Copy>(labels: &[L]) -> (Vec<u32>, usize) {
-    let mut ids = labels.to_vec();
-    ids.sort_unstable();
-    ids.dedup();
-    assert!(
-        ids.len() <= u32::MAX as usize,
-        "relabel: more than u32::MAX distinct segment ids"
-    );
-    let dense = labels
-        .iter()
-        .map(|l| ids.binary_search(l).expect("id is in the sorted list") as u32)
-        .collect();
-    (dense, ids.len())
-}
-
-/// A segmentation relabelled to `0..k−1` (see [`relabel`]).
-#[derive(Clone, Debug)]
-pub(crate) struct Dense {
-    pub(crate) labels: Vec<u32>,
-    pub(crate) k: usize,
-}
-
-impl Dense {
-    /// The same result as [`relabel`]; in O(n + max) with a lookup table
-    /// when the largest label is below `4n + 64`, else by sorting.
-    pub(crate) fn new(labels: &[u32]) -> Dense {
-        let max = labels.iter().copied().max().unwrap_or(0) as usize;
-        if max >= 4 * labels.len() + 64 {
-            let (labels, k) = relabel(labels);
-            return Dense { labels, k };
-        }
-        let mut id = vec![u32::MAX; max + 1];
-        for &l in labels {
-            id[l as usize] = 0;
-        }
-        let mut k = 0u32;
-        for slot in id.iter_mut().filter(|s| **s == 0) {
-            *slot = k;
-            k += 1;
-        }
-        Dense {
-            labels: labels.iter().map(|&l| id[l as usize]).collect(),
-            k: k as usize,
-        }
-    }
-}
-
-/// The sparse contingency table of two dense segmentations of the same `n`
-/// faces: one entry per non-empty intersection `(i, j)` of segment `i` of the
-/// first and `j` of the second, with its face count and (optional) area.
-///
-/// Built in O(n + k1 + k2) with a counting sort on the first labels and a
-/// dense scratch row over the second labels that is reset after each group.
-pub(crate) struct Contingency {
-    /// Number of faces.
-    pub(crate) n: usize,
-    /// Segment sizes of the first segmentation (`s_i`).
-    pub(crate) size1: Vec<u64>,
-    /// Segment sizes of the second segmentation (`t_j`).
-    pub(crate) size2: Vec<u64>,
-    /// Entries `(i, j, n_ij, I_ij)`, grouped by `i`.
-    pub(crate) entries: Vec<Entry>,
-}
-
-/// One non-empty cell of a [`Contingency`] table.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Entry {
-    pub(crate) i: u32,
-    pub(crate) j: u32,
-    pub(crate) count: u64,
-    pub(crate) area: f64,
-}
-
-impl Contingency {
-    /// The table of `a` against `b`; `areas` (one per face) fills
-    /// [`Entry::area`], else it is 0.
-    pub(crate) fn new(a: &Dense, b: &Dense, areas: Option<&[f64]>) -> Contingency {
-        let n = a.labels.len();
-        assert_eq!(n, b.labels.len(), "the two segmentations differ in length");
-        // Counting sort of the faces by their first label.
-        let mut size1 = vec![0u64; a.k];
-        for &i in &a.labels {
-            size1[i as usize] += 1;
-        }
-        let mut size2 = vec![0u64; b.k];
-        for &j in &b.labels {
-            size2[j as usize] += 1;
-        }
-        let mut start = Vec::with_capacity(a.k + 1);
-        let mut acc = 0usize;
-        start.push(0);
-        for &s in &size1 {
-            acc += s as usize;
-            start.push(acc);
-        }
-        let mut fill = start.clone();
-        let mut order = vec![0u32; n];
-        for (f, &i) in a.labels.iter().enumerate() {
-            order[fill[i as usize]] = f as u32;
-            fill[i as usize] += 1;
-        }
-        // One scratch row over the second labels, reset after each group.
-        let mut count = vec![0u64; b.k];
-        let mut area = vec![0f64; b.k];
-        let mut touched: Vec<u32> = Vec::new();
-        let mut entries = Vec::new();
-        for i in 0..a.k {
-            for &f in &order[start[i]..start[i + 1]] {
-                let j = b.labels[f as usize];
-                if count[j as usize] == 0 {
-                    touched.push(j);
-                }
-                count[j as usize] += 1;
-                if let Some(w) = areas {
-                    area[j as usize] += w[f as usize];
-                }
-            }
-            touched.sort_unstable();
-            for &j in &touched {
-                entries.push(Entry {
-                    i: i as u32,
-                    j,
-                    count: count[j as usize],
-                    area: area[j as usize],
-                });
-                count[j as usize] = 0;
-                area[j as usize] = 0.0;
-            }
-            touched.clear();
-        }
-        Contingency {
-            n,
-            size1,
-            size2,
-            entries,
-        }
-    }
-}
+use dense::Dense;
 
 /// The scores of one computed segmentation against one reference (or, from
 /// [`MeshEvaluator::evaluate`] and [`Scores::mean`], their means).

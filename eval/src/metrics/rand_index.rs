@@ -1,6 +1,7 @@
 //! The Rand index between two face segmentations, reported as `1 − RI`.
 
-use super::{Contingency, Dense};
+use super::contingency::Contingency;
+use super::dense::Dense;
 
 /// `C(x) = x (x − 1) / 2`, the number of pairs among `x` things.
 fn pairs(x: u64) -> u128 {
