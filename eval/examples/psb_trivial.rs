@@ -13,8 +13,8 @@
 
 use bfg_eval::aggregation::Aggregation;
 use bfg_eval::metrics::{MeshEvaluator, Scores};
+use bfg_eval::psb::clock::CpuClock;
 use bfg_eval::psb::dataset::Dataset;
-use bfg_eval::psb::run::CpuClock;
 use rayon::prelude::*;
 use std::time::Instant;
 

@@ -21,7 +21,7 @@ use std::path::{Path, PathBuf};
 
 use bfg_mesh::write::read_seg;
 
-use crate::psb::BenchError;
+use crate::psb::error::BenchError;
 
 /// One mesh of the benchmark: its id (the `N` of `off/N.off`) and class.
 #[derive(Clone, Debug, PartialEq, Eq)]

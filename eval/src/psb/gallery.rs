@@ -8,7 +8,7 @@ use bfg_mesh::read::{read_mesh, ReadOptions};
 use bfg_render::{render_segmented, Image, View};
 
 use crate::psb::dataset::Dataset;
-use crate::psb::BenchError;
+use crate::psb::error::BenchError;
 
 /// Renders the first mesh of every class of `data` (the lowest id) segmented
 /// with `options`, in rows of 5 tiles of `tile × tile` pixels, each with a

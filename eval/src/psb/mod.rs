@@ -5,10 +5,18 @@
 //!
 //! [`run()`] does it all; the `bfg psb-bench` command is a thin wrapper. It
 //! reads the benchmark's files through [`dataset`], runs the [`methods`] on
-//! every mesh in parallel ([`run`](mod@run)), aggregates the segmentation
-//! scores into one row per method by the benchmark's rule and charts them
-//! ([`segmentation`]), forms the skeleton tables ([`skeleton_measures`]),
-//! writes everything as text ([`tables`]) and renders the [`gallery`].
+//! every mesh in parallel ([`run`](mod@run), timing each phase with
+//! [`clock`] and taking the per-mesh [`skeleton_measures`]), aggregates the
+//! segmentation scores into one row per method by the benchmark's rule and
+//! charts them ([`segmentation`]), forms the skeleton tables per class
+//! ([`skeleton_tables`]), writes everything as text beside the
+//! [`dissertation`]'s figures ([`tables`]) and renders the [`gallery`].
+//!
+//! The files import one another one way only; each uses only files before
+//! it in this order: `error`; [`dataset`], [`methods`], [`clock`];
+//! [`skeleton_measures`]; [`run`](mod@run) (per mesh); [`skeleton_tables`]
+//! (per class), [`dissertation`]; [`tables`] (formatting); [`segmentation`]
+//! (per class, and the charts), [`gallery`]; this file (writes the files).
 //!
 //! Outputs under `OUT/`:
 //!
@@ -24,45 +32,34 @@
 //! | `skeleton.md`, `table6_1.csv`, `table6_2.csv`, `table6_3.csv`, `table4_1.csv`, `loops.csv` | skeleton measures beside the dissertation's |
 #![deny(missing_docs)]
 
+pub mod clock;
 pub mod dataset;
+pub mod dissertation;
 mod error;
 pub mod gallery;
 pub mod methods;
 pub mod run;
 pub mod segmentation;
 pub mod skeleton_measures;
+pub mod skeleton_tables;
 pub mod tables;
 
 pub use error::BenchError;
+pub use run::Progress;
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use crate::aggregation::Aggregation;
+use crate::psb::clock::PhaseTimes;
 use crate::psb::dataset::Dataset;
+use crate::psb::dissertation::dissertation_mean;
 use crate::psb::error::{create_dir, write_file};
 use crate::psb::methods::variants;
 use crate::psb::run::run_meshes;
 use crate::psb::segmentation::{method_table, write_charts};
-use crate::psb::skeleton_measures::{dissertation_mean, SkeletonTables};
+use crate::psb::skeleton_tables::SkeletonTables;
 use crate::psb::tables::MethodRow;
-
-/// What [`run()`] reports while it works, through its callback.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Progress<'a> {
-    /// The run starts on this many meshes.
-    Started {
-        /// Number of meshes.
-        meshes: usize,
-    },
-    /// One mesh is done (from a worker thread), with its error if it failed.
-    Finished {
-        /// Mesh id.
-        id: u32,
-        /// The error message, if the mesh failed.
-        error: Option<&'a str>,
-    },
-}
 
 /// Options of [`run()`].
 #[derive(Clone, Debug, PartialEq)]
@@ -127,7 +124,7 @@ pub struct Summary {
 const RULE: Aggregation = Aggregation::BENCHMARK;
 
 /// One line of CPU seconds per phase, summed over meshes.
-fn cpu_line(c: &run::PhaseTimes) -> String {
+fn cpu_line(c: &PhaseTimes) -> String {
     format!(
         "CPU seconds summed over meshes: {:.1} total = read {:.1}, evaluator + None/Every/Human {:.1}, \
          analyses {:.1}, scoring {:.1}, writing .seg {:.1}, skeleton inside test + genus {:.1}",
@@ -206,7 +203,7 @@ pub fn run(
         &out.join("segmentation.csv"),
         &tables::segmentation_csv(&table.rows),
     )?;
-    let cpu = run::PhaseTimes::sum(results.iter().map(|r| r.cpu));
+    let cpu = PhaseTimes::sum(results.iter().map(|r| r.cpu));
     let mut md = tables::segmentation_md(&table.rows, &table.best, results.len(), failed.len());
     md.push_str(&format!("\n{}.\n", cpu_line(&cpu)));
     write_file(&out.join("segmentation.md"), &md)?;

@@ -5,8 +5,10 @@
 //! [`Variant`] (timing the analysis only, reading excluded), score it and
 //! write `OUT/seg/<method>/<N>.seg`. The AutoBFG and TopoBFG (seed 0) runs on
 //! the primal mesh graph with default options also feed the skeleton
-//! measures. An error (or panic) on one mesh is reported through the
-//! progress callback and does not stop the others.
+//! measures ([`skeleton_measures`](crate::psb::skeleton_measures)). The CPU
+//! seconds of each phase are kept in a [`PhaseTimes`], read off a
+//! [`CpuClock`]. An error (or panic) on one mesh is reported through the
+//! progress callback ([`Progress`]) and does not stop the others.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::Path;
@@ -20,103 +22,30 @@ use bfg_mesh::write::{create, write_seg};
 use bfg_mesh::TriMesh;
 use rayon::prelude::*;
 
+use crate::psb::clock::{CpuClock, PhaseTimes};
 use crate::psb::dataset::{Dataset, MeshEntry};
+use crate::psb::error::BenchError;
 use crate::psb::methods::Variant;
 use crate::psb::skeleton_measures::{inside_count, BfgCounts, SkeletonRecord};
-use crate::psb::{BenchError, Progress};
 
-/// CPU seconds of the phases of one mesh (the calling thread's CPU time
-/// from `/proc/thread-self/schedstat` on Linux, so that other processes on a
-/// shared machine do not inflate them; wall time where that file is
-/// missing). The inside test runs in parallel; its figure sums the CPU time
-/// of its chunks on whichever threads ran them.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct PhaseTimes {
-    /// Reading the mesh and the human segmentations.
-    pub read: f64,
-    /// Building the evaluator (human cut fields) and scoring None, Every
-    /// and Human.
-    pub prepare: f64,
-    /// All variants' analyses.
-    pub analyse: f64,
-    /// Face labels from vertex labels, scoring every variant.
-    pub score: f64,
-    /// Writing the `.seg` files.
-    pub write: f64,
-    /// The skeleton inside test (Table 6.1) and the genus report.
-    pub skeleton: f64,
-}
-
-impl PhaseTimes {
-    /// The field-wise sum (all zero for none). O(n).
-    ///
-    /// ```
-    /// use bfg_eval::psb::run::PhaseTimes;
-    /// let a = PhaseTimes { read: 1.0, score: 2.0, ..Default::default() };
-    /// let s = PhaseTimes::sum([a, a]);
-    /// assert_eq!((s.read, s.score, s.total()), (2.0, 4.0, 6.0));
-    /// ```
-    pub fn sum(all: impl IntoIterator<Item = PhaseTimes>) -> PhaseTimes {
-        all.into_iter()
-            .fold(PhaseTimes::default(), |a, b| PhaseTimes {
-                read: a.read + b.read,
-                prepare: a.prepare + b.prepare,
-                analyse: a.analyse + b.analyse,
-                score: a.score + b.score,
-                write: a.write + b.write,
-                skeleton: a.skeleton + b.skeleton,
-            })
-    }
-
-    /// The total of the phases. O(1).
-    pub fn total(&self) -> f64 {
-        self.read + self.prepare + self.analyse + self.score + self.write + self.skeleton
-    }
-}
-
-/// A stopwatch of the calling thread's CPU time (see [`PhaseTimes`]):
-/// Linux `/proc/thread-self/schedstat`, else wall time. Each reading is one
-/// small file read (a few µs); time on other threads is not counted.
-///
-/// ```
-/// let mut clock = bfg_eval::psb::run::CpuClock::start();
-/// let busy: u64 = (0..100_000u64).sum();
-/// assert!(busy > 0 && clock.lap() >= 0.0 && clock.seconds() >= 0.0);
-/// ```
-#[derive(Clone, Copy, Debug)]
-pub struct CpuClock {
-    cpu_ns: Option<u64>,
-    wall: Instant,
-}
-
-fn thread_cpu_ns() -> Option<u64> {
-    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    s.split_whitespace().next()?.parse().ok()
-}
-
-impl CpuClock {
-    /// Starts the stopwatch (reads the thread's CPU time once).
-    pub fn start() -> CpuClock {
-        CpuClock {
-            cpu_ns: thread_cpu_ns(),
-            wall: Instant::now(),
-        }
-    }
-
-    /// Seconds since [`CpuClock::start`]: thread CPU time, else wall time.
-    pub fn seconds(&self) -> f64 {
-        match (self.cpu_ns, thread_cpu_ns()) {
-            (Some(a), Some(b)) => b.saturating_sub(a) as f64 * 1e-9,
-            _ => self.wall.elapsed().as_secs_f64(),
-        }
-    }
-
-    /// The seconds so far, and restarts.
-    pub fn lap(&mut self) -> f64 {
-        let s = self.seconds();
-        *self = CpuClock::start();
-        s
-    }
+/// What the run reports while it works, through its callback:
+/// [`Progress::Started`] once from [`run()`](crate::psb::run()), then
+/// [`Progress::Finished`] per mesh from [`run_meshes`]. Re-exported as
+/// `bfg_eval::psb::Progress`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Progress<'a> {
+    /// The run starts on this many meshes.
+    Started {
+        /// Number of meshes.
+        meshes: usize,
+    },
+    /// One mesh is done (from a worker thread), with its error if it failed.
+    Finished {
+        /// Mesh id.
+        id: u32,
+        /// The error message, if the mesh failed.
+        error: Option<&'a str>,
+    },
 }
 
 /// Everything measured on one mesh.

@@ -4,7 +4,7 @@
 
 use std::fmt::Write;
 
-use super::{markdown_table, num, opt};
+use super::format::{markdown_table, num, opt};
 use crate::aggregation::{Aggregate, Aggregation};
 use crate::metrics::Scores;
 use crate::psb::run::MeshResult;

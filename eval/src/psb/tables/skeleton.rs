@@ -1,20 +1,21 @@
 //! The skeleton tables beside the dissertation's figures: `table6_1.csv`,
 //! `table6_2.csv`, `table6_3.csv`, `table4_1.csv`, `loops.csv` and
-//! `skeleton.md`.
+//! `skeleton.md`. Formatting only: the rows come from
+//! [`skeleton_tables`](crate::psb::skeleton_tables), the published figures
+//! from [`dissertation`](crate::psb::dissertation).
 
 use std::fmt::Write;
 
-use super::{markdown_table, num, opt};
+use super::format::{markdown_table, num, opt};
+use crate::psb::dissertation::{dissertation, dissertation_mean, Dissertation};
 use crate::psb::run::MeshResult;
-use crate::psb::skeleton_measures::{
-    dissertation, dissertation_mean, pearson, Dissertation, InsideRow, PartRow,
-};
+use crate::psb::skeleton_tables::{pearson, InsideRow, LoopsSummary, PartRow};
 
 /// `table6_1.csv`: `class,meshes,mean_samples,pct_inside,dissertation_pct_inside`
 /// (3 decimals; the dissertation's figure empty for a class it lacks).
 ///
 /// ```
-/// use bfg_eval::psb::skeleton_measures::inside_table;
+/// use bfg_eval::psb::skeleton_tables::inside_table;
 /// let csv = bfg_eval::psb::tables::table6_1_csv(&inside_table(&[("Cup", (100, 40))]));
 /// assert_eq!(csv.lines().nth(1), Some("Cup,1,100.000,40.000,39.580"));
 /// ```
@@ -50,7 +51,7 @@ fn reference(class: &str, f: fn(&Dissertation) -> f64) -> Option<f64> {
 /// (percentages).
 ///
 /// ```
-/// use bfg_eval::psb::skeleton_measures::{part_table, BfgCounts};
+/// use bfg_eval::psb::{skeleton_measures::BfgCounts, skeleton_tables::part_table};
 /// let c = BfgCounts { fronts: 7, junctions: 1, caps: 2, distill_rounds: 1, loops: 0 };
 /// let csv = bfg_eval::psb::tables::parts_csv(&part_table(&[("Cup", c)]), false);
 /// assert_eq!(csv.lines().nth(1), Some("Cup,1,7.000,1.000,2.000,100.0,100.0,90,100"));
@@ -149,10 +150,6 @@ fn correlation_line<'a>(
         num(pearson(&a, &b), 2)
     )
 }
-
-/// The loops-vs-genus figures: `(meshes with known genus, of which genus > 0,
-/// AutoBFG agreements, TopoBFG agreements, TopoBFG meshes)`.
-pub type LoopsSummary = (usize, usize, usize, usize, usize);
 
 /// `skeleton.md`: Tables 6.1, 6.2, 6.3, 4.1 beside the dissertation's
 /// figures, correlations across classes, and loops vs genus.
@@ -285,7 +282,8 @@ mod tests {
 
     #[test]
     fn skeleton_tables_carry_the_dissertation() {
-        use crate::psb::skeleton_measures::{inside_table, part_table, BfgCounts};
+        use crate::psb::skeleton_measures::BfgCounts;
+        use crate::psb::skeleton_tables::{inside_table, part_table};
         let t = inside_table(&[("Cup", (100, 40))]);
         let csv = table6_1_csv(&t);
         assert_eq!(csv.lines().nth(1), Some("Cup,1,100.000,40.000,39.580"));
