@@ -32,7 +32,6 @@ pub(crate) fn group_by_owner(owner: &[u32], groups: usize) -> (Vec<usize>, Vec<u
     (offsets, list)
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,8 +1,8 @@
 //! The skeleton overlay: [`SkeletonOverlay`] and how it is drawn over the
 //! shaded picture (halos, ink, node dots; not depth tested).
 
-use crate::view::{Projection, View};
 use crate::raster::SS;
+use crate::view::{Projection, View};
 
 /// A skeleton to draw over the mesh: node positions, edges between nodes and
 /// optionally one colour per node.

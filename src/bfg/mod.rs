@@ -9,7 +9,6 @@
 mod build;
 mod finalise;
 
-
 use crate::graph::{Graph, NONE};
 
 /// What a front is, by its degree in the BFG.
