@@ -6,6 +6,8 @@
 //! neither a PNG encoder nor the benchmark code.
 #![deny(missing_docs)]
 
+#[cfg(feature = "align")]
+pub mod align;
 pub mod analyse;
 pub mod dual;
 mod error;

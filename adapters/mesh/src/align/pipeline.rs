@@ -1,0 +1,322 @@
+//! The alignment of one pair from prepared data: hypotheses from
+//! Algorithm 5, Kabsch, feature ICP, the degeneracy check and its
+//! fallback, surface refinement and the choice among hypotheses
+//! (docs/alignment.md#pipeline).
+
+use super::correspond::{hypotheses, Side};
+use super::error::AlignError;
+use super::icp::{feature_icp, fit_quality, score, surface_icp};
+use super::kabsch::{kabsch, spread};
+use super::pca::best_axis_transform;
+use super::prepared::Prepared;
+use super::transform::Transform;
+use super::types::{AlignOptions, AlignPath, Alignment, FeatureKind, Refinement, SkeletonShape};
+
+/// One pose competing to be the answer.
+struct Candidate {
+    t: Transform,
+    pairs: Vec<(u32, u32)>,
+    drms: Option<f64>,
+    repaired: bool,
+    /// Whether surface ICP has been applied to `t`.
+    refined: bool,
+}
+
+/// Aligns `source` onto `target`: the returned transform maps source
+/// coordinates to target coordinates.
+///
+/// 1. Algorithm 5 on the Eq. 7.4 feature distances gives the
+///    [`AlignOptions::hypotheses`] correspondences of lowest dRMS.
+/// 2. Each is fitted by [`kabsch`] (reflections repaired) and, with
+///    [`AlignOptions::feature_icp`], refined by ICP between the features.
+///    With [`AlignOptions::detect_degenerate`], a correspondence whose
+///    centred source points have `σ₂/σ₁` below
+///    [`AlignOptions::degenerate_ratio`] (collinear) is dropped, and one
+///    with `σ₃/σ₁` below it (coplanar) makes the fallback compete.
+/// 3. No correspondence (a single-node skeleton, no same-kind pair,
+///    everything collinear) or a degenerate one adds the fallback:
+///    [`principal_axes_align`]'s best of the 24 axis choices, refined by
+///    surface ICP.
+/// 4. With several candidates, each gets [`AlignOptions::screen_iterations`]
+///    of surface ICP ([`AlignOptions::refine`]; none without refinement)
+///    and the one with the lowest trimmed mean closest-point distance wins
+///    (ties: the lowest dRMS, the fallback last); the winner is refined to
+///    the end.
+///
+/// Cost: O(n_P² n_Q²) for Algorithm 5 (n features), O(n) per feature ICP
+/// step, and O(s log s) per surface ICP iteration for s samples. Deterministic:
+/// no threads, no hashing; the same inputs give the same bits.
+///
+/// # Errors
+/// [`AlignError::InvalidOptions`] for options out of range. A [`Prepared`]
+/// is valid by construction, so nothing else fails.
+///
+/// ```
+/// use bfg_mesh::align::{align, transform_mesh, AlignOptions, AlignPath, Prepared, Transform};
+/// let mesh = bfg_mesh::shapes::figure(4_000);
+/// // Turn the figure a quarter about z and shift it.
+/// let x = Transform::from_parts([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]], [1.0, 2.0, 3.0]);
+/// let moved = transform_mesh(&mesh, &x);
+/// let opts = AlignOptions::default();
+/// let (p, q) = (Prepared::new(&mesh, &opts).unwrap(), Prepared::new(&moved, &opts).unwrap());
+/// let a = align(&p, &q, &opts).unwrap();
+/// assert_eq!(a.path, AlignPath::Features);
+/// assert!(a.transform.max_abs_difference(&x) < 1e-9);
+/// ```
+pub fn align(
+    source: &Prepared,
+    target: &Prepared,
+    opts: &AlignOptions,
+) -> Result<Alignment, AlignError> {
+    opts.validate()?;
+    let sk: Vec<FeatureKind> = source.features().iter().map(|f| f.kind).collect();
+    let tk: Vec<FeatureKind> = target.features().iter().map(|f| f.kind).collect();
+    let p = Side {
+        kinds: &sk,
+        dist: &source.features.dist,
+    };
+    let q = Side {
+        kinds: &tk,
+        dist: &target.features.dist,
+    };
+    let hyps = if sk.is_empty() || tk.is_empty() {
+        Vec::new()
+    } else {
+        hypotheses(&p, &q, opts.hypotheses)
+    };
+    let mut cands: Vec<Candidate> = Vec::new();
+    let mut need_fallback = false;
+    for h in hyps {
+        let a: Vec<[f64; 3]> = h
+            .pairs
+            .iter()
+            .map(|&(i, _)| source.features()[i as usize].position)
+            .collect();
+        let b: Vec<[f64; 3]> = h
+            .pairs
+            .iter()
+            .map(|&(_, j)| target.features()[j as usize].position)
+            .collect();
+        if opts.detect_degenerate {
+            let s = spread(&a);
+            if !(s[1] > opts.degenerate_ratio * s[0]) {
+                need_fallback = true;
+                continue;
+            }
+            if !(s[2] > opts.degenerate_ratio * s[0]) {
+                need_fallback = true;
+            }
+        }
+        let Ok((mut t, mut repaired)) = kabsch(&a, &b, opts.scale) else {
+            continue;
+        };
+        if opts.feature_icp {
+            let (t2, r2) = feature_icp(source, target, t, opts);
+            t = t2;
+            repaired |= r2;
+        }
+        cands.push(Candidate {
+            t,
+            pairs: h.pairs,
+            drms: Some(h.drms),
+            repaired,
+            refined: false,
+        });
+    }
+    if cands.is_empty() {
+        need_fallback = true;
+    }
+    let fallback_kind = match opts.refine {
+        Refinement::None => Refinement::PointToPoint,
+        k => k,
+    };
+    if need_fallback {
+        let t0 = best_axis_transform(source, target, opts.scale);
+        let (t, repaired) = surface_icp(
+            source,
+            target,
+            t0,
+            fallback_kind,
+            opts.icp_iterations,
+            1,
+            opts,
+        );
+        cands.push(Candidate {
+            t,
+            pairs: Vec::new(),
+            drms: None,
+            repaired,
+            refined: true,
+        });
+    }
+    let mut winner = if cands.len() == 1 {
+        cands.pop().unwrap_or_else(|| unreachable_candidate())
+    } else {
+        let mut best: Option<(f64, Candidate)> = None;
+        for mut c in cands {
+            if !c.refined && opts.refine != Refinement::None {
+                let (t, r) = surface_icp(
+                    source,
+                    target,
+                    c.t,
+                    opts.refine,
+                    opts.screen_iterations,
+                    1,
+                    opts,
+                );
+                c.t = t;
+                c.repaired |= r;
+            }
+            let s = score(source, target, &c.t, opts.trim, 1);
+            if best.as_ref().is_none_or(|(bs, _)| s.total_cmp(bs).is_lt()) {
+                best = Some((s, c));
+            }
+        }
+        best.map(|b| b.1).unwrap_or_else(unreachable_candidate)
+    };
+    let fallback = winner.drms.is_none();
+    let mut surface = fallback;
+    if opts.refine != Refinement::None && !fallback {
+        let (t, r) = surface_icp(
+            source,
+            target,
+            winner.t,
+            opts.refine,
+            opts.icp_iterations,
+            1,
+            opts,
+        );
+        winner.t = t;
+        winner.repaired |= r;
+        surface = true;
+    }
+    let (rmse, inliers) = if surface {
+        let (r, i) = fit_quality(source, target, &winner.t, opts);
+        (Some(r), Some(i))
+    } else {
+        (None, None)
+    };
+    let degenerate = |s: SkeletonShape| matches!(s, SkeletonShape::Path | SkeletonShape::Cycle);
+    let path = if fallback {
+        AlignPath::Fallback
+    } else if degenerate(source.skeleton_shape()) || degenerate(target.skeleton_shape()) {
+        AlignPath::DegeneratePath
+    } else {
+        AlignPath::Features
+    };
+    let mut correspondences = winner.pairs;
+    correspondences.sort_unstable();
+    Ok(Alignment {
+        score: Some(score(source, target, &winner.t, opts.trim, 1)),
+        transform: winner.t,
+        correspondences,
+        drms: winner.drms,
+        path,
+        reflection_repaired: winner.repaired,
+        rmse,
+        inlier_fraction: inliers,
+    })
+}
+
+/// A candidate list is never empty here (the fallback is always added
+/// when no hypothesis survives); this keeps the code free of panics.
+fn unreachable_candidate() -> Candidate {
+    Candidate {
+        t: Transform::identity(),
+        pairs: Vec::new(),
+        drms: None,
+        repaired: false,
+        refined: true,
+    }
+}
+
+/// Surface ICP from `initial` (source → target): trimmed point-to-point or
+/// point-to-plane by [`AlignOptions::refine`] (point-to-point when it is
+/// [`Refinement::None`]), at most [`AlignOptions::icp_iterations`]
+/// steps, on all source samples against the target's k-d tree. The classical
+/// comparator "ICP from the initial pose" with the identity. Reported on the
+/// [`AlignPath::Fallback`] path (no feature correspondence).
+///
+/// A non-finite `initial` is returned as it is, without quality figures.
+/// Cost O(iterations · s log s).
+///
+/// ```
+/// use bfg_mesh::align::{icp, AlignOptions, Prepared, Transform, transform_mesh};
+/// let mesh = bfg_mesh::shapes::icosphere(3);
+/// let shift = Transform::translation([0.01, 0.0, 0.0]);
+/// let opts = AlignOptions::default();
+/// let p = Prepared::new(&mesh, &opts).unwrap();
+/// let q = Prepared::new(&transform_mesh(&mesh, &shift), &opts).unwrap();
+/// let a = icp(&p, &q, &Transform::identity(), &opts);
+/// assert!(a.rmse.unwrap() < 1e-3);
+/// ```
+pub fn icp(
+    source: &Prepared,
+    target: &Prepared,
+    initial: &Transform,
+    opts: &AlignOptions,
+) -> Alignment {
+    let kind = match opts.refine {
+        Refinement::None => Refinement::PointToPoint,
+        k => k,
+    };
+    finish_surface(source, target, *initial, kind, opts)
+}
+
+/// Principal axes of the two surfaces, the best of the 24 proper axis/sign
+/// choices by mean closest-point distance (about 500 source samples; ties:
+/// the first in a fixed order), then [`icp`]. The classical comparator
+/// "principal axes + ICP", and the fallback of [`align`].
+///
+/// Cost: 24 × 500 nearest-neighbour queries + the ICP.
+///
+/// ```
+/// use bfg_mesh::align::{principal_axes_align, AlignOptions, AlignPath, Prepared};
+/// let mesh = bfg_mesh::shapes::figure(4_000);
+/// let opts = AlignOptions::default();
+/// let p = Prepared::new(&mesh, &opts).unwrap();
+/// let a = principal_axes_align(&p, &p, &opts);
+/// assert_eq!(a.path, AlignPath::Fallback);
+/// assert!(a.inlier_fraction.unwrap() > 0.99);
+/// ```
+pub fn principal_axes_align(
+    source: &Prepared,
+    target: &Prepared,
+    opts: &AlignOptions,
+) -> Alignment {
+    let t0 = best_axis_transform(source, target, opts.scale);
+    icp(source, target, &t0, opts)
+}
+
+fn finish_surface(
+    source: &Prepared,
+    target: &Prepared,
+    t0: Transform,
+    kind: Refinement,
+    opts: &AlignOptions,
+) -> Alignment {
+    if !t0.is_finite() {
+        return Alignment {
+            transform: t0,
+            correspondences: Vec::new(),
+            drms: None,
+            path: AlignPath::Fallback,
+            reflection_repaired: false,
+            rmse: None,
+            inlier_fraction: None,
+            score: None,
+        };
+    }
+    let (t, repaired) = surface_icp(source, target, t0, kind, opts.icp_iterations, 1, opts);
+    let (rmse, inl) = fit_quality(source, target, &t, opts);
+    Alignment {
+        score: Some(score(source, target, &t, opts.trim, 1)),
+        transform: t,
+        correspondences: Vec::new(),
+        drms: None,
+        path: AlignPath::Fallback,
+        reflection_repaired: repaired,
+        rmse: Some(rmse),
+        inlier_fraction: Some(inl),
+    }
+}
