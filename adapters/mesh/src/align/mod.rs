@@ -20,10 +20,12 @@
 //! Files: `types.rs` (options and results), `error.rs`, `transform.rs`,
 //! `kabsch.rs`, `surface.rs` (samples, k-d tree, principal axes),
 //! `features.rs` (features, Eq. 7.4), `prepared.rs`, `correspond.rs`
-//! (Algorithm 5, dRMS), `icp.rs`, `pca.rs` (the 24 axis choices) and
+//! (Algorithm 5, dRMS), `icp.rs`, `pca.rs` (the 24 axis choices),
+//! `candidates.rs` (the poses that compete) and
 //! `pipeline.rs` ([`align`], [`icp`], [`principal_axes_align`]); each
 //! imports only files before it in this list.
 
+mod candidates;
 mod correspond;
 mod error;
 mod features;
@@ -38,7 +40,7 @@ mod types;
 
 pub use error::AlignError;
 pub use kabsch::{kabsch, spread};
-pub use pipeline::{align, icp, principal_axes_align};
+pub use pipeline::{align, align_candidates, icp, principal_axes_align};
 pub use prepared::Prepared;
 pub use transform::{transform_mesh, try_transform_mesh, Transform};
 pub use types::{

@@ -77,15 +77,29 @@ pub(crate) fn axis_transforms(src: &Prepared, tgt: &Prepared, scale: bool) -> Ve
 /// The best of the 24 by mean closest-point distance (about
 /// [`PCA_SCORE_SAMPLES`] source samples; ties: the first).
 pub(crate) fn best_axis_transform(src: &Prepared, tgt: &Prepared, scale: bool) -> Transform {
-    let stride = src.surface.points.len().div_ceil(PCA_SCORE_SAMPLES).max(1);
-    let mut best: Option<(f64, Transform)> = None;
-    for t in axis_transforms(src, tgt, scale) {
-        let d = mean_distance(src, tgt, &t, stride);
-        if best.is_none_or(|(bd, _)| d.total_cmp(&bd).is_lt()) {
-            best = Some((d, t));
-        }
+    best_axis_transforms(src, tgt, scale, 1)
+        .pop()
+        .unwrap_or_default()
+}
+
+/// The `keep` best of the 24 by mean closest-point distance, best first
+/// (ties: the first in [`proper_axis_choices`] order).
+pub(crate) fn best_axis_transforms(
+    src: &Prepared,
+    tgt: &Prepared,
+    scale: bool,
+    keep: usize,
+) -> Vec<Transform> {
+    if keep == 0 {
+        return Vec::new();
     }
-    best.map(|b| b.1).unwrap_or_default()
+    let stride = src.surface.points.len().div_ceil(PCA_SCORE_SAMPLES).max(1);
+    let mut all: Vec<(f64, Transform)> = axis_transforms(src, tgt, scale)
+        .into_iter()
+        .map(|t| (mean_distance(src, tgt, &t, stride), t))
+        .collect();
+    all.sort_by(|a, b| a.0.total_cmp(&b.0));
+    all.into_iter().take(keep).map(|x| x.1).collect()
 }
 
 #[cfg(test)]

@@ -1,26 +1,14 @@
-//! The alignment of one pair from prepared data: hypotheses from
-//! Algorithm 5, Kabsch, feature ICP, the degeneracy check and its
-//! fallback, surface refinement and the choice among hypotheses
+//! The alignment of one pair from prepared data: the candidates, their
+//! surface refinement, the choice among them and the result
 //! (docs/alignment.md#pipeline).
 
-use super::correspond::{hypotheses, Side};
+use super::candidates::{candidates, Candidate};
 use super::error::AlignError;
-use super::icp::{feature_icp, fit_quality, score, surface_icp};
-use super::kabsch::{kabsch, spread};
+use super::icp::{fit_quality, score, surface_icp};
 use super::pca::best_axis_transform;
 use super::prepared::Prepared;
 use super::transform::Transform;
-use super::types::{AlignOptions, AlignPath, Alignment, FeatureKind, Refinement, SkeletonShape};
-
-/// One pose competing to be the answer.
-struct Candidate {
-    t: Transform,
-    pairs: Vec<(u32, u32)>,
-    drms: Option<f64>,
-    repaired: bool,
-    /// Whether surface ICP has been applied to `t`.
-    refined: bool,
-}
+use super::types::{AlignOptions, AlignPath, Alignment, Refinement, SkeletonShape};
 
 /// Aligns `source` onto `target`: the returned transform maps source
 /// coordinates to target coordinates.
@@ -69,126 +57,109 @@ pub fn align(
     opts: &AlignOptions,
 ) -> Result<Alignment, AlignError> {
     opts.validate()?;
-    let sk: Vec<FeatureKind> = source.features().iter().map(|f| f.kind).collect();
-    let tk: Vec<FeatureKind> = target.features().iter().map(|f| f.kind).collect();
-    let p = Side {
-        kinds: &sk,
-        dist: &source.features.dist,
-    };
-    let q = Side {
-        kinds: &tk,
-        dist: &target.features.dist,
-    };
-    let hyps = if sk.is_empty() || tk.is_empty() {
-        Vec::new()
-    } else {
-        hypotheses(&p, &q, opts.hypotheses)
-    };
-    let mut cands: Vec<Candidate> = Vec::new();
-    let mut need_fallback = false;
-    for h in hyps {
-        let a: Vec<[f64; 3]> = h
-            .pairs
-            .iter()
-            .map(|&(i, _)| source.features()[i as usize].position)
-            .collect();
-        let b: Vec<[f64; 3]> = h
-            .pairs
-            .iter()
-            .map(|&(_, j)| target.features()[j as usize].position)
-            .collect();
-        if opts.detect_degenerate {
-            let s = spread(&a);
-            if !(s[1] > opts.degenerate_ratio * s[0]) {
-                need_fallback = true;
-                continue;
-            }
-            if !(s[2] > opts.degenerate_ratio * s[0]) {
-                need_fallback = true;
-            }
-        }
-        let Ok((mut t, mut repaired)) = kabsch(&a, &b, opts.scale) else {
-            continue;
-        };
-        if opts.feature_icp {
-            let (t2, r2) = feature_icp(source, target, t, opts);
-            t = t2;
-            repaired |= r2;
-        }
-        cands.push(Candidate {
-            t,
-            pairs: h.pairs,
-            drms: Some(h.drms),
-            repaired,
-            refined: false,
-        });
-    }
-    if cands.is_empty() {
-        need_fallback = true;
-    }
-    let fallback_kind = match opts.refine {
-        Refinement::None => Refinement::PointToPoint,
-        k => k,
-    };
-    if need_fallback {
-        let t0 = best_axis_transform(source, target, opts.scale);
-        let (t, repaired) = surface_icp(
-            source,
-            target,
-            t0,
-            fallback_kind,
-            opts.icp_iterations,
-            1,
-            opts,
-        );
-        cands.push(Candidate {
-            t,
-            pairs: Vec::new(),
-            drms: None,
-            repaired,
-            refined: true,
-        });
-    }
-    let mut winner = if cands.len() == 1 {
-        cands.pop().unwrap_or_else(|| unreachable_candidate())
+    let mut cands = candidates(source, target, opts);
+    let stride = stride(source, opts);
+    let winner = if cands.len() == 1 {
+        cands.pop().unwrap_or_else(unreachable_candidate)
     } else {
         let mut best: Option<(f64, Candidate)> = None;
         for mut c in cands {
-            if !c.refined && opts.refine != Refinement::None {
-                let (t, r) = surface_icp(
-                    source,
-                    target,
-                    c.t,
-                    opts.refine,
-                    opts.screen_iterations,
-                    1,
-                    opts,
-                );
-                c.t = t;
-                c.repaired |= r;
-            }
-            let s = score(source, target, &c.t, opts.trim, 1);
+            let (t, r) = surface_icp(
+                source,
+                target,
+                c.t,
+                kind_of(&c, opts),
+                opts.screen_iterations,
+                stride,
+                opts,
+            );
+            c.t = t;
+            c.repaired |= r;
+            let s = score(source, target, &c.t, opts.trim, stride);
             if best.as_ref().is_none_or(|(bs, _)| s.total_cmp(bs).is_lt()) {
                 best = Some((s, c));
             }
         }
         best.map(|b| b.1).unwrap_or_else(unreachable_candidate)
     };
+    Ok(finish(source, target, winner, opts))
+}
+
+/// Every candidate of [`align`] refined to the end on its own, in the
+/// order they were made (the feature hypotheses by dRMS, then the
+/// principal-axes poses), each with its [`Alignment::score`]: what
+/// [`align`] chooses from, for diagnostics and for callers with a
+/// criterion of their own. [`align`] itself screens the candidates with
+/// [`AlignOptions::screen_iterations`] only, so its winner is the lowest
+/// score of the screened, not of these fully refined, poses.
+///
+/// Cost: that of [`align`] with every candidate fully refined.
+///
+/// # Errors
+/// [`AlignError::InvalidOptions`] for options out of range.
+///
+/// ```
+/// use bfg_mesh::align::{align_candidates, AlignOptions, Prepared};
+/// let mesh = bfg_mesh::shapes::figure(4_000);
+/// let opts = AlignOptions::default();
+/// let p = Prepared::new(&mesh, &opts).unwrap();
+/// let all = align_candidates(&p, &p, &opts).unwrap();
+/// assert!(all.len() >= 2); // feature hypotheses and a principal-axes pose
+/// assert!(all[0].score.unwrap() < 1e-9);
+/// ```
+pub fn align_candidates(
+    source: &Prepared,
+    target: &Prepared,
+    opts: &AlignOptions,
+) -> Result<Vec<Alignment>, AlignError> {
+    opts.validate()?;
+    Ok(candidates(source, target, opts)
+        .into_iter()
+        .map(|c| finish(source, target, c, opts))
+        .collect())
+}
+
+/// Every `k`-th source sample, for about [`AlignOptions::icp_samples`].
+fn stride(source: &Prepared, opts: &AlignOptions) -> usize {
+    source
+        .samples()
+        .len()
+        .div_ceil(opts.icp_samples.max(1))
+        .max(1)
+}
+
+/// A candidate's refinement: the option's, or point-to-point ICP for a
+/// principal-axes pose when the option is none (the fallback always ends
+/// with surface ICP).
+fn kind_of(c: &Candidate, opts: &AlignOptions) -> Refinement {
+    match (c.drms, opts.refine) {
+        (None, Refinement::None) => Refinement::PointToPoint,
+        (_, k) => k,
+    }
+}
+
+/// Refines the chosen candidate to the end and reports it.
+fn finish(
+    source: &Prepared,
+    target: &Prepared,
+    mut winner: Candidate,
+    opts: &AlignOptions,
+) -> Alignment {
     let fallback = winner.drms.is_none();
-    let mut surface = fallback;
-    if opts.refine != Refinement::None && !fallback {
+    let kind = kind_of(&winner, opts);
+    let surface = kind != Refinement::None;
+    if surface {
         let (t, r) = surface_icp(
             source,
             target,
             winner.t,
-            opts.refine,
+            kind,
             opts.icp_iterations,
-            1,
+            stride(source, opts),
             opts,
         );
         winner.t = t;
         winner.repaired |= r;
-        surface = true;
     }
     let (rmse, inliers) = if surface {
         let (r, i) = fit_quality(source, target, &winner.t, opts);
@@ -206,7 +177,7 @@ pub fn align(
     };
     let mut correspondences = winner.pairs;
     correspondences.sort_unstable();
-    Ok(Alignment {
+    Alignment {
         score: Some(score(source, target, &winner.t, opts.trim, 1)),
         transform: winner.t,
         correspondences,
@@ -215,7 +186,7 @@ pub fn align(
         reflection_repaired: winner.repaired,
         rmse,
         inlier_fraction: inliers,
-    })
+    }
 }
 
 /// A candidate list is never empty here (the fallback is always added
@@ -226,7 +197,6 @@ fn unreachable_candidate() -> Candidate {
         pairs: Vec::new(),
         drms: None,
         repaired: false,
-        refined: true,
     }
 }
 
@@ -307,7 +277,15 @@ fn finish_surface(
             score: None,
         };
     }
-    let (t, repaired) = surface_icp(source, target, t0, kind, opts.icp_iterations, 1, opts);
+    let (t, repaired) = surface_icp(
+        source,
+        target,
+        t0,
+        kind,
+        opts.icp_iterations,
+        stride(source, opts),
+        opts,
+    );
     let (rmse, inl) = fit_quality(source, target, &t, opts);
     Alignment {
         score: Some(score(source, target, &t, opts.trim, 1)),

@@ -64,6 +64,14 @@ pub struct AlignOptions {
     /// Surface ICP iterations given to each hypothesis before the best one is
     /// chosen and refined to the end (default 5).
     pub screen_iterations: usize,
+    /// Source samples used per surface-ICP iteration and per screening
+    /// score (every k-th sample; default 500); the final quality figures
+    /// use all samples.
+    pub icp_samples: usize,
+    /// Principal-axes poses (the best of the 24 by mean closest-point
+    /// distance) that always compete with the feature hypotheses; 0 = only
+    /// when the features are degenerate (then 1). Default 1.
+    pub pca_candidates: usize,
     /// Fraction of closest-point pairs kept (the nearest ones) by the
     /// trimmed ICP and the trimmed distance that ranks hypotheses; in
     /// `(0, 1]`, default 0.8.
@@ -90,6 +98,8 @@ impl Default for AlignOptions {
             degenerate_ratio: 1e-3,
             icp_iterations: 30,
             screen_iterations: 5,
+            icp_samples: 500,
+            pca_candidates: 1,
             trim: 0.8,
             inlier_distance: 0.02,
             seeding: SeedOptions::default(),
@@ -115,6 +125,7 @@ impl AlignOptions {
             refine: Refinement::None,
             hypotheses: 1,
             detect_degenerate: false,
+            pca_candidates: 0,
             ..AlignOptions::default()
         }
     }
