@@ -28,7 +28,7 @@ use std::time::Instant;
 
 use bfg::SplitMix64;
 use bfg_mesh::align::{
-    align, align_candidates, icp, kabsch, principal_axes_align, transform_mesh, AlignOptions, Prepared, Refinement,
+    align, align_candidates, closest_distances, icp, kabsch, principal_axes_align, transform_mesh, AlignOptions, Prepared, Refinement,
     Transform,
 };
 use bfg_mesh::{read_mesh, ReadOptions, TriMesh};
@@ -164,6 +164,43 @@ impl Method {
     }
 }
 
+/// Sets option `key` to `value` (or, with `None`, says whether `key` is an option).
+fn set(o: &mut AlignOptions, key: &str, value: Option<&str>) -> bool {
+    let Some(v) = value else {
+        return matches!(
+            key,
+            "hyp" | "refine" | "samples" | "trim" | "strim" | "sym" | "screen" | "iters" | "ratio"
+                | "fallback" | "pca" | "icp_samples" | "ficp" | "inlier"
+        );
+    };
+    let f = || v.parse::<f64>().expect("number");
+    let u = || v.parse::<usize>().expect("integer");
+    match key {
+        "hyp" => o.hypotheses = u(),
+        "refine" => {
+            o.refine = match v {
+                "none" => Refinement::None,
+                "p2p" => Refinement::PointToPoint,
+                _ => Refinement::PointToPlane,
+            }
+        }
+        "samples" => o.samples = u(),
+        "trim" => o.trim = f(),
+        "strim" => o.score_trim = f(),
+        "sym" => o.symmetric_score = v == "1",
+        "screen" => o.screen_iterations = u(),
+        "iters" => o.icp_iterations = u(),
+        "ratio" => o.degenerate_ratio = f(),
+        "fallback" => o.detect_degenerate = v == "1",
+        "pca" => o.pca_candidates = u(),
+        "icp_samples" => o.icp_samples = u(),
+        "ficp" => o.feature_icp = v == "1",
+        "inlier" => o.inlier_distance = f(),
+        _ => return false,
+    }
+    true
+}
+
 /// Landmark error (Eq. 7.5) of aligning case `p` onto case `q` with `a`.
 fn landmark_error(p: &Case, q: &Case, a: &Transform) -> f64 {
     let k = p.landmarks.len().min(q.landmarks.len());
@@ -212,55 +249,27 @@ fn main() {
     eprintln!("{} meshes loaded", cases.len());
 
     let mut methods: Vec<Method> = Vec::new();
-    for h in take("hyp", "5") {
-        for r in take("refine", "p2plane") {
-            for s in take("samples", "2000") {
-                for t in take("trim", "0.8") {
-                    for sc in take("screen", "5") {
-                        for it in take("iters", "30") {
-                            for ratio in take("ratio", "1e-3") {
-                                for fb in take("fallback", "1") {
-                                    for pca in take("pca", "1") {
-                                        for isamp in take("icp_samples", "500") {
-                                            for ficp in take("ficp", "1") {
-                                                let o = AlignOptions {
-                                                    hypotheses: h.parse().expect("hyp"),
-                                                    refine: match r.as_str() {
-                                                        "none" => Refinement::None,
-                                                        "p2p" => Refinement::PointToPoint,
-                                                        _ => Refinement::PointToPlane,
-                                                    },
-                                                    samples: s.parse().expect("samples"),
-                                                    trim: t.parse().expect("trim"),
-                                                    screen_iterations: sc.parse().expect("screen"),
-                                                    icp_iterations: it.parse().expect("iters"),
-                                                    degenerate_ratio: ratio.parse().expect("ratio"),
-                                                    detect_degenerate: fb == "1",
-                                                    pca_candidates: pca.parse().expect("pca"),
-                                                    icp_samples: isamp
-                                                        .parse()
-                                                        .expect("icp_samples"),
-                                                    feature_icp: ficp == "1",
-                                                    ..AlignOptions::default()
-                                                };
-                                                let label = format!(
-                                        "hyp={h} refine={r} samples={s} trim={t} screen={sc} iters={it} ratio={ratio} fallback={fb} pca={pca} icp_samples={isamp} ficp={ficp}"
-                                    );
-                                                if cands {
-                                        methods.push(Method::Cands(label.clone(), o.clone(), false));
-                                        methods.push(Method::Cands(label.clone(), o.clone(), true));
-                                    }
-                                    methods.push(Method::Bfg(label, o));
-                                            }
-                                        }
-                                    }
-                                }
-                            }
-                        }
-                    }
-                }
+    // The grid: the product of every option key given (the defaults otherwise).
+    let keys: Vec<&String> = grid.keys().filter(|k| set(&mut AlignOptions::default(), k, None)).collect();
+    let mut settings: Vec<(String, AlignOptions)> = vec![(String::new(), AlignOptions::default())];
+    for k in keys {
+        let mut next = Vec::new();
+        for (label, o) in &settings {
+            for v in &grid[k] {
+                let mut o = o.clone();
+                set(&mut o, k, Some(v));
+                next.push((format!("{label}{k}={v} "), o));
             }
         }
+        settings = next;
+    }
+    for (label, o) in settings {
+        let label = if label.is_empty() { "default".to_string() } else { label.trim_end().to_string() };
+        if cands {
+            methods.push(Method::Cands(label.clone(), o.clone(), false));
+            methods.push(Method::Cands(label.clone(), o.clone(), true));
+        }
+        methods.push(Method::Bfg(label, o));
     }
     if literal {
         methods.push(Method::Bfg(
@@ -407,6 +416,9 @@ fn main() {
         let ms = results.iter().map(|r| r.1).sum::<f64>() / results.len().max(1) as f64 * 1e3;
         println!(" **{:.3}** | {:.2} |", total / counted.max(1) as f64, ms);
     }
+    if let Ok(path) = std::env::var("ALIGN_DUMP") {
+        dump(&path, &cases, &jobs, &methods, &prepared);
+    }
     if condition == 1 {
         // Condition (i): the worst error of a mesh whose skeleton has a junction.
         if let Some(p) = prepared.values().next() {
@@ -487,4 +499,105 @@ fn load(dir: &Path, classes: &[String], ids: &str, condition: u64) -> Vec<Case> 
             })
         })
         .collect()
+}
+
+/// One CSV row per (pair, candidate): the candidate's origin, dRMS, the
+/// source→target and target→source closest-point distances summarised, the
+/// feature residual, and the landmark error (for choosing a selection score).
+fn dump(
+    path: &str,
+    cases: &[Case],
+    jobs: &[(usize, usize)],
+    methods: &[Method],
+    prepared: &BTreeMap<String, Vec<(Prepared, Prepared)>>,
+) {
+    use std::fmt::Write as _;
+    let Some(Method::Bfg(_, o)) = methods.iter().find(|m| matches!(m, Method::Bfg(..))) else {
+        return;
+    };
+    let key = format!("{:?}/{:?}/{}", o.method, o.skeleton, o.samples);
+    let p = &prepared[&key];
+    let rows: Vec<String> = jobs
+        .par_iter()
+        .map(|&(i, j)| {
+            let (s, t) = (&p[i].0, &p[j].1);
+            let all = align_candidates(s, t, o).expect("candidates");
+            let mut out = String::new();
+            for (k, a) in all.iter().enumerate() {
+                let fwd = closest_distances(s, t, &a.transform);
+                let inv = a.transform.inverse();
+                let bwd = closest_distances(t, s, &inv);
+                let diag = t.diagonal();
+                let mut f: Vec<f64> = fwd.iter().map(|x| x.0 / diag).collect();
+                let mut b: Vec<f64> = bwd.iter().map(|x| x.0 / diag).collect();
+                f.sort_by(|x, y| x.total_cmp(y));
+                b.sort_by(|x, y| x.total_cmp(y));
+                let tm = |v: &[f64], q: f64| {
+                    let n = ((v.len() as f64 * q).ceil() as usize).max(1);
+                    v[..n].iter().sum::<f64>() / n as f64
+                };
+                let inl = |v: &[f64], r: f64| v.iter().filter(|&&x| x <= r).count() as f64 / v.len() as f64;
+                // Normal agreement of the inliers.
+                let (sn, tn) = (s.sample_normals(), t.sample_normals());
+                let mut nagree = 0.0;
+                for (idx, &(d, jj)) in fwd.iter().enumerate() {
+                    if d / diag <= 0.02 {
+                        let n1 = a.transform.apply_vector(sn[idx]);
+                        let n2 = tn[jj as usize];
+                        if n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2] > 0.7 {
+                            nagree += 1.0;
+                        }
+                    }
+                }
+                nagree /= fwd.len() as f64;
+                // Feature residual: moved source features to the nearest target feature of their kind.
+                let mut fr = 0.0;
+                let mut fc = 0;
+                for fs in s.features() {
+                    let x = a.transform.apply(fs.position);
+                    let best = t
+                        .features()
+                        .iter()
+                        .filter(|g| g.kind == fs.kind)
+                        .map(|g| ((x[0] - g.position[0]).powi(2) + (x[1] - g.position[1]).powi(2) + (x[2] - g.position[2]).powi(2)).sqrt())
+                        .fold(f64::INFINITY, f64::min);
+                    if best.is_finite() {
+                        fr += best / diag;
+                        fc += 1;
+                    }
+                }
+                let fr = if fc > 0 { fr / fc as f64 } else { f64::NAN };
+                let _ = writeln!(
+                    out,
+                    "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                    cases[i].id,
+                    cases[j].id,
+                    cases[i].class,
+                    k,
+                    a.path.name(),
+                    a.drms.unwrap_or(f64::NAN),
+                    tm(&f, 0.5),
+                    tm(&f, 0.8),
+                    tm(&f, 0.9),
+                    tm(&f, 1.0),
+                    tm(&b, 0.5),
+                    tm(&b, 0.8),
+                    tm(&b, 1.0),
+                    inl(&f, 0.01),
+                    inl(&f, 0.02),
+                    inl(&f, 0.05),
+                    nagree,
+                    fr,
+                    landmark_error(&cases[i], &cases[j], &a.transform)
+                );
+            }
+            out
+        })
+        .collect();
+    let mut text = String::from("src,tgt,class,cand,path,drms,f50,f80,f90,f100,b50,b80,b100,in01,in02,in05,nagree,feat,err\n");
+    for r in rows {
+        text.push_str(&r);
+    }
+    std::fs::write(path, text).expect("write dump");
+    eprintln!("wrote {path}");
 }

@@ -107,18 +107,28 @@ fn trimmed(mut pairs: Vec<(f64, usize, usize)>, trim: f64) -> Vec<(f64, usize, u
     pairs
 }
 
-/// The trimmed mean closest-point distance from `t`-moved source samples to
-/// the target samples, divided by the target diagonal. `stride` subsamples.
+/// The selection score of a pose: the trimmed mean closest-point distance
+/// (the nearest `⌈trim · n⌉` of every `stride`-th sample) from the moved
+/// source samples to the target samples, and with `symmetric` averaged with
+/// the same from the target samples to the source samples moved back,
+/// divided by the target diagonal.
 pub(crate) fn score(
     src: &Prepared,
     tgt: &Prepared,
     t: &Transform,
-    trim: f64,
+    opts: &AlignOptions,
     stride: usize,
 ) -> f64 {
-    let pairs = trimmed(closest(src, tgt, t, stride), trim);
-    let n = pairs.len().max(1) as f64;
-    pairs.iter().map(|p| p.0.sqrt()).sum::<f64>() / n / tgt.diagonal.max(f64::MIN_POSITIVE)
+    let one = |a: &Prepared, b: &Prepared, t: &Transform| {
+        let pairs = trimmed(closest(a, b, t, stride), opts.score_trim);
+        let n = pairs.len().max(1) as f64;
+        pairs.iter().map(|p| p.0.sqrt()).sum::<f64>() / n
+    };
+    let mut s = one(src, tgt, t);
+    if opts.symmetric_score {
+        s = 0.5 * (s + one(tgt, src, &t.inverse()));
+    }
+    s / tgt.diagonal.max(f64::MIN_POSITIVE)
 }
 
 /// Mean closest-point distance (untrimmed) of every `stride`-th sample.
@@ -277,4 +287,22 @@ fn rodrigues(w: [f64; 3]) -> [[f64; 3]; 3] {
             c + k[2] * k[2] * v,
         ],
     ]
+}
+
+/// For every source sample moved by `t`: the distance to its closest target
+/// sample and that sample's id (the k-d tree's answer; exact ties go to
+/// whichever the tree finds first, deterministically). Cost O(s log s).
+///
+/// ```
+/// use bfg_mesh::align::{closest_distances, AlignOptions, Prepared, Transform};
+/// let p = Prepared::new(&bfg_mesh::shapes::icosphere(2), &AlignOptions::default()).unwrap();
+/// let d = closest_distances(&p, &p, &Transform::identity());
+/// assert_eq!(d.len(), p.samples().len());
+/// assert!(d.iter().all(|&(x, _)| x == 0.0));
+/// ```
+pub fn closest_distances(source: &Prepared, target: &Prepared, t: &Transform) -> Vec<(f64, u32)> {
+    closest(source, target, t, 1)
+        .into_iter()
+        .map(|(d2, _, j)| (d2.sqrt(), j as u32))
+        .collect()
 }

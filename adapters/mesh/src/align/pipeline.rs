@@ -75,7 +75,7 @@ pub fn align(
             );
             c.t = t;
             c.repaired |= r;
-            let s = score(source, target, &c.t, opts.trim, stride);
+            let s = score(source, target, &c.t, opts, stride);
             if best.as_ref().is_none_or(|(bs, _)| s.total_cmp(bs).is_lt()) {
                 best = Some((s, c));
             }
@@ -178,7 +178,7 @@ fn finish(
     let mut correspondences = winner.pairs;
     correspondences.sort_unstable();
     Alignment {
-        score: Some(score(source, target, &winner.t, opts.trim, 1)),
+        score: Some(score(source, target, &winner.t, opts, 1)),
         transform: winner.t,
         correspondences,
         drms: winner.drms,
@@ -288,7 +288,7 @@ fn finish_surface(
     );
     let (rmse, inl) = fit_quality(source, target, &t, opts);
     Alignment {
-        score: Some(score(source, target, &t, opts.trim, 1)),
+        score: Some(score(source, target, &t, opts, 1)),
         transform: t,
         correspondences: Vec::new(),
         drms: None,

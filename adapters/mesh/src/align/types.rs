@@ -73,9 +73,15 @@ pub struct AlignOptions {
     /// when the features are degenerate (then 1). Default 1.
     pub pca_candidates: usize,
     /// Fraction of closest-point pairs kept (the nearest ones) by the
-    /// trimmed ICP and the trimmed distance that ranks hypotheses; in
-    /// `(0, 1]`, default 0.8.
+    /// trimmed surface ICP; in `(0, 1]`, default 0.8.
     pub trim: f64,
+    /// Fraction of closest-point distances (the nearest ones) averaged by
+    /// the score that chooses among candidates; in `(0, 1]`, default 1
+    /// (no trimming measured best).
+    pub score_trim: f64,
+    /// Average the score over both directions (source samples to the
+    /// target, target samples to the source); default `true`.
+    pub symmetric_score: bool,
     /// A sample is an inlier when its closest target sample is nearer than
     /// this fraction of the target's bounding-box diagonal (default 0.02).
     pub inlier_distance: f64,
@@ -101,6 +107,8 @@ impl Default for AlignOptions {
             icp_samples: 500,
             pca_candidates: 1,
             trim: 0.8,
+            score_trim: 1.0,
+            symmetric_score: true,
             inlier_distance: 0.02,
             seeding: SeedOptions::default(),
             skeleton: SkeletonOptions::default(),
@@ -145,6 +153,9 @@ impl AlignOptions {
         }
         if !(self.trim > 0.0 && self.trim <= 1.0) {
             return bad("trim must be in (0, 1]");
+        }
+        if !(self.score_trim > 0.0 && self.score_trim <= 1.0) {
+            return bad("score_trim must be in (0, 1]");
         }
         if !(self.degenerate_ratio.is_finite() && self.degenerate_ratio >= 0.0) {
             return bad("degenerate_ratio must be finite and non-negative");
