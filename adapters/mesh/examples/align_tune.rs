@@ -28,8 +28,8 @@ use std::time::Instant;
 
 use bfg::SplitMix64;
 use bfg_mesh::align::{
-    align, align_candidates, closest_distances, icp, kabsch, principal_axes_align, transform_mesh, AlignOptions, Prepared, Refinement,
-    Transform,
+    align, align_candidates, closest_distances, icp, kabsch, principal_axes_align, transform_mesh,
+    AlignOptions, Prepared, Refinement, Transform,
 };
 use bfg_mesh::{read_mesh, ReadOptions, TriMesh};
 use rayon::prelude::*;
@@ -149,7 +149,10 @@ impl Method {
         match self {
             Method::Bfg(l, _) => l.clone(),
             Method::Cands(l, _, oracle) => {
-                format!("{l} [all refined, {}]", if *oracle { "oracle pick" } else { "score pick" })
+                format!(
+                    "{l} [all refined, {}]",
+                    if *oracle { "oracle pick" } else { "score pick" }
+                )
             }
             Method::Pca(_) => "peer: principal axes + ICP".into(),
             Method::Icp(_) => "peer: ICP from the initial pose".into(),
@@ -169,8 +172,20 @@ fn set(o: &mut AlignOptions, key: &str, value: Option<&str>) -> bool {
     let Some(v) = value else {
         return matches!(
             key,
-            "hyp" | "refine" | "samples" | "trim" | "strim" | "sym" | "screen" | "iters" | "ratio"
-                | "fallback" | "pca" | "icp_samples" | "ficp" | "inlier"
+            "hyp"
+                | "refine"
+                | "samples"
+                | "trim"
+                | "strim"
+                | "sym"
+                | "screen"
+                | "iters"
+                | "ratio"
+                | "fallback"
+                | "pca"
+                | "icp_samples"
+                | "ficp"
+                | "inlier"
         );
     };
     let f = || v.parse::<f64>().expect("number");
@@ -250,7 +265,10 @@ fn main() {
 
     let mut methods: Vec<Method> = Vec::new();
     // The grid: the product of every option key given (the defaults otherwise).
-    let keys: Vec<&String> = grid.keys().filter(|k| set(&mut AlignOptions::default(), k, None)).collect();
+    let keys: Vec<&String> = grid
+        .keys()
+        .filter(|k| set(&mut AlignOptions::default(), k, None))
+        .collect();
     let mut settings: Vec<(String, AlignOptions)> = vec![(String::new(), AlignOptions::default())];
     for k in keys {
         let mut next = Vec::new();
@@ -264,7 +282,11 @@ fn main() {
         settings = next;
     }
     for (label, o) in settings {
-        let label = if label.is_empty() { "default".to_string() } else { label.trim_end().to_string() };
+        let label = if label.is_empty() {
+            "default".to_string()
+        } else {
+            label.trim_end().to_string()
+        };
         if cands {
             methods.push(Method::Cands(label.clone(), o.clone(), false));
             methods.push(Method::Cands(label.clone(), o.clone(), true));
@@ -536,7 +558,9 @@ fn dump(
                     let n = ((v.len() as f64 * q).ceil() as usize).max(1);
                     v[..n].iter().sum::<f64>() / n as f64
                 };
-                let inl = |v: &[f64], r: f64| v.iter().filter(|&&x| x <= r).count() as f64 / v.len() as f64;
+                let inl = |v: &[f64], r: f64| {
+                    v.iter().filter(|&&x| x <= r).count() as f64 / v.len() as f64
+                };
                 // Normal agreement of the inliers.
                 let (sn, tn) = (s.sample_normals(), t.sample_normals());
                 let mut nagree = 0.0;
@@ -559,7 +583,12 @@ fn dump(
                         .features()
                         .iter()
                         .filter(|g| g.kind == fs.kind)
-                        .map(|g| ((x[0] - g.position[0]).powi(2) + (x[1] - g.position[1]).powi(2) + (x[2] - g.position[2]).powi(2)).sqrt())
+                        .map(|g| {
+                            ((x[0] - g.position[0]).powi(2)
+                                + (x[1] - g.position[1]).powi(2)
+                                + (x[2] - g.position[2]).powi(2))
+                            .sqrt()
+                        })
                         .fold(f64::INFINITY, f64::min);
                     if best.is_finite() {
                         fr += best / diag;

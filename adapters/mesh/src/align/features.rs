@@ -255,3 +255,79 @@ mod tests {
         assert_eq!(d[0], 0.0);
     }
 }
+
+#[cfg(test)]
+mod shape_tests {
+    use super::*;
+    use bfg::{Bfg, Csr, SkeletonOptions};
+
+    fn skeleton(n: usize, edges: &[(usize, usize)], pos: &[[f64; 3]]) -> Skeleton {
+        let g = Csr::from_edges(n, edges.iter().copied()).unwrap();
+        let b = Bfg::new(&g, &[0]).unwrap();
+        let opts = SkeletonOptions {
+            iterations: 0,
+            ..Default::default()
+        };
+        Skeleton::new(&b, pos, &opts)
+    }
+
+    #[test]
+    fn a_path_gets_its_middle_pipe() {
+        // 0-1-2-3-4 on the x axis, seeded at 0: caps 0 and 4, pipe 2 in the middle.
+        let pos: Vec<[f64; 3]> = (0..5).map(|i| [i as f64, 0.0, 0.0]).collect();
+        let sk = skeleton(5, &[(0, 1), (1, 2), (2, 3), (3, 4)], &pos);
+        let fs = feature_set(&sk, &[1; 5], [2.0, 0.0, 0.0]);
+        assert_eq!(fs.shape, SkeletonShape::Path);
+        let got: Vec<(u32, FeatureKind)> = fs.features.iter().map(|f| (f.node, f.kind)).collect();
+        assert_eq!(
+            got,
+            vec![
+                (0, FeatureKind::Cap),
+                (2, FeatureKind::Pipe),
+                (4, FeatureKind::Cap)
+            ]
+        );
+        // gd(0, 4) = 4, gd(0, 2) = 2, gd(2, 4) = 2; agd = (3, 2, 3).
+        // dist(0, 4) = 4 + 4 + 0; dist(0, 2) = 2 + 2 + 1.
+        assert_eq!(fs.dist[2], 8.0);
+        assert_eq!(fs.dist[1], 5.0);
+    }
+
+    #[test]
+    fn a_cycle_is_cut_at_its_farthest_node() {
+        // A ring of 6 seeded at 0 gives 6 pipe fronts: {0}, {1}, {5}, {2}, {4}, {3}.
+        let pos = [
+            [1.0, 0.0, 0.0],
+            [0.5, 0.8, 0.0],
+            [-0.5, 0.8, 0.0],
+            [-3.0, 0.0, 0.0], // vertex 3 = front 5, farthest from the centroid
+            [-0.5, -0.8, 0.0],
+            [0.5, -0.9, 0.0], // vertex 5 = front 2
+        ];
+        let sk = skeleton(6, &[(0, 1), (1, 2), (2, 3), (3, 4), (4, 5), (5, 0)], &pos);
+        assert!(sk.kinds().iter().all(|&k| k == FrontKind::Pipe));
+        let fs = feature_set(&sk, &[1; 6], [0.0; 3]);
+        assert_eq!(fs.shape, SkeletonShape::Cycle);
+        // Front 5 (vertex 3) is the farthest; of its neighbours, fronts 3
+        // (vertex 2, at 0.943) and 4 (vertex 4, at 0.943): a tie, to front 3.
+        // The ends are 3 and 5; the walk from 3 goes the long way round:
+        // 3, 1, 0, 2, 4, 5; its middle (index 3) is front 2.
+        let got: Vec<(u32, FeatureKind)> = fs.features.iter().map(|f| (f.node, f.kind)).collect();
+        assert_eq!(
+            got,
+            vec![
+                (2, FeatureKind::Pipe),
+                (3, FeatureKind::Cap),
+                (5, FeatureKind::Cap)
+            ]
+        );
+    }
+
+    #[test]
+    fn a_single_node_has_no_features() {
+        let sk = skeleton(1, &[], &[[0.0; 3]]);
+        let fs = feature_set(&sk, &[1], [0.0; 3]);
+        assert_eq!(fs.shape, SkeletonShape::Single);
+        assert!(fs.features.is_empty());
+    }
+}

@@ -4,6 +4,8 @@
 use nalgebra::{Matrix3, Vector3};
 
 use super::error::AlignError;
+#[cfg(test)]
+use super::transform::det3;
 use super::transform::Transform;
 
 /// The transform minimising `Σ ‖T src[i] − dst[i]‖²` over rotations (and,
@@ -161,4 +163,123 @@ pub fn spread(points: &[[f64; 3]]) -> [f64; 3] {
         .collect();
     ev.sort_by(|a, b| b.total_cmp(a));
     [ev[0], ev[1], ev[2]]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rot_z(a: f64) -> [[f64; 3]; 3] {
+        let (s, c) = a.sin_cos();
+        [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]
+    }
+
+    fn mul(r: &[[f64; 3]; 3], p: [f64; 3]) -> [f64; 3] {
+        [0, 1, 2].map(|i| r[i][0] * p[0] + r[i][1] * p[1] + r[i][2] * p[2])
+    }
+
+    const PTS: [[f64; 3]; 5] = [
+        [0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [0.0, 2.0, 0.0],
+        [0.0, 0.0, 3.0],
+        [1.0, 1.0, 1.0],
+    ];
+
+    #[test]
+    fn recovers_a_known_rotation_and_translation() {
+        // 30° about z: cos = √3/2, sin = 1/2; then t = (1, −2, 0.5).
+        let r = rot_z(std::f64::consts::PI / 6.0);
+        let dst: Vec<[f64; 3]> = PTS
+            .iter()
+            .map(|&p| {
+                let q = mul(&r, p);
+                [q[0] + 1.0, q[1] - 2.0, q[2] + 0.5]
+            })
+            .collect();
+        let (t, repaired) = kabsch(&PTS, &dst, false).unwrap();
+        assert!(!repaired);
+        let l = t.linear();
+        let h = 3f64.sqrt() / 2.0;
+        let want = [[h, -0.5, 0.0], [0.5, h, 0.0], [0.0, 0.0, 1.0]];
+        for i in 0..3 {
+            for j in 0..3 {
+                assert!((l[i][j] - want[i][j]).abs() < 1e-14, "{l:?}");
+            }
+        }
+        let tr = t.translation_part();
+        assert!(
+            (tr[0] - 1.0).abs() < 1e-14
+                && (tr[1] + 2.0).abs() < 1e-14
+                && (tr[2] - 0.5).abs() < 1e-14
+        );
+    }
+
+    #[test]
+    fn a_mirror_image_is_repaired_and_reported() {
+        // dst = src mirrored in the plane z = 0: the best orthogonal map is
+        // the reflection diag(1, 1, −1). H = diag(2, 8, −0.5) has singular
+        // values 8, 2, 0.5; the repair flips the vector of 0.5 (z), which
+        // gives the identity rotation.
+        let src = [
+            [1.0, 0.0, 0.0],
+            [-1.0, 0.0, 0.0],
+            [0.0, 2.0, 0.0],
+            [0.0, -2.0, 0.0],
+            [0.0, 0.0, 0.5],
+            [0.0, 0.0, -0.5],
+        ];
+        let dst: Vec<[f64; 3]> = src.iter().map(|p| [p[0], p[1], -p[2]]).collect();
+        let (t, repaired) = kabsch(&src, &dst, false).unwrap();
+        assert!(repaired);
+        // A proper rotation: determinant +1, and here the identity (the
+        // z axis has the smallest singular value, 0.5, and is the one flipped).
+        assert!((det3(&t.linear()) - 1.0).abs() < 1e-14);
+        assert!(t.max_abs_difference(&Transform::identity()) < 1e-14);
+    }
+
+    #[test]
+    fn umeyama_scale() {
+        let dst: Vec<[f64; 3]> = PTS.iter().map(|p| p.map(|x| 2.5 * x)).collect();
+        let (t, _) = kabsch(&PTS, &dst, true).unwrap();
+        assert!((t.scale() - 2.5).abs() < 1e-13);
+        let (t1, _) = kabsch(&PTS, &dst, false).unwrap();
+        assert!((t1.scale() - 1.0).abs() < 1e-13);
+    }
+
+    #[test]
+    fn one_pair_is_a_translation_and_bad_input_errs() {
+        let (t, r) = kabsch(&[[1.0, 2.0, 3.0]], &[[0.0, 0.0, 0.0]], false).unwrap();
+        assert!(!r);
+        assert_eq!(t.apply([1.0, 2.0, 3.0]), [0.0, 0.0, 0.0]);
+        assert_eq!(kabsch(&[], &[], false), Err(AlignError::TooFewPoints));
+        assert_eq!(
+            kabsch(&[[0.0; 3]], &[], false),
+            Err(AlignError::LengthMismatch {
+                source: 1,
+                target: 0
+            })
+        );
+        assert_eq!(
+            kabsch(&[[f64::NAN, 0.0, 0.0]], &[[0.0; 3]], false),
+            Err(AlignError::NonFinite)
+        );
+        assert_eq!(
+            kabsch(&[[f64::INFINITY, 0.0, 0.0]], &[[0.0; 3]], true),
+            Err(AlignError::NonFinite)
+        );
+    }
+
+    #[test]
+    fn spread_of_a_plane_and_a_point() {
+        let s = spread(&[
+            [0.0, 0.0, 0.0],
+            [2.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [2.0, 1.0, 0.0],
+        ]);
+        // Centred: (±1, ±½, 0): σ₁² = 4 · 1, σ₂² = 4 · ¼, σ₃ = 0.
+        assert!((s[0] - 2.0).abs() < 1e-12 && (s[1] - 1.0).abs() < 1e-12 && s[2].abs() < 1e-7);
+        assert_eq!(spread(&[[1.0, 2.0, 3.0]]), [0.0; 3]);
+    }
 }

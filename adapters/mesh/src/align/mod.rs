@@ -39,8 +39,8 @@ mod transform;
 mod types;
 
 pub use error::AlignError;
-pub use kabsch::{kabsch, spread};
 pub use icp::closest_distances;
+pub use kabsch::{kabsch, spread};
 pub use pipeline::{align, align_candidates, icp, principal_axes_align};
 pub use prepared::Prepared;
 pub use transform::{transform_mesh, try_transform_mesh, Transform};

@@ -10,6 +10,11 @@ use super::prepared::Prepared;
 use super::transform::Transform;
 use super::types::{AlignOptions, AlignPath, Alignment, Refinement, SkeletonShape};
 
+/// A later candidate must beat the best score so far by more than this (in
+/// units of the target diagonal): exact pairs score about 1e-17 whichever
+/// pose wins, and the earlier (feature, lowest dRMS) candidate keeps them.
+const SCORE_MARGIN: f64 = 1e-12;
+
 /// Aligns `source` onto `target`: the returned transform maps source
 /// coordinates to target coordinates.
 ///
@@ -76,7 +81,10 @@ pub fn align(
             c.t = t;
             c.repaired |= r;
             let s = score(source, target, &c.t, opts, stride);
-            if best.as_ref().is_none_or(|(bs, _)| s.total_cmp(bs).is_lt()) {
+            if best
+                .as_ref()
+                .is_none_or(|(bs, _)| s < bs - SCORE_MARGIN || bs.is_nan())
+            {
                 best = Some((s, c));
             }
         }

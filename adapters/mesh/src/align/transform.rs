@@ -206,3 +206,53 @@ pub fn try_transform_mesh(mesh: &TriMesh, t: &Transform) -> Result<TriMesh, Alig
 pub fn transform_mesh(mesh: &TriMesh, t: &Transform) -> TriMesh {
     try_transform_mesh(mesh, t).unwrap_or_else(|_| mesh.clone())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const QUARTER_Z: [[f64; 3]; 3] = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]];
+    const QUARTER_X: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]];
+
+    #[test]
+    fn compose_applies_self_first() {
+        let a = Transform::from_parts(QUARTER_Z, [1.0, 0.0, 0.0]);
+        let b = Transform::from_parts(QUARTER_X, [0.0, 0.0, 2.0]);
+        let p = [1.0, 2.0, 3.0];
+        // a: (1,2,3) → (−2,1,3) + (1,0,0) = (−1,1,3); b: (−1,−3,1) + (0,0,2) = (−1,−3,3).
+        assert_eq!(a.apply(p), [-1.0, 1.0, 3.0]);
+        assert_eq!(a.compose(&b).apply(p), [-1.0, -3.0, 3.0]);
+        assert_eq!(b.apply(a.apply(p)), [-1.0, -3.0, 3.0]);
+    }
+
+    #[test]
+    fn inverse_undoes_a_similarity() {
+        let s = QUARTER_Z.map(|r| r.map(|x| 2.0 * x));
+        let a = Transform::from_parts(s, [1.0, -2.0, 4.0]);
+        let inv = a.inverse();
+        // (2R)⁻¹ = Rᵀ/2, t' = −Rᵀ t / 2 = −(−2, −1, 4)/2 = (1, 0.5, −2).
+        assert_eq!(
+            inv.linear(),
+            [[0.0, 0.5, 0.0], [-0.5, 0.0, 0.0], [0.0, 0.0, 0.5]]
+        );
+        assert_eq!(inv.translation_part(), [1.0, 0.5, -2.0]);
+        assert_eq!(a.compose(&inv), Transform::identity());
+        assert_eq!((a.scale() - 2.0).abs() < 1e-15, true);
+    }
+
+    #[test]
+    fn row_major_round_trip_and_identity() {
+        let a = Transform::from_parts(QUARTER_X, [5.0, 6.0, 7.0]);
+        let v = a.row_major();
+        assert_eq!(v[3], 5.0);
+        assert_eq!(v[12..], [0.0, 0.0, 0.0, 1.0]);
+        assert_eq!(Transform::from_row_major(v), a);
+        assert_eq!(
+            Transform::identity().apply([1.0, 2.0, 3.0]),
+            [1.0, 2.0, 3.0]
+        );
+        assert!(!Transform::from_parts([[0.0; 3]; 3], [0.0; 3])
+            .inverse()
+            .is_finite());
+    }
+}
