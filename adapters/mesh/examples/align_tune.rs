@@ -10,13 +10,22 @@
 //!
 //! ```sh
 //! cargo run --release -p bfg-mesh --features align --example align_tune -- \
-//!     [PSB_DIR] [hyp=1,3,5,8] [refine=none,p2p,p2plane] [samples=2000] [trim=0.8] \
-//!     [screen=5] [iters=30] [ratio=1e-3] [fallback=1] [condition=3] [ids=even|odd|all] \
-//!     [classes=Human,Ant] [literal] [peers]
+//!     [PSB_DIR] [KEY=V1,V2,...]... [condition=3] [ids=even|odd|all] \
+//!     [classes=Human,Ant] [literal] [peers] [cands]
 //! ```
 //!
-//! `PSB_DIR` defaults to `$BFG_PSB`, then `../shared/data/psb`. Every
-//! `key=list` multiplies the grid; `literal` adds the dissertation's method,
+//! KEY is an option of `AlignOptions`: `hyp` (hypotheses), `refine`
+//! (none, p2p, p2plane), `samples`, `icp_samples`, `pca` (pca_candidates),
+//! `trim`, `strim` (score_trim), `sym` (symmetric_score, 0/1), `screen`
+//! (screen_iterations), `iters` (icp_iterations), `ratio`
+//! (degenerate_ratio), `fallback` (detect_degenerate, 0/1), `ficp`
+//! (feature_icp, 0/1), `inlier`; the grid is the product of the lists, the
+//! defaults fill the rest. `cands` adds, per setting, the choice among all
+//! fully refined candidates by score and by landmark error (an oracle pick,
+//! for diagnosis). `ALIGN_DUMP=file.csv` writes per-candidate measures of
+//! the first setting.
+//!
+//! `PSB_DIR` defaults to `$BFG_PSB`, then `../shared/data/psb`. `literal` adds the dissertation's method,
 //! `peers` the principal-axes + ICP and ICP-alone comparators and the
 //! landmark oracle. Output: one row per setting, mean landmark error per
 //! class and over the classes (mean of class means), and milliseconds per
@@ -313,7 +322,8 @@ fn main() {
     let mut jobs: Vec<(usize, usize)> = Vec::new();
     for i in 0..cases.len() {
         for j in 0..cases.len() {
-            if cases[i].class == cases[j].class {
+            // Condition (i) compares a mesh with itself only.
+            if cases[i].class == cases[j].class && (condition != 1 || i == j) {
                 jobs.push((i, j));
             }
         }

@@ -65,12 +65,12 @@ pub struct AlignOptions {
     /// chosen and refined to the end (default 5).
     pub screen_iterations: usize,
     /// Source samples used per surface-ICP iteration and per screening
-    /// score (every k-th sample; default 500); the final quality figures
+    /// score (every k-th sample; default 250); the final quality figures
     /// use all samples.
     pub icp_samples: usize,
     /// Principal-axes poses (the best of the 24 by mean closest-point
     /// distance) that always compete with the feature hypotheses; 0 = only
-    /// when the features are degenerate (then 1). Default 1.
+    /// when the features are degenerate (then 1). Default 3.
     pub pca_candidates: usize,
     /// Fraction of closest-point pairs kept (the nearest ones) by the
     /// trimmed surface ICP; in `(0, 1]`, default 0.8.
@@ -104,8 +104,8 @@ impl Default for AlignOptions {
             degenerate_ratio: 1e-3,
             icp_iterations: 30,
             screen_iterations: 5,
-            icp_samples: 500,
-            pca_candidates: 1,
+            icp_samples: 250,
+            pca_candidates: 3,
             trim: 0.8,
             score_trim: 1.0,
             symmetric_score: true,
