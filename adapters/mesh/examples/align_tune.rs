@@ -491,8 +491,8 @@ fn load(dir: &Path, classes: &[String], ids: &str, condition: u64) -> Vec<Case> 
         };
         let id: u64 = id.trim().parse().expect("id");
         let keep = match ids {
-            "even" => id % 2 == 0,
-            "odd" => id % 2 == 1,
+            "even" => id.is_multiple_of(2),
+            "odd" => !id.is_multiple_of(2),
             _ => true,
         };
         if let Some(c) = classes.iter().position(|c| c == class.trim()) {

@@ -4,7 +4,7 @@
 
 use super::correspond::{hypotheses, Side};
 use super::icp::feature_icp;
-use super::kabsch::{kabsch, spread};
+use super::kabsch::{collinear, coplanar, kabsch, spread};
 use super::pca::best_axis_transforms;
 use super::prepared::Prepared;
 use super::transform::Transform;
@@ -59,11 +59,11 @@ pub(crate) fn candidates(
             .collect();
         if opts.detect_degenerate {
             let s = spread(&a);
-            if !(s[1] > opts.degenerate_ratio * s[0]) {
+            if collinear(s, opts.degenerate_ratio) {
                 need_fallback = true;
                 continue;
             }
-            if !(s[2] > opts.degenerate_ratio * s[0]) {
+            if coplanar(s, opts.degenerate_ratio) {
                 need_fallback = true;
             }
         }

@@ -209,7 +209,7 @@ fn walk_path(sk: &Skeleton, start: u32, end: Option<u32>) -> Vec<u32> {
             .neighbors(cur as usize)
             .iter()
             .copied()
-            .find(|&v| v != prev && !(cur == start && Some(v) == end) && !(v == start));
+            .find(|&v| v != prev && !(cur == start && Some(v) == end) && v != start);
         match next {
             Some(v) if walk.len() <= sk.node_count() => {
                 walk.push(v);

@@ -5,7 +5,7 @@
 use bfg::vec3::{cross, dist2, dot, sub};
 use nalgebra::{Matrix6, Vector6};
 
-use super::kabsch::{kabsch, spread};
+use super::kabsch::{collinear, kabsch, spread};
 use super::prepared::Prepared;
 use super::transform::Transform;
 use super::types::{AlignOptions, Refinement};
@@ -53,7 +53,7 @@ pub(crate) fn feature_icp(
             }
         }
         let s = spread(&a);
-        if a.len() < 3 || !(s[1] > opts.degenerate_ratio * s[0]) {
+        if a.len() < 3 || collinear(s, opts.degenerate_ratio) {
             break;
         }
         let Ok((next, r)) = kabsch(&a, &b, opts.scale) else {

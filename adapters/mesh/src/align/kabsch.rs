@@ -135,6 +135,24 @@ pub(crate) fn centroid(points: &[[f64; 3]]) -> [f64; 3] {
     c.map(|x| x / n)
 }
 
+/// Whether `σ₂/σ₁` of a [`spread`] is below `ratio` (or undefined: every
+/// point the same, or NaN): the points are (nearly) collinear.
+pub(crate) fn collinear(s: [f64; 3], ratio: f64) -> bool {
+    !matches!(
+        s[1].partial_cmp(&(ratio * s[0])),
+        Some(std::cmp::Ordering::Greater)
+    )
+}
+
+/// Whether `σ₃/σ₁` of a [`spread`] is below `ratio` (or undefined): the
+/// points are (nearly) coplanar.
+pub(crate) fn coplanar(s: [f64; 3], ratio: f64) -> bool {
+    !matches!(
+        s[2].partial_cmp(&(ratio * s[0])),
+        Some(std::cmp::Ordering::Greater)
+    )
+}
+
 /// The singular values `σ₁ ≥ σ₂ ≥ σ₃` of the n×3 matrix of the centred
 /// points (square roots of the eigenvalues of their scatter matrix): a
 /// collinear set has `σ₂ ≈ 0`, a coplanar one `σ₃ ≈ 0`. Zeros for fewer

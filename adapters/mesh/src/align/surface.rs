@@ -28,7 +28,7 @@ pub(crate) struct Surface {
 }
 
 /// Seed of the barycentric draws (any fixed value; documented).
-const SAMPLE_SEED: u64 = 0xB4_6A11_67;
+const SAMPLE_SEED: u64 = 0xB46A_1167;
 
 impl Surface {
     /// `n` samples: sample `k` lies on the face whose cumulative-area

@@ -237,7 +237,7 @@ mod tests {
         );
         assert_eq!(inv.translation_part(), [1.0, 0.5, -2.0]);
         assert_eq!(a.compose(&inv), Transform::identity());
-        assert_eq!((a.scale() - 2.0).abs() < 1e-15, true);
+        assert!((a.scale() - 2.0).abs() < 1e-15);
     }
 
     #[test]
