@@ -107,11 +107,40 @@ fn trimmed(mut pairs: Vec<(f64, usize, usize)>, trim: f64) -> Vec<(f64, usize, u
     pairs
 }
 
-/// The selection score of a pose: the trimmed mean closest-point distance
-/// (the nearest `⌈trim · n⌉` of every `stride`-th sample) from the moved
-/// source samples to the target samples, and with `symmetric` averaged with
-/// the same from the target samples to the source samples moved back,
-/// divided by the target diagonal.
+/// The sum of the closest-point distances of every `stride`-th source
+/// sample (moved by `t`) to the target samples, added in sample order, and
+/// the number of samples; `None` as soon as the sum exceeds `bound` (the
+/// distances are non-negative, so the whole sum would too).
+fn bounded_sum(
+    src: &Prepared,
+    tgt: &Prepared,
+    t: &Transform,
+    stride: usize,
+    bound: f64,
+) -> Option<(f64, usize)> {
+    let pts = &src.surface.points;
+    let mut s = 0.0;
+    let mut n = 0;
+    for i in (0..pts.len()).step_by(stride.max(1)) {
+        s += tgt.surface.nearest(&t.apply(pts[i])).0.sqrt();
+        n += 1;
+        if s > bound {
+            return None;
+        }
+    }
+    Some((s, n))
+}
+
+/// Number of samples [`bounded_sum`] visits.
+fn strided(src: &Prepared, stride: usize) -> usize {
+    src.surface.points.len().div_ceil(stride.max(1))
+}
+
+/// The selection score of a pose: the mean closest-point distance from the
+/// moved source samples (every `stride`-th) to the target samples —
+/// trimmed to the nearest `⌈score_trim · n⌉` when `score_trim < 1` — and
+/// with `symmetric` averaged with the same from the target samples to the
+/// source samples moved back, divided by the target diagonal.
 pub(crate) fn score(
     src: &Prepared,
     tgt: &Prepared,
@@ -119,22 +148,63 @@ pub(crate) fn score(
     opts: &AlignOptions,
     stride: usize,
 ) -> f64 {
-    let one = |a: &Prepared, b: &Prepared, t: &Transform| {
-        let pairs = trimmed(closest(a, b, t, stride), opts.score_trim);
-        let n = pairs.len().max(1) as f64;
-        pairs.iter().map(|p| p.0.sqrt()).sum::<f64>() / n
-    };
-    let mut s = one(src, tgt, t);
-    if opts.symmetric_score {
-        s = 0.5 * (s + one(tgt, src, &t.inverse()));
-    }
-    s / tgt.diagonal.max(f64::MIN_POSITIVE)
+    score_below(src, tgt, t, opts, stride, f64::INFINITY).unwrap_or(f64::INFINITY)
 }
 
-/// Mean closest-point distance (untrimmed) of every `stride`-th sample.
-pub(crate) fn mean_distance(src: &Prepared, tgt: &Prepared, t: &Transform, stride: usize) -> f64 {
-    let pairs = closest(src, tgt, t, stride);
-    pairs.iter().map(|p| p.0.sqrt()).sum::<f64>() / pairs.len().max(1) as f64
+/// [`score`], or `None` as soon as it is certain to exceed `bound` (only
+/// untrimmed scores stop early; a trimmed one is computed in full). The
+/// value, when returned, is the same bits as [`score`]'s.
+pub(crate) fn score_below(
+    src: &Prepared,
+    tgt: &Prepared,
+    t: &Transform,
+    opts: &AlignOptions,
+    stride: usize,
+    bound: f64,
+) -> Option<f64> {
+    let diag = tgt.diagonal.max(f64::MIN_POSITIVE);
+    if opts.score_trim < 1.0 {
+        let one = |a: &Prepared, b: &Prepared, t: &Transform| {
+            let pairs = trimmed(closest(a, b, t, stride), opts.score_trim);
+            let n = pairs.len().max(1) as f64;
+            pairs.iter().map(|p| p.0.sqrt()).sum::<f64>() / n
+        };
+        let mut s = one(src, tgt, t);
+        if opts.symmetric_score {
+            s = 0.5 * (s + one(tgt, src, &t.inverse()));
+        }
+        return Some(s / diag);
+    }
+    let half = if opts.symmetric_score { 2.0 } else { 1.0 };
+    let nf = strided(src, stride) as f64;
+    let (sf, _) = bounded_sum(src, tgt, t, stride, half * bound * diag * nf)?;
+    let mf = sf / nf.max(1.0);
+    if !opts.symmetric_score {
+        return Some(mf / diag);
+    }
+    let nb = strided(tgt, stride) as f64;
+    let (sb, _) = bounded_sum(
+        tgt,
+        src,
+        &t.inverse(),
+        stride,
+        (2.0 * bound * diag - mf) * nb,
+    )?;
+    let mb = sb / nb.max(1.0);
+    Some(0.5 * (mf + mb) / diag)
+}
+
+/// Mean closest-point distance (untrimmed) of every `stride`-th sample, or
+/// `None` once it is certain to exceed `bound`.
+pub(crate) fn mean_distance_below(
+    src: &Prepared,
+    tgt: &Prepared,
+    t: &Transform,
+    stride: usize,
+    bound: f64,
+) -> Option<f64> {
+    let n = strided(src, stride) as f64;
+    bounded_sum(src, tgt, t, stride, bound * n).map(|(s, _)| s / n.max(1.0))
 }
 
 /// RMSE and inlier fraction of all source samples under `t`.

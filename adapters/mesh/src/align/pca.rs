@@ -1,7 +1,7 @@
 //! The principal-axes initial pose: the 24 proper axis/sign choices
 //! (docs/alignment.md#fallback).
 
-use super::icp::mean_distance;
+use super::icp::mean_distance_below;
 use super::prepared::Prepared;
 use super::transform::{det3, Transform};
 
@@ -94,12 +94,27 @@ pub(crate) fn best_axis_transforms(
         return Vec::new();
     }
     let stride = src.surface.points.len().div_ceil(PCA_SCORE_SAMPLES).max(1);
-    let mut all: Vec<(f64, Transform)> = axis_transforms(src, tgt, scale)
-        .into_iter()
-        .map(|t| (mean_distance(src, tgt, &t, stride), t))
-        .collect();
-    all.sort_by(|a, b| a.0.total_cmp(&b.0));
-    all.into_iter().take(keep).map(|x| x.1).collect()
+    // The `keep` best so far, best first; a pose stops being scored as soon
+    // as it cannot enter them (exact: the same list as scoring all 24).
+    let mut best: Vec<(f64, Transform)> = Vec::with_capacity(keep + 1);
+    for t in axis_transforms(src, tgt, scale) {
+        let bound = if best.len() == keep {
+            best[keep - 1].0
+        } else {
+            f64::INFINITY
+        };
+        let Some(d) = mean_distance_below(src, tgt, &t, stride, bound) else {
+            continue;
+        };
+        // After every equal one (ties: the first in order).
+        let at = best
+            .iter()
+            .position(|b| d.total_cmp(&b.0).is_lt())
+            .unwrap_or(best.len());
+        best.insert(at, (d, t));
+        best.truncate(keep);
+    }
+    best.into_iter().map(|x| x.1).collect()
 }
 
 #[cfg(test)]

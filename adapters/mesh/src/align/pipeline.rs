@@ -4,7 +4,7 @@
 
 use super::candidates::{candidates, Candidate};
 use super::error::AlignError;
-use super::icp::{fit_quality, score, surface_icp};
+use super::icp::{fit_quality, score, score_below, surface_icp};
 use super::pca::best_axis_transform;
 use super::prepared::Prepared;
 use super::transform::Transform;
@@ -80,12 +80,17 @@ pub fn align(
             );
             c.t = t;
             c.repaired |= r;
-            let s = score(source, target, &c.t, opts, stride);
-            if best
-                .as_ref()
-                .is_none_or(|(bs, _)| s < bs - SCORE_MARGIN || bs.is_nan())
-            {
-                best = Some((s, c));
+            // A candidate must beat the best by the margin; its score stops
+            // early once it cannot (the winner is the same as scoring all).
+            // (A NaN best, which only a NaN pose could give, is replaced.)
+            let bound = match &best {
+                Some((bs, _)) if !bs.is_nan() => bs - SCORE_MARGIN,
+                _ => f64::INFINITY,
+            };
+            if let Some(s) = score_below(source, target, &c.t, opts, stride, bound) {
+                if bound == f64::INFINITY || s < bound {
+                    best = Some((s, c));
+                }
             }
         }
         best.map(|b| b.1).unwrap_or_else(unreachable_candidate)
