@@ -20,7 +20,7 @@ const SCORE_MARGIN: f64 = 1e-12;
 ///
 /// 1. Algorithm 5 on the Eq. 7.4 feature distances gives the
 ///    [`AlignOptions::hypotheses`] correspondences of lowest dRMS.
-/// 2. Each is fitted by [`kabsch`] (reflections repaired) and, with
+/// 2. Each is fitted by [`kabsch`](crate::align::kabsch) (reflections repaired) and, with
 ///    [`AlignOptions::feature_icp`], refined by ICP between the features.
 ///    With [`AlignOptions::detect_degenerate`], a correspondence whose
 ///    centred source points have `σ₂/σ₁` below
