@@ -19,7 +19,7 @@
 //! `trim`, `strim` (score_trim), `sym` (symmetric_score, 0/1), `screen`
 //! (screen_iterations), `iters` (icp_iterations), `ratio`
 //! (degenerate_ratio), `fallback` (detect_degenerate, 0/1), `ficp`
-//! (feature_icp, 0/1), `inlier`; the grid is the product of the lists, the
+//! (feature_icp, 0/1), `symicp` (symmetric_icp, 0/1), `inlier`; the grid is the product of the lists, the
 //! defaults fill the rest. `cands` adds, per setting, the choice among all
 //! fully refined candidates by score and by landmark error (an oracle pick,
 //! for diagnosis). `ALIGN_DUMP=file.csv` writes per-candidate measures of
@@ -195,6 +195,7 @@ fn set(o: &mut AlignOptions, key: &str, value: Option<&str>) -> bool {
                 | "icp_samples"
                 | "ficp"
                 | "inlier"
+                | "symicp"
         );
     };
     let f = || v.parse::<f64>().expect("number");
@@ -220,6 +221,7 @@ fn set(o: &mut AlignOptions, key: &str, value: Option<&str>) -> bool {
         "icp_samples" => o.icp_samples = u(),
         "ficp" => o.feature_icp = v == "1",
         "inlier" => o.inlier_distance = f(),
+        "symicp" => o.symmetric_icp = v == "1",
         _ => return false,
     }
     true
@@ -322,8 +324,8 @@ fn main() {
     let mut jobs: Vec<(usize, usize)> = Vec::new();
     for i in 0..cases.len() {
         for j in 0..cases.len() {
-            // Condition (i) compares a mesh with itself only.
-            if cases[i].class == cases[j].class && (condition != 1 || i == j) {
+            // Conditions (i) and (ii) compare a mesh with itself only.
+            if cases[i].class == cases[j].class && (condition == 3 || i == j) {
                 jobs.push((i, j));
             }
         }

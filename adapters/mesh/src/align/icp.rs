@@ -244,14 +244,28 @@ pub(crate) fn surface_icp(
     if kind == Refinement::None || !cur.is_finite() {
         return (cur, false);
     }
-    let sp = &src.surface.points;
-    let tp = &tgt.surface.points;
-    let tn = &tgt.surface.normals;
+    let (sp, sn) = (&src.surface.points, &src.surface.normals);
+    let (tp, tn) = (&tgt.surface.points, &tgt.surface.normals);
     let mut prev = f64::INFINITY;
     let mut prev_t = cur;
     for _ in 0..iterations {
-        let pairs = trimmed(closest(src, tgt, &cur, stride), opts.trim);
-        let rms = (pairs.iter().map(|p| p.0).sum::<f64>() / pairs.len().max(1) as f64).sqrt();
+        // Pairs (source sample, target sample, normal in target coordinates):
+        // each kept source sample with its nearest target sample and that
+        // sample's normal; with `symmetric_icp` also each kept target sample
+        // with its nearest (moved) source sample and that one's moved normal.
+        let fwd = trimmed(closest(src, tgt, &cur, stride), opts.trim);
+        let mut d2: Vec<f64> = fwd.iter().map(|p| p.0).collect();
+        let mut a: Vec<[f64; 3]> = fwd.iter().map(|p| sp[p.1]).collect();
+        let mut b: Vec<[f64; 3]> = fwd.iter().map(|p| tp[p.2]).collect();
+        let mut nrm: Vec<[f64; 3]> = fwd.iter().map(|p| tn[p.2]).collect();
+        if opts.symmetric_icp {
+            let bwd = trimmed(closest(tgt, src, &cur.inverse(), stride), opts.trim);
+            d2.extend(bwd.iter().map(|p| p.0));
+            a.extend(bwd.iter().map(|p| sp[p.2]));
+            b.extend(bwd.iter().map(|p| tp[p.1]));
+            nrm.extend(bwd.iter().map(|p| unit(cur.apply_vector(sn[p.2]))));
+        }
+        let rms = (d2.iter().sum::<f64>() / d2.len().max(1) as f64).sqrt();
         if rms > prev || rms.is_nan() {
             cur = prev_t;
             break;
@@ -261,29 +275,25 @@ pub(crate) fn surface_icp(
         }
         prev = rms;
         prev_t = cur;
-        if rms == 0.0 || pairs.len() < 3 {
+        if rms == 0.0 || a.len() < 3 {
             break;
         }
         let next = match kind {
-            Refinement::PointToPoint => {
-                let a: Vec<[f64; 3]> = pairs.iter().map(|p| sp[p.1]).collect();
-                let b: Vec<[f64; 3]> = pairs.iter().map(|p| tp[p.2]).collect();
-                match kabsch(&a, &b, opts.scale) {
-                    Ok((n, r)) => {
-                        repaired |= r;
-                        n
-                    }
-                    Err(_) => break,
+            Refinement::PointToPoint => match kabsch(&a, &b, opts.scale) {
+                Ok((n, r)) => {
+                    repaired |= r;
+                    n
                 }
-            }
+                Err(_) => break,
+            },
             Refinement::PointToPlane => {
-                let xs: Vec<[f64; 3]> = pairs.iter().map(|p| cur.apply(sp[p.1])).collect();
-                match plane_step(&xs, &pairs, tp, tn) {
+                let xs: Vec<[f64; 3]> = a.iter().map(|&p| cur.apply(p)).collect();
+                match plane_step(&xs, &b, &nrm) {
                     Some(d) => cur.compose(&d),
                     None => break,
                 }
             }
-            Refinement::None => unreachable!(),
+            Refinement::None => break,
         };
         if !next.is_finite() {
             break;
@@ -293,14 +303,19 @@ pub(crate) fn surface_icp(
     (cur, repaired)
 }
 
+/// `v / ‖v‖`, or zero for a zero vector.
+fn unit(v: [f64; 3]) -> [f64; 3] {
+    let n = dot(v, v).sqrt();
+    if n > 0.0 {
+        v.map(|x| x / n)
+    } else {
+        [0.0; 3]
+    }
+}
+
 /// One point-to-plane step: the small rotation `ω` about the centroid `c`
 /// of `xs` and translation `τ` minimising `Σ ((x − y + ω × (x − c) + τ)·n)²`.
-fn plane_step(
-    xs: &[[f64; 3]],
-    pairs: &[(f64, usize, usize)],
-    tp: &[[f64; 3]],
-    tn: &[[f64; 3]],
-) -> Option<Transform> {
+fn plane_step(xs: &[[f64; 3]], ys: &[[f64; 3]], normals: &[[f64; 3]]) -> Option<Transform> {
     let n = xs.len() as f64;
     let mut c = [0.0; 3];
     for x in xs {
@@ -310,12 +325,11 @@ fn plane_step(
     }
     let mut ata = Matrix6::<f64>::zeros();
     let mut atb = Vector6::<f64>::zeros();
-    for (x, p) in xs.iter().zip(pairs) {
-        let nrm = tn[p.2];
+    for ((x, y), &nrm) in xs.iter().zip(ys).zip(normals) {
         let r = sub(*x, c);
         let a = cross(r, nrm);
         let row = Vector6::new(a[0], a[1], a[2], nrm[0], nrm[1], nrm[2]);
-        let b = -dot(sub(*x, tp[p.2]), nrm);
+        let b = -dot(sub(*x, *y), nrm);
         ata += row * row.transpose();
         atb += row * b;
     }
