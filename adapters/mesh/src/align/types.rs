@@ -66,7 +66,7 @@ pub struct AlignOptions {
     pub screen_iterations: usize,
     /// Surface ICP matches both ways: every kept source sample to its
     /// nearest target sample and every kept target sample to its nearest
-    /// source sample, in one fit (default from measurement).
+    /// source sample, in one fit (default `true`).
     pub symmetric_icp: bool,
     /// Source samples used per surface-ICP iteration and per screening
     /// score (every k-th sample; default 250); the final quality figures
@@ -109,7 +109,7 @@ impl Default for AlignOptions {
             icp_iterations: 30,
             screen_iterations: 5,
             icp_samples: 250,
-            symmetric_icp: false,
+            symmetric_icp: true,
             pca_candidates: 3,
             trim: 0.8,
             score_trim: 1.0,
