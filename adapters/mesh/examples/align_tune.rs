@@ -11,7 +11,7 @@
 //! ```sh
 //! cargo run --release -p bfg-mesh --features align --example align_tune -- \
 //!     [PSB_DIR] [KEY=V1,V2,...]... [condition=3] [ids=even|odd|all] \
-//!     [classes=Human,Ant] [literal] [peers] [cands]
+//!     [classes=Human,Ant] [lm=noisy|clean] [literal] [peers] [cands]
 //! ```
 //!
 //! KEY is an option of `AlignOptions`: `hyp` (hypotheses), `refine`
@@ -228,16 +228,28 @@ fn set(o: &mut AlignOptions, key: &str, value: Option<&str>) -> bool {
 }
 
 /// Landmark error (Eq. 7.5) of aligning case `p` onto case `q` with `a`.
+///
+/// The target's landmarks are taken on the noisy target (`lm=noisy`, the
+/// default, as the benchmark reads the protocol) or noise-free (`lm=clean`,
+/// as the tuning tables in docs/alignment.md were measured).
 fn landmark_error(p: &Case, q: &Case, a: &Transform) -> f64 {
     let k = p.landmarks.len().min(q.landmarks.len());
+    let noisy = NOISY_LANDMARKS.load(std::sync::atomic::Ordering::Relaxed);
     let mut s = 0.0;
     for i in 0..k {
         let x = a.apply(p.x0.apply(p.original.positions()[p.landmarks[i] as usize]));
-        let y = q.x1.apply(q.original.positions()[q.landmarks[i] as usize]);
+        let y = if noisy {
+            q.target.positions()[q.landmarks[i] as usize]
+        } else {
+            q.x1.apply(q.original.positions()[q.landmarks[i] as usize])
+        };
         s += ((x[0] - y[0]).powi(2) + (x[1] - y[1]).powi(2) + (x[2] - y[2]).powi(2)).sqrt();
     }
     s / k.max(1) as f64 / q.diag
 }
+
+/// Whether landmark errors use the noisy target's landmark positions.
+static NOISY_LANDMARKS: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(true);
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -266,6 +278,10 @@ fn main() {
         grid.get(k).cloned().unwrap_or_else(|| vec![d.to_string()])
     };
     let condition: u64 = take("condition", "3")[0].parse().expect("condition");
+    NOISY_LANDMARKS.store(
+        take("lm", "noisy")[0] != "clean",
+        std::sync::atomic::Ordering::Relaxed,
+    );
     let ids = take("ids", "even")[0].clone();
     let classes: Vec<String> = grid
         .get("classes")
@@ -608,9 +624,29 @@ fn dump(
                     }
                 }
                 let fr = if fc > 0 { fr / fc as f64 } else { f64::NAN };
+                // Symmetric chamfer distance between the skeleton nodes.
+                let chamfer = |a: &[[f64; 3]], b: &[[f64; 3]], t: &Transform| {
+                    a.iter()
+                        .map(|&p| {
+                            let x = t.apply(p);
+                            b.iter()
+                                .map(|q| {
+                                    ((x[0] - q[0]).powi(2)
+                                        + (x[1] - q[1]).powi(2)
+                                        + (x[2] - q[2]).powi(2))
+                                    .sqrt()
+                                })
+                                .fold(f64::INFINITY, f64::min)
+                        })
+                        .sum::<f64>()
+                        / a.len().max(1) as f64
+                };
+                let sks = s.skeleton().positions();
+                let skt = t.skeleton().positions();
+                let skel = 0.5 * (chamfer(sks, skt, &a.transform) + chamfer(skt, sks, &inv)) / diag;
                 let _ = writeln!(
                     out,
-                    "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                    "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                     cases[i].id,
                     cases[j].id,
                     cases[i].class,
@@ -629,13 +665,14 @@ fn dump(
                     inl(&f, 0.05),
                     nagree,
                     fr,
+                    skel,
                     landmark_error(&cases[i], &cases[j], &a.transform)
                 );
             }
             out
         })
         .collect();
-    let mut text = String::from("src,tgt,class,cand,path,drms,f50,f80,f90,f100,b50,b80,b100,in01,in02,in05,nagree,feat,err\n");
+    let mut text = String::from("src,tgt,class,cand,path,drms,f50,f80,f90,f100,b50,b80,b100,in01,in02,in05,nagree,feat,skel,err\n");
     for r in rows {
         text.push_str(&r);
     }
