@@ -82,7 +82,8 @@ pub struct ComponentRun {
 pub struct Analysis {
     /// The final, distilled BFG; fronts numbered component by component.
     pub bfg: Bfg,
-    /// Distillation rounds of the final BFG, the maximum over components.
+    /// Distillation rounds of the final BFG, the maximum over components (0
+    /// for a graph without vertices, where nothing is distilled).
     pub distill_rounds: u32,
     /// One entry per connected component, in order of smallest vertex id.
     pub components: Vec<ComponentRun>,
