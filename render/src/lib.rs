@@ -31,8 +31,8 @@
 //! bitmap font of [`Image::draw_text`]), `view` ([`View`], [`Up`], the
 //! fitted orthographic projection), `raster` (the triangle rasteriser and
 //! z-buffer), `skeleton` ([`SkeletonOverlay`] and how it is drawn), and this
-//! file: [`render`], its shading and resolve passes, and
-//! [`render_segmented`].
+//! file: [`render`], its shading and resolve passes, [`render_segmented`]
+//! and [`render_overlay`] (several meshes in one picture, one colour each).
 
 mod font;
 mod image;
@@ -198,19 +198,32 @@ fn shade_faces(
 /// background; with `view.outline`, pixels next to the background, the
 /// border or a depth jump of 2 % of the picture size are darkened to 30 %.
 fn resolve(z: &ZBuffer, shaded: &[[u8; 3]], view: &View) -> Vec<[u8; 3]> {
-    let (sw, sh) = (z.width, z.height);
-    let (depth, ids) = (&z.depth, &z.ids);
+    let ids = &z.ids;
+    resolve_by(z.width, z.height, &z.depth, view, |i| {
+        (ids[i] != EMPTY).then(|| shaded[ids[i] as usize])
+    })
+}
+
+/// [`resolve`] for any picture: `color(i)` is the colour of supersampled
+/// pixel `i` (row by row, `sw` a row) or `None` for the background, `depth`
+/// its depth; the outline rule is [`resolve`]'s.
+fn resolve_by(
+    sw: usize,
+    sh: usize,
+    depth: &[f32],
+    view: &View,
+    color: impl Fn(usize) -> Option<[u8; 3]>,
+) -> Vec<[u8; 3]> {
     let jump = 0.02 * sw.max(sh) as f32;
+    let covered: Vec<Option<[u8; 3]>> = (0..sw * sh).map(color).collect();
     let mut hi: Vec<[u8; 3]> = Vec::with_capacity(sw * sh);
     for y in 0..sh {
         for x in 0..sw {
             let i = y * sw + x;
-            let id = ids[i];
-            if id == EMPTY {
+            let Some(mut c) = covered[i] else {
                 hi.push(view.background);
                 continue;
-            }
-            let mut c = shaded[id as usize];
+            };
             if view.outline {
                 let z = depth[i];
                 let edge = [(-1i64, 0i64), (1, 0), (0, -1), (0, 1)]
@@ -221,7 +234,7 @@ fn resolve(z: &ZBuffer, shaded: &[[u8; 3]], view: &View) -> Vec<[u8; 3]> {
                             return true;
                         }
                         let j = ny as usize * sw + nx as usize;
-                        ids[j] == EMPTY || depth[j] < z - jump
+                        covered[j].is_none() || depth[j] < z - jump
                     });
                 if edge {
                     c = c.map(|v| (u16::from(v) * 3 / 10) as u8);
@@ -301,6 +314,110 @@ pub fn render_segmented(
         node_radii: Some(&node_radii),
     };
     render(mesh, &colors, Some(&overlay), view)
+}
+
+/// Depth within which the surfaces of two layers of [`render_overlay`]
+/// count as coincident, as a fraction of the larger picture side.
+pub const OVERLAY_COINCIDENT: f64 = 0.005;
+
+/// Width of the hatching stripes of [`render_overlay`] in output pixels.
+const HATCH: usize = 3;
+
+/// Renders several meshes in one picture, each in one colour, to show how
+/// well they lie on each other (e.g. an alignment's target and the source
+/// moved onto it).
+///
+/// One orthographic projection is fitted to all layers together, each layer
+/// is rasterised into its own z-buffer and shaded as [`render`] shades it
+/// (flat, two-sided, the camera's lamp). At each supersampled pixel the
+/// nearest layer wins; every layer whose surface lies within
+/// [`OVERLAY_COINCIDENT`] of the picture size behind it counts as
+/// coincident, and coincident layers share the pixel in diagonal stripes
+/// 3 output pixels wide (stripe `k` shows the `k mod n`-th of the `n`
+/// coincident layers, in the order given). So where two meshes agree the
+/// surface is hatched in both colours, and where they do not, each shows in
+/// its own colour. Silhouettes are outlined as in [`render`] (with
+/// `view.outline`), from the nearest depth of all layers.
+///
+/// Odd input: no layers or only empty meshes give the background; a zero
+/// width or height gives an empty image; degenerate triangles are skipped.
+/// Deterministic like [`render`]: the same inputs give the same bytes.
+///
+/// Cost: O(layers · (V + F + covered pixels)) time; 8 bytes per layer and
+/// 4 more per supersampled pixel, plus 3 bytes per face.
+///
+/// ```
+/// use bfg_render::{render_overlay, View};
+/// let a = bfg_mesh::shapes::tetrahedron();
+/// let view = View { width: 64, height: 64, ..View::default() };
+/// let img = render_overlay(&[(&a, [40, 110, 220]), (&a, [235, 130, 30])], &view);
+/// assert_eq!(img.rgb.len(), 64 * 64 * 3);
+/// // The same mesh twice: hatched, so both the blue and the orange show.
+/// let blue = |p: &[u8]| u16::from(p[2]) > u16::from(p[0]) + 60;
+/// let orange = |p: &[u8]| u16::from(p[0]) > u16::from(p[2]) + 60;
+/// assert!(img.rgb.chunks(3).any(blue) && img.rgb.chunks(3).any(orange));
+/// ```
+pub fn render_overlay(layers: &[(&TriMesh, [u8; 3])], view: &View) -> Image {
+    let (w, h) = (view.width, view.height);
+    if w == 0 || h == 0 {
+        return Image {
+            width: w,
+            height: h,
+            rgb: Vec::new(),
+        };
+    }
+    let (sw, sh) = ((w * SS) as usize, (h * SS) as usize);
+    let cam = view.camera();
+    let light = {
+        let l = lin(1.0, cam.toward, 0.35, cam.up);
+        let l = lin(1.0, l, -0.2, cam.right);
+        let n = norm(l);
+        [l[0] / n, l[1] / n, l[2] / n]
+    };
+    let proj = Projection::fit(
+        cam,
+        layers.iter().flat_map(|(m, _)| m.positions().iter()),
+        sw as f64,
+        sh as f64,
+        view.margin,
+    );
+    let buffers: Vec<ZBuffer> = layers
+        .iter()
+        .map(|(m, _)| ZBuffer::rasterise(m, &proj, sw, sh))
+        .collect();
+    let shaded: Vec<Vec<[u8; 3]>> = layers
+        .iter()
+        .map(|(m, c)| shade_faces(m, &vec![*c; m.face_count()], cam.toward, light))
+        .collect();
+    let near: Vec<f32> = (0..sw * sh)
+        .map(|i| {
+            buffers
+                .iter()
+                .map(|z| z.depth[i])
+                .fold(f32::NEG_INFINITY, f32::max)
+        })
+        .collect();
+    let tol = (OVERLAY_COINCIDENT * sw.max(sh) as f64) as f32;
+    let stripe = HATCH * SS as usize;
+    let hi = resolve_by(sw, sh, &near, view, |i| {
+        let z = near[i];
+        if z == f32::NEG_INFINITY {
+            return None;
+        }
+        // The coincident layers, in order; the nearest is always one.
+        let coincident = || {
+            buffers
+                .iter()
+                .enumerate()
+                .filter(move |(_, b)| b.ids[i] != EMPTY && b.depth[i] >= z - tol)
+        };
+        let n = coincident().count();
+        let (x, y) = (i % sw, i / sw);
+        let k = ((x + y) / stripe) % n;
+        let (layer, b) = coincident().nth(k)?;
+        Some(shaded[layer][b.ids[i] as usize])
+    });
+    downsample(&hi, w, h)
 }
 
 #[cfg(test)]
@@ -551,5 +668,107 @@ mod tests {
         let a = png();
         assert_eq!(a, png());
         assert!(a.len() > 100);
+    }
+
+    /// `unit_square` moved by `d`.
+    fn square_at(d: [f64; 3]) -> TriMesh {
+        let (p, t) = unit_square().into_parts();
+        let p = p
+            .into_iter()
+            .map(|q| [q[0] + d[0], q[1] + d[1], q[2] + d[2]])
+            .collect();
+        mesh(p, t)
+    }
+
+    fn count(img: &Image, c: [u8; 3]) -> usize {
+        img.rgb.chunks(3).filter(|p| *p == c).count()
+    }
+
+    const BLUE: [u8; 3] = [0, 0, 200];
+    const ORANGE: [u8; 3] = [200, 100, 0];
+
+    #[test]
+    fn overlay_of_one_layer_is_the_plain_render() {
+        let m = bfg_mesh::shapes::figure(500);
+        for outline in [false, true] {
+            let view = View {
+                width: 90,
+                height: 70,
+                outline,
+                ..View::default()
+            };
+            let plain = render(&m, &vec![BLUE; m.face_count()], None, &view);
+            assert_eq!(render_overlay(&[(&m, BLUE)], &view), plain);
+        }
+    }
+
+    #[test]
+    fn overlay_nearer_layer_hides_the_farther() {
+        // The camera is on −y: the square at y = 0 is in front of the one at
+        // y = 0.5 (36 supersampled pixels behind, far beyond the tolerance).
+        let front = square_at([0.0; 3]);
+        let back = square_at([0.0, 0.5, 0.0]);
+        let view = flat_view(Up::Z);
+        let blue = BLUE.map(|c| (f64::from(c) * HEAD_ON).round() as u8);
+        for layers in [
+            [(&front, BLUE), (&back, ORANGE)],
+            [(&back, ORANGE), (&front, BLUE)],
+        ] {
+            let img = render_overlay(&layers, &view);
+            assert_eq!(img.pixel(20, 20), Some(blue));
+            assert_eq!(count(&img, blue), 36 * 36);
+        }
+    }
+
+    #[test]
+    fn overlay_hatches_coincident_surfaces() {
+        let view = flat_view(Up::Z);
+        let shade = |c: [u8; 3]| c.map(|v| (f64::from(v) * HEAD_ON).round() as u8);
+        let (blue, orange) = (shade(BLUE), shade(ORANGE));
+        // The same square twice: stripes of both colours, about half each
+        // (pixels on a stripe border blend the two).
+        let a = square_at([0.0; 3]);
+        let img = render_overlay(&[(&a, BLUE), (&a, ORANGE)], &view);
+        let (nb, no) = (count(&img, blue), count(&img, orange));
+        assert!(nb > 400 && no > 400, "{nb} blue, {no} orange");
+        assert_eq!(covered(&img, WHITE), 36 * 36);
+        // Output pixel (x, y) covers supersampled pixels with x + y from
+        // 2(x + y) to 2(x + y) + 2; the stripe is that sum / 6: (2, 2) is
+        // stripe 1 (the second layer), (5, 2) stripe 2 (the first).
+        assert_eq!(img.pixel(2, 2), Some(orange));
+        assert_eq!(img.pixel(5, 2), Some(blue));
+        // Shifted sideways by half its width in its own plane: the left
+        // third is the first layer only, the right third the second only,
+        // the middle hatched.
+        let b = square_at([0.5, 0.0, 0.0]);
+        let img = render_overlay(&[(&a, BLUE), (&b, ORANGE)], &view);
+        // Box 1.5 × 1 fitted to 36 pixels wide: x = 2 + 24 · world x.
+        assert_eq!(img.pixel(6, 20), Some(blue));
+        assert_eq!(img.pixel(34, 20), Some(orange));
+        let mid: Vec<_> = (16..24).map(|x| img.pixel(x, 20).unwrap()).collect();
+        assert!(mid.contains(&blue) && mid.contains(&orange), "{mid:?}");
+    }
+
+    #[test]
+    fn overlay_odd_input_and_determinism() {
+        let view = flat_view(Up::Z);
+        assert_eq!(render_overlay(&[], &view), Image::new(40, 40, WHITE));
+        let empty = TriMesh::default();
+        assert_eq!(
+            render_overlay(&[(&empty, BLUE)], &view),
+            Image::new(40, 40, WHITE)
+        );
+        let tiny = View { height: 0, ..view };
+        assert!(render_overlay(&[(&empty, BLUE)], &tiny).rgb.is_empty());
+        let m = bfg_mesh::shapes::figure(500);
+        let n = bfg_mesh::shapes::star(4, 500);
+        let png = || {
+            let mut out = Vec::new();
+            render_overlay(&[(&m, BLUE), (&n, ORANGE)], &View::default())
+                .write_png(&mut out)
+                .unwrap();
+            out
+        };
+        assert_eq!(png(), png());
     }
 }
