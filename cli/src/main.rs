@@ -1,6 +1,7 @@
-//! `bfg`: mesh info, BFG segmentation and curve-skeletons from the command
-//! line. Only parses flags, calls the libraries and prints.
+//! `bfg`: mesh info, BFG segmentation, curve-skeletons and alignment from
+//! the command line. Only parses flags, calls the libraries and prints.
 
+mod align;
 mod summary;
 
 use std::path::{Path, PathBuf};
@@ -18,8 +19,8 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
-/// Breadth-first graphs: topological segmentation and curve-skeletons of
-/// triangle meshes (OFF, OBJ, PLY, STL).
+/// Breadth-first graphs: topological segmentation, curve-skeletons and
+/// alignment of triangle meshes (OFF, OBJ, PLY, STL).
 #[derive(Parser)]
 #[command(name = "bfg", version, about, long_about = None)]
 struct Cli {
@@ -41,6 +42,38 @@ enum Command {
     /// 6): every BFG variant scored against the human segmentations, plus the
     /// skeleton measures; writes CSV, Markdown and SVG tables to -o.
     PsbBench(PsbBenchArgs),
+    /// Align one mesh onto another (rigidly, or with --scale as a similarity)
+    /// from their BFG skeletons; print the 4×4 transform and the diagnostics.
+    ///
+    /// Both meshes are read and prepared (BFG, skeleton, feature points,
+    /// surface samples), caps and junctions of the two skeletons are put in
+    /// correspondence, and the best fit is refined on the surfaces. Prints the
+    /// transform (row-major, source coordinates -> target coordinates) and the
+    /// diagnostics: the path taken (features, degenerate-path or fallback),
+    /// dRMS of the correspondence, the correspondences, whether a reflection
+    /// was repaired, the RMSE and inlier fraction after refinement, timings.
+    /// -o writes the source moved onto the target, to open next to it;
+    /// --json writes the same numbers as JSON; --png draws both overlaid.
+    ///
+    /// Example: bfg align a.off b.off -o a_on_b.ply --json a_on_b.json --png a_on_b.png
+    #[command(after_help = align::defaults_help())]
+    Align(align::AlignArgs),
+    /// Align many pairs of meshes (a shape database): every distinct mesh is
+    /// read and prepared once, the pairs are aligned in parallel; one JSON
+    /// object a line.
+    ///
+    /// Each output line, in the order of PAIRS, has `source` and `target` (the
+    /// paths exactly as written in PAIRS), `transform` (16 numbers, row-major
+    /// 4×4, source -> target) and the diagnostics of `bfg align --json`
+    /// (`path`, `drms`, `correspondences`, `reflection_repaired`, `rmse`,
+    /// `inlier_fraction`, `scale`, `features`, `diagonal`, `seconds`). A mesh
+    /// that cannot be read fails its pairs: their lines hold `error` (the
+    /// file and line or byte) instead, the other pairs still run, and the
+    /// exit code is 1.
+    ///
+    /// Example: bfg align-batch --pairs pairs.txt --out transforms.jsonl -j 2
+    #[command(after_help = align::defaults_help())]
+    AlignBatch(align::AlignBatchArgs),
 }
 
 #[derive(Args)]
@@ -238,6 +271,8 @@ fn main() -> ExitCode {
         Command::Segment(a) => segment_all(a),
         Command::Skeleton(a) => skeleton(a),
         Command::PsbBench(a) => psb_bench(a),
+        Command::Align(a) => align::align_one(a),
+        Command::AlignBatch(a) => align::align_batch(a),
     };
     match result {
         Ok(code) => code,

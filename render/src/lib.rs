@@ -321,7 +321,7 @@ pub fn render_segmented(
 pub const OVERLAY_COINCIDENT: f64 = 0.005;
 
 /// Width of the hatching stripes of [`render_overlay`] in output pixels.
-const HATCH: usize = 3;
+const HATCH: usize = 4;
 
 /// Renders several meshes in one picture, each in one colour, to show how
 /// well they lie on each other (e.g. an alignment's target and the source
@@ -333,7 +333,7 @@ const HATCH: usize = 3;
 /// nearest layer wins; every layer whose surface lies within
 /// [`OVERLAY_COINCIDENT`] of the picture size behind it counts as
 /// coincident, and coincident layers share the pixel in diagonal stripes
-/// 3 output pixels wide (stripe `k` shows the `k mod n`-th of the `n`
+/// 4 output pixels wide (stripe `k` shows the `k mod n`-th of the `n`
 /// coincident layers, in the order given). So where two meshes agree the
 /// surface is hatched in both colours, and where they do not, each shows in
 /// its own colour. Silhouettes are outlined as in [`render`] (with
@@ -733,10 +733,10 @@ mod tests {
         assert!(nb > 400 && no > 400, "{nb} blue, {no} orange");
         assert_eq!(covered(&img, WHITE), 36 * 36);
         // Output pixel (x, y) covers supersampled pixels with x + y from
-        // 2(x + y) to 2(x + y) + 2; the stripe is that sum / 6: (2, 2) is
-        // stripe 1 (the second layer), (5, 2) stripe 2 (the first).
+        // 2(x + y) to 2(x + y) + 2; the stripe is that sum / 8: (2, 2) is
+        // stripe 1 (the second layer), (5, 3) stripe 2 (the first).
         assert_eq!(img.pixel(2, 2), Some(orange));
-        assert_eq!(img.pixel(5, 2), Some(blue));
+        assert_eq!(img.pixel(5, 3), Some(blue));
         // Shifted sideways by half its width in its own plane: the left
         // third is the first layer only, the right third the second only,
         // the middle hatched.
