@@ -250,12 +250,16 @@ fn align_recovers_a_known_motion_and_writes_every_output() {
     ] {
         assert!(text.contains(key), "{key:?} missing from\n{text}");
     }
-    // The printed transform and the JSON one are the same numbers.
+    // The printed transform and the JSON one are the same numbers (up to
+    // serde_json's float parser, which may be 1 ulp off).
     let printed = printed_transform(&text);
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     let t = json_transform(&v);
-    assert_eq!(printed, t);
+    assert!(
+        matrix_error(&printed, &t, 1.0) < 1e-14,
+        "{printed:?} vs {t:?}"
+    );
     check_recovered(&c, &t, true);
     for key in [
         "correspondences",
@@ -338,6 +342,9 @@ fn align_star_writes_obj_and_no_timing_is_reproducible() {
     let t = json_transform(&v);
     check_recovered(&c, &t, false);
     // The OBJ holds exact coordinates: the source moved by the transform.
+    // (serde_json's float parser may be 1 ulp off; the printed numbers
+    // parse exactly.)
+    let t = printed_transform(&String::from_utf8(runs[0].0.clone()).unwrap());
     let back = bfg_mesh::read_mesh(&dir.join("a0.obj"), &Default::default()).unwrap();
     let want: Vec<[f64; 3]> = c
         .source_mesh

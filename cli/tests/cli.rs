@@ -45,6 +45,8 @@ fn help_on_every_command() {
         vec!["info", "--help"],
         vec!["segment", "--help"],
         vec!["skeleton", "--help"],
+        vec!["align", "--help"],
+        vec!["align-batch", "--help"],
     ] {
         let out = bfg().args(&args).output().unwrap();
         assert!(out.status.success(), "{args:?}");

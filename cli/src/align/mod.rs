@@ -7,7 +7,6 @@
 //! flags, the reading, and the writing of meshes and pictures.
 
 mod batch;
-mod lib_stub;
 mod pairs;
 mod report;
 
@@ -26,7 +25,9 @@ use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::{json, Value};
 
-use lib_stub::{align, transform_mesh, AlignOptions, Alignment, Method, Prepared, Refinement};
+use bfg_mesh::align::{
+    align, try_transform_mesh, AlignOptions, Alignment, Method, Prepared, Refinement,
+};
 use report::{alignment_json, alignment_text, options_json, sorted, MeshFacts, Timings};
 
 /// The colour of the target in `--png`.
@@ -116,17 +117,12 @@ impl AlignOptionArgs {
         }
         o.scale |= self.scale;
         if let Some(h) = self.hypotheses {
-            if h == 0 {
-                bail!("--hypotheses must be at least 1");
-            }
             o.hypotheses = h;
         }
         if let Some(s) = self.samples {
-            if s == 0 {
-                bail!("--samples must be at least 1");
-            }
             o.samples = s;
         }
+        o.validate()?;
         Ok(o)
     }
 }
@@ -233,6 +229,7 @@ fn load(
     let facts = MeshFacts {
         features: prepared.features().len(),
         diagonal: prepared.diagonal(),
+        skeleton: prepared.skeleton_shape().name(),
     };
     Ok((
         mesh,
@@ -339,17 +336,28 @@ pub fn align_one(a: AlignArgs) -> Result<ExitCode> {
         out.flush()?;
     }
     let mut failed = 0;
-    let mut report = |what: &str, path: &Path, r: Result<()>| match r {
+    let report = |failed: &mut usize, what: &str, path: &Path, r: Result<()>| match r {
         Ok(()) => eprintln!("wrote {what} {}", path.display()),
         Err(e) => {
-            failed += 1;
+            *failed += 1;
             eprintln!("error: {e:#}");
         }
     };
-    let needs_mesh = a.output.is_some() || a.png.is_some();
-    let aligned = needs_mesh.then(|| transform_mesh(&source_mesh, &alignment.transform));
+    let aligned = if a.output.is_some() || a.png.is_some() {
+        match try_transform_mesh(&source_mesh, &alignment.transform) {
+            Ok(m) => Some(m),
+            Err(e) => {
+                eprintln!("error: cannot move {} by the transform: {e}", names[0]);
+                failed += 1;
+                None
+            }
+        }
+    } else {
+        None
+    };
     if let (Some(path), Some(format), Some(m)) = (&a.output, format, &aligned) {
         report(
+            &mut failed,
             "the aligned source",
             path,
             write_mesh(path, m, format, a.ascii),
@@ -360,7 +368,12 @@ pub fn align_one(a: AlignArgs) -> Result<ExitCode> {
         v.insert("source".into(), json!(names[0]));
         v.insert("target".into(), json!(names[1]));
         v.insert("options".into(), options_json(&opts));
-        report("the diagnostics", path, write_json(path, &Value::Object(v)));
+        report(
+            &mut failed,
+            "the diagnostics",
+            path,
+            write_json(path, &Value::Object(v)),
+        );
     }
     if let (Some(path), Some(m)) = (&a.png, &aligned) {
         let up = match a.up {
@@ -369,6 +382,7 @@ pub fn align_one(a: AlignArgs) -> Result<ExitCode> {
             UpArg::Z => Up::Z,
         };
         report(
+            &mut failed,
             "the overlay",
             path,
             write_overlay(path, &target_mesh, m, up),

@@ -5,7 +5,7 @@ use std::fmt::Write as _;
 
 use serde_json::{json, Map, Value};
 
-use super::lib_stub::{AlignOptions, Alignment, Method, Refinement};
+use bfg_mesh::align::{AlignOptions, Alignment, Method, Refinement};
 
 /// Seconds spent on one pair: reading and preparing its source and target
 /// (`[source, target]`; in a batch, the one-time cost of each mesh, shared
@@ -27,6 +27,8 @@ pub struct MeshFacts {
     pub features: usize,
     /// Bounding-box diagonal.
     pub diagonal: f64,
+    /// The shape of its skeleton: branched, path, cycle or single.
+    pub skeleton: &'static str,
 }
 
 /// The CLI name of a refinement (`--refine`).
@@ -50,19 +52,12 @@ pub fn options_json(o: &AlignOptions) -> Value {
     })
 }
 
-/// The uniform scale of a similarity transform: the cube root of the
-/// determinant of its linear part (1 for a rigid motion).
-pub fn transform_scale(m: &[f64; 16]) -> f64 {
-    let det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8])
-        + m[2] * (m[4] * m[9] - m[5] * m[8]);
-    det.cbrt()
-}
-
 /// The transform and diagnostics of one alignment: `transform` (16
 /// numbers, row-major, source → target), `path`, `drms`, `correspondences`
 /// (`[source feature, target feature]` pairs), `reflection_repaired`,
-/// `rmse`, `inlier_fraction` (`null` when not measured), `scale`,
-/// `features` and `diagonal` (`{source, target}`) and `seconds`.
+/// `rmse`, `inlier_fraction`, `score` (`null` when not measured), `scale`,
+/// `features`, `diagonal` and `skeleton` (each `{source, target}`) and
+/// `seconds`.
 pub fn alignment_json(a: &Alignment, facts: [MeshFacts; 2], t: &Timings) -> Map<String, Value> {
     let m = a.transform.row_major();
     let v = json!({
@@ -73,9 +68,11 @@ pub fn alignment_json(a: &Alignment, facts: [MeshFacts; 2], t: &Timings) -> Map<
         "reflection_repaired": a.reflection_repaired,
         "rmse": a.rmse,
         "inlier_fraction": a.inlier_fraction,
-        "scale": transform_scale(&m),
+        "score": a.score,
+        "scale": a.transform.scale(),
         "features": { "source": facts[0].features, "target": facts[1].features },
         "diagonal": { "source": facts[0].diagonal, "target": facts[1].diagonal },
+        "skeleton": { "source": facts[0].skeleton, "target": facts[1].skeleton },
         "seconds": {
             "read_source": t.read[0],
             "read_target": t.read[1],
@@ -176,7 +173,13 @@ pub fn alignment_text(a: &Alignment, facts: [MeshFacts; 2], t: &Timings) -> Stri
         let _ = writeln!(s, "  {}", row.join("  "));
     }
     let opt = |x: Option<f64>| x.map_or_else(|| "-".to_string(), num);
-    let _ = writeln!(s, "path: {}", a.path.name());
+    let _ = writeln!(
+        s,
+        "path: {} (skeletons: source {}, target {})",
+        a.path.name(),
+        facts[0].skeleton,
+        facts[1].skeleton
+    );
     let _ = writeln!(s, "dRMS: {}", opt(a.drms));
     let pairs: Vec<String> = a
         .correspondences
@@ -203,7 +206,12 @@ pub fn alignment_text(a: &Alignment, facts: [MeshFacts; 2], t: &Timings) -> Stri
     };
     let _ = writeln!(s, "RMSE: {}{rel}", opt(a.rmse));
     let _ = writeln!(s, "inlier fraction: {}", opt(a.inlier_fraction));
-    let _ = writeln!(s, "scale: {}", num(transform_scale(&m)));
+    let _ = writeln!(
+        s,
+        "score (trimmed mean surface distance / target diagonal): {}",
+        opt(a.score)
+    );
+    let _ = writeln!(s, "scale: {}", num(a.transform.scale()));
     let _ = writeln!(
         s,
         "seconds: read {:.3} + {:.3}, prepare {:.3} + {:.3} (source + target), align {:.4}",
@@ -215,21 +223,6 @@ pub fn alignment_text(a: &Alignment, facts: [MeshFacts; 2], t: &Timings) -> Stri
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn scale_of_a_similarity() {
-        let mut m = [0.0; 16];
-        m[0] = 2.0;
-        m[5] = 2.0;
-        m[10] = 2.0;
-        m[15] = 1.0;
-        assert!((transform_scale(&m) - 2.0).abs() < 1e-15);
-        // A rotation about z by 90 degrees.
-        let r = [
-            0.0, -1.0, 0.0, 5.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
-        ];
-        assert_eq!(transform_scale(&r), 1.0);
-    }
 
     #[test]
     fn sorted_keys_and_exact_numbers() {
