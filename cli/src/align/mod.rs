@@ -487,11 +487,11 @@ pub fn align_batch(a: AlignBatchArgs) -> Result<ExitCode> {
     let pair_msg = format!("meshes prepared; aligning {} pairs", plan.pairs.len());
     let progress = |step: batch::Step<'_>| {
         match step {
-            batch::Step::Mesh { error: Some(e), .. } => {
+            batch::Step::Mesh { error: Some(e) } => {
                 bad_meshes.fetch_add(1, Ordering::Relaxed);
                 bar.suspend(|| eprintln!("error: {e}"));
             }
-            batch::Step::Mesh { .. } => {}
+            batch::Step::Mesh { error: None } => {}
             batch::Step::Pair => {
                 if aligned.fetch_add(1, Ordering::Relaxed) == 0 {
                     bar.set_message(pair_msg.clone());
@@ -516,6 +516,7 @@ pub fn align_batch(a: AlignBatchArgs) -> Result<ExitCode> {
     });
     bar.finish_and_clear();
     let mut failed = 0;
+    let mut jsonl = String::new();
     for (p, r) in pairs.iter().zip(results) {
         let mut v = match r {
             Ok(Ok((al, facts, times))) => alignment_json(&al, facts, &times),
@@ -532,9 +533,11 @@ pub fn align_batch(a: AlignBatchArgs) -> Result<ExitCode> {
         };
         v.insert("source".into(), json!(p.source));
         v.insert("target".into(), json!(p.target));
-        writeln!(out, "{}", serde_json::to_string(&sorted(Value::Object(v)))?)?;
+        jsonl += &serde_json::to_string(&sorted(Value::Object(v)))?;
+        jsonl.push('\n');
     }
-    out.flush()
+    out.write_all(jsonl.as_bytes())
+        .and_then(|()| out.flush())
         .with_context(|| format!("{}: cannot write", a.out.display()))?;
     let bad = bad_meshes.into_inner();
     if failed > 0 {
