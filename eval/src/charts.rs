@@ -1,6 +1,8 @@
 //! SVG bar charts of per-class scores, in the style of the dissertation's
 //! Figures 6.4–6.7: for one metric, a group of bars per class (and `ALL`),
-//! one bar per method, with a legend, axis ticks and labels.
+//! one bar per method, with a legend, axis ticks and labels; and line
+//! charts ([`line_chart`]) such as the performance curves of Figures
+//! 7.5–7.9 (one polyline of sorted values per method).
 //!
 //! The SVG is written by hand (no dependency) and is deterministic: the same
 //! input gives the same bytes (coordinates are printed with one decimal).
@@ -214,6 +216,180 @@ pub fn bar_chart(title: &str, y_label: &str, categories: &[String], series: &[Se
     s
 }
 
+/// One line of a [`line_chart`]: the value at `x = 0, 1, 2, …`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Line {
+    /// Legend label.
+    pub name: String,
+    /// One value per x position; non-finite values break the line.
+    pub values: Vec<f64>,
+    /// Drawn dashed (e.g. a reference such as an oracle).
+    pub dashed: bool,
+}
+
+/// Renders lines over a shared x axis `0 … n − 1` (`n` the longest line) as
+/// an SVG document, with the legend in a column to the right.
+///
+/// The y axis runs from 0 to a multiple of [`tick_step`] at or above the
+/// largest finite value, or to `y_max` when given (larger values are drawn
+/// at the top edge). Colours follow the bar charts' palette; the ninth line
+/// on repeats it, dotted. Deterministic; cost O(total values).
+///
+/// ```
+/// use bfg_eval::charts::{line_chart, Line};
+/// let l = vec![Line { name: "ours".into(), values: vec![0.1, 0.2, 0.4], dashed: false }];
+/// let svg = line_chart("Ant (iii)", "pair, sorted", "error", &l, None);
+/// assert!(svg.starts_with("<svg") && svg.contains("<polyline"));
+/// ```
+pub fn line_chart(
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    lines: &[Line],
+    y_max: Option<f64>,
+) -> String {
+    let (left, top, bottom) = (70.0, 50.0, 60.0);
+    let legend_w = 40.0
+        + 7.0
+            * lines
+                .iter()
+                .map(|l| l.name.chars().count())
+                .max()
+                .unwrap_or(0) as f64;
+    let (plot_w, plot_h) = (520.0, 320.0);
+    let width = left + plot_w + 20.0 + legend_w;
+    let height = top + plot_h + bottom;
+    let n = lines.iter().map(|l| l.values.len()).max().unwrap_or(0);
+    let max = lines
+        .iter()
+        .flat_map(|l| l.values.iter())
+        .copied()
+        .filter(|v| v.is_finite())
+        .fold(0.0f64, f64::max);
+    let top_value = y_max.filter(|m| m.is_finite() && *m > 0.0).unwrap_or(max);
+    let step = tick_step(top_value);
+    let ticks = ((top_value / step).ceil() as usize).max(1);
+    let y_top = step * ticks as f64;
+    let y = |v: f64| top + plot_h - plot_h * (v.max(0.0) / y_top).min(1.0);
+    let x = |i: usize| {
+        if n <= 1 {
+            left + plot_w / 2.0
+        } else {
+            left + plot_w * i as f64 / (n - 1) as f64
+        }
+    };
+
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width:.0}\" height=\"{height:.0}\" \
+         viewBox=\"0 0 {width:.0} {height:.0}\" font-family=\"Helvetica, Arial, sans-serif\" font-size=\"12\">"
+    );
+    let _ = writeln!(
+        s,
+        "<rect x=\"0\" y=\"0\" width=\"{width:.0}\" height=\"{height:.0}\" fill=\"white\"/>"
+    );
+    let _ = writeln!(
+        s,
+        "<text x=\"{:.1}\" y=\"28\" text-anchor=\"middle\" font-size=\"16\" font-weight=\"bold\">{}</text>",
+        left + plot_w / 2.0,
+        esc(title)
+    );
+    for t in 0..=ticks {
+        let v = step * t as f64;
+        let yy = y(v);
+        let _ = writeln!(
+            s,
+            "<line x1=\"{left:.1}\" y1=\"{yy:.1}\" x2=\"{:.1}\" y2=\"{yy:.1}\" stroke=\"#dddddd\"/>\
+             <text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"end\">{}</text>",
+            left + plot_w,
+            left - 6.0,
+            yy + 4.0,
+            trim_number(v)
+        );
+    }
+    // x ticks: 0, n - 1 and up to four between.
+    if n > 0 {
+        let last = n - 1;
+        let mut xs: Vec<usize> = (0..=4).map(|k| last * k / 4).collect();
+        xs.dedup();
+        for i in xs {
+            let _ = writeln!(
+                s,
+                "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\">{}</text>",
+                x(i),
+                top + plot_h + 16.0,
+                i + 1
+            );
+        }
+    }
+    let _ = writeln!(
+        s,
+        "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\">{}</text>",
+        left + plot_w / 2.0,
+        top + plot_h + 40.0,
+        esc(x_label)
+    );
+    let _ = writeln!(
+        s,
+        "<text transform=\"translate(18 {:.1}) rotate(-90)\" text-anchor=\"middle\">{}</text>",
+        top + plot_h / 2.0,
+        esc(y_label)
+    );
+    for (k, line) in lines.iter().enumerate() {
+        let colour = PALETTE[k % PALETTE.len()];
+        let dash = if line.dashed {
+            " stroke-dasharray=\"6 3\""
+        } else if k >= PALETTE.len() {
+            " stroke-dasharray=\"2 2\""
+        } else {
+            ""
+        };
+        // One polyline per run of finite values.
+        let mut runs: Vec<Vec<String>> = vec![Vec::new()];
+        for (i, v) in line.values.iter().enumerate() {
+            if v.is_finite() {
+                runs.last_mut()
+                    .expect("never empty")
+                    .push(format!("{:.1},{:.1}", x(i), y(*v)));
+            } else if !runs.last().expect("never empty").is_empty() {
+                runs.push(Vec::new());
+            }
+        }
+        for run in runs.iter().filter(|r| !r.is_empty()) {
+            let _ = writeln!(
+                s,
+                "<polyline fill=\"none\" stroke=\"{colour}\" stroke-width=\"1.5\"{dash} points=\"{}\"><title>{}</title></polyline>",
+                run.join(" "),
+                esc(&line.name)
+            );
+        }
+        let ly = top + 14.0 + 18.0 * k as f64;
+        let lx = left + plot_w + 20.0;
+        let _ = writeln!(
+            s,
+            "<line x1=\"{lx:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"{colour}\" stroke-width=\"2\"{dash}/>\
+             <text x=\"{:.1}\" y=\"{ly:.1}\">{}</text>",
+            ly - 4.0,
+            lx + 24.0,
+            ly - 4.0,
+            lx + 30.0,
+            esc(&line.name)
+        );
+    }
+    let _ = writeln!(
+        s,
+        "<line x1=\"{left:.1}\" y1=\"{top:.1}\" x2=\"{left:.1}\" y2=\"{:.1}\" stroke=\"black\"/>\
+         <line x1=\"{left:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"black\"/>",
+        top + plot_h,
+        top + plot_h,
+        left + plot_w,
+        top + plot_h
+    );
+    s.push_str("</svg>\n");
+    s
+}
+
 /// A tick label: up to 3 decimals, trailing zeros removed (`0.25`, `1`).
 fn trim_number(v: f64) -> String {
     let s = format!("{v:.3}");
@@ -253,5 +429,31 @@ mod tests {
         assert!(a.contains("y=\"80.0\" width"));
         assert_eq!(trim_number(0.25), "0.25");
         assert_eq!(trim_number(0.0), "0");
+    }
+
+    #[test]
+    fn line_chart_clips_and_breaks_lines() {
+        let lines = vec![
+            Line {
+                name: "a".into(),
+                values: vec![0.0, 0.5, f64::NAN, 3.0],
+                dashed: false,
+            },
+            Line {
+                name: "oracle".into(),
+                values: vec![0.1, 0.1],
+                dashed: true,
+            },
+        ];
+        let svg = line_chart("T", "x", "y", &lines, Some(1.0));
+        assert_eq!(svg, line_chart("T", "x", "y", &lines, Some(1.0)));
+        // The NaN splits "a" in two; the oracle is one dashed line.
+        assert_eq!(svg.matches("<polyline").count(), 3);
+        assert!(svg.contains("stroke-dasharray=\"6 3\" points"));
+        // y from 0 to 1 (step 0.2): 3.0 is drawn at the top, y = 50.
+        assert!(svg.contains("590.0,50.0"), "{svg}");
+        assert!(svg.contains(">1</text>"));
+        // x positions: 4 values over 520 px.
+        assert!(svg.contains("70.0,370.0 243.3,210.0"), "{svg}");
     }
 }
