@@ -10,11 +10,15 @@
 //! - [`psb`]: the Princeton segmentation benchmark run of the dissertation's
 //!   Chapter 6 (`bfg psb-bench`): data layout, variants, tables, skeleton
 //!   measures, gallery.
-//! - [`charts`]: dependency-free SVG bar charts.
+//! - [`align_bench`]: the alignment benchmark of the dissertation's
+//!   Chapter 7 (`bfg align-bench`): protocol, cases, methods, tables,
+//!   performance curves.
+//! - [`charts`]: dependency-free SVG bar and line charts.
 //! - [`data`]: where benchmark data is found.
 #![deny(missing_docs)]
 
 pub mod aggregation;
+pub mod align_bench;
 pub mod charts;
 pub mod data;
 pub mod inside;
