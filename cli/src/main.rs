@@ -1,6 +1,7 @@
 //! `bfg`: mesh info, BFG segmentation and curve-skeletons from the command
 //! line. Only parses flags, calls the libraries and prints.
 
+mod align_bench;
 mod summary;
 
 use std::path::{Path, PathBuf};
@@ -41,6 +42,10 @@ enum Command {
     /// 6): every BFG variant scored against the human segmentations, plus the
     /// skeleton measures; writes CSV, Markdown and SVG tables to -o.
     PsbBench(PsbBenchArgs),
+    /// Run the alignment benchmark (the dissertation's Chapter 7): BFG
+    /// alignment, the landmark oracle and classical comparators on
+    /// conditions (i)-(iii); writes CSV, Markdown and SVG curves to -o.
+    AlignBench(align_bench::AlignBenchArgs),
 }
 
 #[derive(Args)]
@@ -238,6 +243,7 @@ fn main() -> ExitCode {
         Command::Segment(a) => segment_all(a),
         Command::Skeleton(a) => skeleton(a),
         Command::PsbBench(a) => psb_bench(a),
+        Command::AlignBench(a) => align_bench::align_bench(a),
     };
     match result {
         Ok(code) => code,
