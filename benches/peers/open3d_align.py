@@ -388,6 +388,49 @@ def stats(rows):
             str(len(odd)), fmt(mean(odd)), str(fails)]
 
 
+def write_outputs(a, results, conditions, methods):
+    """Writes cases.csv, errors.csv and timing.csv from the chunks done so far."""
+    results = [r for r in results if r is not None]
+    rows = [r for res in results for r in res[0]]
+    out = Path(a.output)
+    out.mkdir(parents=True, exist_ok=True)
+    with open(out / "cases.csv", "w") as f:
+        f.write(CASES_HEADER + "\n")
+        for method in methods:
+            for cond, m, cls, p, q, value, dirs in rows:
+                if m != method:
+                    continue
+                d1 = dirs[1] if len(dirs) > 1 else ("", "", 0)
+                f.write(",".join([cond, m, cls, str(p), str(q), fmt(value), fmt(dirs[0][0]),
+                                  fmt(d1[0]) if d1[0] != "" else "", dirs[0][1], d1[1],
+                                  str(sum(d[2] for d in dirs))]) + "\n")
+    with open(out / "errors.csv", "w") as f:
+        f.write(ERRORS_HEADER + "\n")
+        classes = sorted({r[2] for r in rows})
+        groups = classes + (["HEADLINE"] if any(c in HEADLINE for c in classes) else []) + ["ALL"]
+        for cond in [c for c in ["i", "ii", "iii"] if c in conditions]:
+            for method in methods:
+                for g in groups:
+                    sel = [r for r in rows if r[0] == cond and r[1] == method and
+                           (g == "ALL" or (g == "HEADLINE" and r[2] in HEADLINE) or r[2] == g)]
+                    if sel:
+                        f.write(",".join([cond, method, "peer", g, *stats(sel)]) + "\n")
+    with open(out / "timing.csv", "w") as f:
+        f.write("stage,name,items,mean_ms,median_ms,p90_ms,total_s\n")
+        prep = [s for res in results for s in res[1]]
+        def line(stage, name, v):
+            v = sorted(v)
+            n = len(v)
+            if n == 0:
+                return
+            p90 = v[min(max(math.ceil(n * 0.9), 1), n) - 1]
+            f.write(f"{stage},{name},{n},{sum(v) / n * 1e3:.4f},{median(v) * 1e3:.4f},{p90 * 1e3:.4f},{sum(v):.3f}\n")
+        line("analysis", "open3d-downsample-normals-fpfh", prep)
+        for method in methods:
+            line("align", method, [s for res in results for s in res[2][method]])
+    return rows
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("-o", "--output", required=False)
@@ -441,50 +484,16 @@ def main():
             for k, r in zip(order, pool.imap(run_chunk, [chunks[k] for k in order])):
                 results[k] = r
                 done += 1
+                write_outputs(a, results, conditions, methods)  # partial results survive an interruption
                 print(f"{done}/{len(chunks)} chunks, {time.time() - start:.0f} s", file=sys.stderr)
     else:
         for k in order:
             results[k] = run_chunk(chunks[k])
             done += 1
+            write_outputs(a, results, conditions, methods)
             print(f"{done}/{len(chunks)} chunks, {time.time() - start:.0f} s", file=sys.stderr)
-    rows = [r for res in results for r in res[0]]
-    out = Path(a.output)
-    out.mkdir(parents=True, exist_ok=True)
-    with open(out / "cases.csv", "w") as f:
-        f.write(CASES_HEADER + "\n")
-        for method in methods:
-            for cond, m, cls, p, q, value, dirs in rows:
-                if m != method:
-                    continue
-                d1 = dirs[1] if len(dirs) > 1 else ("", "", 0)
-                f.write(",".join([cond, m, cls, str(p), str(q), fmt(value), fmt(dirs[0][0]),
-                                  fmt(d1[0]) if d1[0] != "" else "", dirs[0][1], d1[1],
-                                  str(sum(d[2] for d in dirs))]) + "\n")
-    with open(out / "errors.csv", "w") as f:
-        f.write(ERRORS_HEADER + "\n")
-        classes = sorted({r[2] for r in rows})
-        groups = classes + (["HEADLINE"] if any(c in HEADLINE for c in classes) else []) + ["ALL"]
-        for cond in [c for c in ["i", "ii", "iii"] if c in conditions]:
-            for method in methods:
-                for g in groups:
-                    sel = [r for r in rows if r[0] == cond and r[1] == method and
-                           (g == "ALL" or (g == "HEADLINE" and r[2] in HEADLINE) or r[2] == g)]
-                    if sel:
-                        f.write(",".join([cond, method, "peer", g, *stats(sel)]) + "\n")
-    with open(out / "timing.csv", "w") as f:
-        f.write("stage,name,items,mean_ms,median_ms,p90_ms,total_s\n")
-        prep = [s for res in results for s in res[1]]
-        def line(stage, name, v):
-            v = sorted(v)
-            n = len(v)
-            if n == 0:
-                return
-            p90 = v[min(max(math.ceil(n * 0.9), 1), n) - 1]
-            f.write(f"{stage},{name},{n},{sum(v) / n * 1e3:.4f},{median(v) * 1e3:.4f},{p90 * 1e3:.4f},{sum(v):.3f}\n")
-        line("analysis", "open3d-downsample-normals-fpfh", prep)
-        for method in methods:
-            line("align", method, [s for res in results for s in res[2][method]])
-    print(f"{len(rows)} case values in {time.time() - start:.0f} s; wrote {out}/cases.csv, errors.csv, timing.csv")
+    rows = write_outputs(a, results, conditions, methods)
+    print(f"{len(rows)} case values in {time.time() - start:.0f} s; wrote {a.output}/cases.csv, errors.csv, timing.csv")
     for cond in [c for c in ["i", "ii", "iii"] if c in conditions]:
         for method in methods:
             for g in ["HEADLINE", "ALL"]:

@@ -404,6 +404,9 @@ pub fn errors_md(results: &Results, rows: &[StatRow]) -> String {
         if condition == Condition::Identical {
             s.push_str(&identical_target(results));
         }
+        if condition == Condition::Noisy {
+            s.push_str(&oracle_ratio(results, rows));
+        }
         s.push('\n');
     }
     let _ = writeln!(s, "## Methods\n");
@@ -491,6 +494,48 @@ fn identical_target(results: &Results) -> String {
         ],
         &body,
     ));
+    s
+}
+
+/// The (ii) target per BFG method: the classes whose mean is within 1.2×
+/// the oracle's, and the ratio in the others.
+fn oracle_ratio(results: &Results, rows: &[StatRow]) -> String {
+    let Some(oracle) = results.method("oracle") else {
+        return String::new();
+    };
+    let mut s =
+        String::from("\nTarget (ii): within 1.2× of the landmark oracle in every class.\n\n");
+    for (m, method) in results.methods.iter().enumerate() {
+        if method.kind != MethodKind::Bfg {
+            continue;
+        }
+        let (mut ok, mut all, mut misses) = (0, 0, Vec::new());
+        for class in results.classes() {
+            let get = |k: usize| {
+                find(rows, Condition::Noisy, k, &class).map_or(f64::NAN, |r| r.stats.mean)
+            };
+            let (ours, best) = (get(m), get(oracle));
+            if ours.is_nan() || best.is_nan() {
+                continue;
+            }
+            all += 1;
+            if ours <= 1.2 * best {
+                ok += 1;
+            } else {
+                misses.push(format!("{class} {:.2}×", ours / best));
+            }
+        }
+        let _ = writeln!(
+            s,
+            "- {}: {ok} of {all} classes{}",
+            method.name,
+            if misses.is_empty() {
+                String::new()
+            } else {
+                format!("; misses: {}", misses.join(", "))
+            }
+        );
+    }
     s
 }
 
