@@ -8,7 +8,7 @@
 //!
 //! [`run()`] does it all; `bfg align-bench` is a thin wrapper. The files
 //! import one another one way only; each uses only files before it in this
-//! order: [`protocol`], [`dataset`], [`cases`]; [`results`]; [`reference`];
+//! order: [`protocol`], [`dataset`], [`cases`]; [`results`]; [`reference`](mod@reference);
 //! [`methods`]; [`run`](mod@run); [`peers`]; [`stats`]; [`tables`];
 //! [`curves`]; this file (writes the files).
 //!

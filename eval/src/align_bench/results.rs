@@ -1,6 +1,6 @@
 //! What a run measured, as plain data: the cases, the methods, every case
 //! value and direction, and the timings. The run fills it
-//! ([`run`](super::run)), a peers' `cases.csv` can add methods to it
+//! ([`run`](mod@super::run)), a peers' `cases.csv` can add methods to it
 //! ([`peers`](super::peers)), and the tables and charts read it.
 
 use crate::align_bench::cases::{Case, Condition};

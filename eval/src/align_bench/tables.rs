@@ -458,7 +458,7 @@ fn identical_target(results: &Results) -> String {
         };
         let Some(prep) = prep else { continue };
         let (mut ok, mut with, mut worst) = (0, 0, 0.0f64);
-        let mut without = Vec::new();
+        let (mut ok_without, mut without, mut worst_without) = (0, 0, (0.0f64, 0u32));
         for (case, o) in results.cases.iter().zip(&results.outcomes[m]) {
             if case.condition != Condition::Identical || o.value.is_nan() {
                 continue;
@@ -471,17 +471,22 @@ fn identical_target(results: &Results) -> String {
                 ok += usize::from(o.value <= 1e-9);
                 worst = worst.max(o.value);
             } else {
-                without.push(format!("{} {}", case.p, md_num(o.value)));
+                without += 1;
+                ok_without += usize::from(o.value <= 1e-9);
+                if o.value >= worst_without.0 {
+                    worst_without = (o.value, case.p);
+                }
             }
         }
         body.push(vec![
             method.name.clone(),
             format!("{ok} of {with}"),
             md_num(worst),
-            if without.is_empty() {
-                "none".into()
+            format!("{ok_without} of {without}"),
+            if without == 0 {
+                "–".into()
             } else {
-                without.join(", ")
+                format!("{} (mesh {})", md_num(worst_without.0), worst_without.1)
             },
         ]);
     }
@@ -490,7 +495,8 @@ fn identical_target(results: &Results) -> String {
             "method",
             "≤ 1e-9 (meshes with a junction)",
             "worst with a junction",
-            "meshes without a junction: error",
+            "≤ 1e-9 (meshes without a junction)",
+            "worst without a junction",
         ],
         &body,
     ));
