@@ -12,7 +12,10 @@ fn help_and_a_bad_data_folder() {
     let out = bfg().args(["align-bench", "--help"]).output().unwrap();
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
-    assert!(text.contains("Usage:") && text.contains("--peers"), "{text}");
+    assert!(
+        text.contains("Usage:") && text.contains("--peers"),
+        "{text}"
+    );
     let out = bfg()
         .args(["align-bench", "--data", "/no/such/psb", "-o"])
         .arg(std::env::temp_dir().join("bfg_align_cli_bad"))
@@ -20,7 +23,10 @@ fn help_and_a_bad_data_folder() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8(out.stderr).unwrap();
-    assert!(err.contains("/no/such/psb") && err.contains("no classes.csv"), "{err}");
+    assert!(
+        err.contains("/no/such/psb") && err.contains("no classes.csv"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -39,8 +45,15 @@ fn one_mesh_of_bird() {
         .output()
         .unwrap();
     let text = String::from_utf8(out.stdout).unwrap();
-    assert!(out.status.success(), "{text}{}", String::from_utf8_lossy(&out.stderr));
-    assert!(text.contains("Alignment benchmark: 1 meshes (0 failed), 1 classes, 3 cases"), "{text}");
+    assert!(
+        out.status.success(),
+        "{text}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        text.contains("Alignment benchmark: 1 meshes (0 failed), 1 classes, 3 cases"),
+        "{text}"
+    );
     assert!(dir.join("errors.md").is_file() && dir.join("curves/iii-Bird.svg").is_file());
     std::fs::remove_dir_all(&dir).unwrap();
 }
