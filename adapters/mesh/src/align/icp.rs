@@ -5,7 +5,7 @@
 use bfg::vec3::{cross, dist2, dot, sub};
 use nalgebra::{Matrix6, Vector6};
 
-use super::kabsch::{kabsch, spread};
+use super::kabsch::{collinear, kabsch, spread};
 use super::prepared::Prepared;
 use super::transform::Transform;
 use super::types::{AlignOptions, Refinement};
@@ -53,7 +53,7 @@ pub(crate) fn feature_icp(
             }
         }
         let s = spread(&a);
-        if a.len() < 3 || !(s[1] > opts.degenerate_ratio * s[0]) {
+        if a.len() < 3 || collinear(s, opts.degenerate_ratio) {
             break;
         }
         let Ok((next, r)) = kabsch(&a, &b, opts.scale) else {
@@ -107,24 +107,104 @@ fn trimmed(mut pairs: Vec<(f64, usize, usize)>, trim: f64) -> Vec<(f64, usize, u
     pairs
 }
 
-/// The trimmed mean closest-point distance from `t`-moved source samples to
-/// the target samples, divided by the target diagonal. `stride` subsamples.
+/// The sum of the closest-point distances of every `stride`-th source
+/// sample (moved by `t`) to the target samples, added in sample order, and
+/// the number of samples; `None` as soon as the sum exceeds `bound` (the
+/// distances are non-negative, so the whole sum would too).
+fn bounded_sum(
+    src: &Prepared,
+    tgt: &Prepared,
+    t: &Transform,
+    stride: usize,
+    bound: f64,
+) -> Option<(f64, usize)> {
+    let pts = &src.surface.points;
+    let mut s = 0.0;
+    let mut n = 0;
+    for i in (0..pts.len()).step_by(stride.max(1)) {
+        s += tgt.surface.nearest(&t.apply(pts[i])).0.sqrt();
+        n += 1;
+        if s > bound {
+            return None;
+        }
+    }
+    Some((s, n))
+}
+
+/// Number of samples [`bounded_sum`] visits.
+fn strided(src: &Prepared, stride: usize) -> usize {
+    src.surface.points.len().div_ceil(stride.max(1))
+}
+
+/// The selection score of a pose: the mean closest-point distance from the
+/// moved source samples (every `stride`-th) to the target samples —
+/// trimmed to the nearest `⌈score_trim · n⌉` when `score_trim < 1` — and
+/// with `symmetric` averaged with the same from the target samples to the
+/// source samples moved back, divided by the target diagonal.
 pub(crate) fn score(
     src: &Prepared,
     tgt: &Prepared,
     t: &Transform,
-    trim: f64,
+    opts: &AlignOptions,
     stride: usize,
 ) -> f64 {
-    let pairs = trimmed(closest(src, tgt, t, stride), trim);
-    let n = pairs.len().max(1) as f64;
-    pairs.iter().map(|p| p.0.sqrt()).sum::<f64>() / n / tgt.diagonal.max(f64::MIN_POSITIVE)
+    score_below(src, tgt, t, opts, stride, f64::INFINITY).unwrap_or(f64::INFINITY)
 }
 
-/// Mean closest-point distance (untrimmed) of every `stride`-th sample.
-pub(crate) fn mean_distance(src: &Prepared, tgt: &Prepared, t: &Transform, stride: usize) -> f64 {
-    let pairs = closest(src, tgt, t, stride);
-    pairs.iter().map(|p| p.0.sqrt()).sum::<f64>() / pairs.len().max(1) as f64
+/// [`score`], or `None` as soon as it is certain to exceed `bound` (only
+/// untrimmed scores stop early; a trimmed one is computed in full). The
+/// value, when returned, is the same bits as [`score`]'s.
+pub(crate) fn score_below(
+    src: &Prepared,
+    tgt: &Prepared,
+    t: &Transform,
+    opts: &AlignOptions,
+    stride: usize,
+    bound: f64,
+) -> Option<f64> {
+    let diag = tgt.diagonal.max(f64::MIN_POSITIVE);
+    if opts.score_trim < 1.0 {
+        let one = |a: &Prepared, b: &Prepared, t: &Transform| {
+            let pairs = trimmed(closest(a, b, t, stride), opts.score_trim);
+            let n = pairs.len().max(1) as f64;
+            pairs.iter().map(|p| p.0.sqrt()).sum::<f64>() / n
+        };
+        let mut s = one(src, tgt, t);
+        if opts.symmetric_score {
+            s = 0.5 * (s + one(tgt, src, &t.inverse()));
+        }
+        return Some(s / diag);
+    }
+    let half = if opts.symmetric_score { 2.0 } else { 1.0 };
+    let nf = strided(src, stride) as f64;
+    let (sf, _) = bounded_sum(src, tgt, t, stride, half * bound * diag * nf)?;
+    let mf = sf / nf.max(1.0);
+    if !opts.symmetric_score {
+        return Some(mf / diag);
+    }
+    let nb = strided(tgt, stride) as f64;
+    let (sb, _) = bounded_sum(
+        tgt,
+        src,
+        &t.inverse(),
+        stride,
+        (2.0 * bound * diag - mf) * nb,
+    )?;
+    let mb = sb / nb.max(1.0);
+    Some(0.5 * (mf + mb) / diag)
+}
+
+/// Mean closest-point distance (untrimmed) of every `stride`-th sample, or
+/// `None` once it is certain to exceed `bound`.
+pub(crate) fn mean_distance_below(
+    src: &Prepared,
+    tgt: &Prepared,
+    t: &Transform,
+    stride: usize,
+    bound: f64,
+) -> Option<f64> {
+    let n = strided(src, stride) as f64;
+    bounded_sum(src, tgt, t, stride, bound * n).map(|(s, _)| s / n.max(1.0))
 }
 
 /// RMSE and inlier fraction of all source samples under `t`.
@@ -164,14 +244,28 @@ pub(crate) fn surface_icp(
     if kind == Refinement::None || !cur.is_finite() {
         return (cur, false);
     }
-    let sp = &src.surface.points;
-    let tp = &tgt.surface.points;
-    let tn = &tgt.surface.normals;
+    let (sp, sn) = (&src.surface.points, &src.surface.normals);
+    let (tp, tn) = (&tgt.surface.points, &tgt.surface.normals);
     let mut prev = f64::INFINITY;
     let mut prev_t = cur;
     for _ in 0..iterations {
-        let pairs = trimmed(closest(src, tgt, &cur, stride), opts.trim);
-        let rms = (pairs.iter().map(|p| p.0).sum::<f64>() / pairs.len().max(1) as f64).sqrt();
+        // Pairs (source sample, target sample, normal in target coordinates):
+        // each kept source sample with its nearest target sample and that
+        // sample's normal; with `symmetric_icp` also each kept target sample
+        // with its nearest (moved) source sample and that one's moved normal.
+        let fwd = trimmed(closest(src, tgt, &cur, stride), opts.trim);
+        let mut d2: Vec<f64> = fwd.iter().map(|p| p.0).collect();
+        let mut a: Vec<[f64; 3]> = fwd.iter().map(|p| sp[p.1]).collect();
+        let mut b: Vec<[f64; 3]> = fwd.iter().map(|p| tp[p.2]).collect();
+        let mut nrm: Vec<[f64; 3]> = fwd.iter().map(|p| tn[p.2]).collect();
+        if opts.symmetric_icp {
+            let bwd = trimmed(closest(tgt, src, &cur.inverse(), stride), opts.trim);
+            d2.extend(bwd.iter().map(|p| p.0));
+            a.extend(bwd.iter().map(|p| sp[p.2]));
+            b.extend(bwd.iter().map(|p| tp[p.1]));
+            nrm.extend(bwd.iter().map(|p| unit(cur.apply_vector(sn[p.2]))));
+        }
+        let rms = (d2.iter().sum::<f64>() / d2.len().max(1) as f64).sqrt();
         if rms > prev || rms.is_nan() {
             cur = prev_t;
             break;
@@ -181,29 +275,25 @@ pub(crate) fn surface_icp(
         }
         prev = rms;
         prev_t = cur;
-        if rms == 0.0 || pairs.len() < 3 {
+        if rms == 0.0 || a.len() < 3 {
             break;
         }
         let next = match kind {
-            Refinement::PointToPoint => {
-                let a: Vec<[f64; 3]> = pairs.iter().map(|p| sp[p.1]).collect();
-                let b: Vec<[f64; 3]> = pairs.iter().map(|p| tp[p.2]).collect();
-                match kabsch(&a, &b, opts.scale) {
-                    Ok((n, r)) => {
-                        repaired |= r;
-                        n
-                    }
-                    Err(_) => break,
+            Refinement::PointToPoint => match kabsch(&a, &b, opts.scale) {
+                Ok((n, r)) => {
+                    repaired |= r;
+                    n
                 }
-            }
+                Err(_) => break,
+            },
             Refinement::PointToPlane => {
-                let xs: Vec<[f64; 3]> = pairs.iter().map(|p| cur.apply(sp[p.1])).collect();
-                match plane_step(&xs, &pairs, tp, tn) {
+                let xs: Vec<[f64; 3]> = a.iter().map(|&p| cur.apply(p)).collect();
+                match plane_step(&xs, &b, &nrm) {
                     Some(d) => cur.compose(&d),
                     None => break,
                 }
             }
-            Refinement::None => unreachable!(),
+            Refinement::None => break,
         };
         if !next.is_finite() {
             break;
@@ -213,14 +303,19 @@ pub(crate) fn surface_icp(
     (cur, repaired)
 }
 
+/// `v / ‖v‖`, or zero for a zero vector.
+fn unit(v: [f64; 3]) -> [f64; 3] {
+    let n = dot(v, v).sqrt();
+    if n > 0.0 {
+        v.map(|x| x / n)
+    } else {
+        [0.0; 3]
+    }
+}
+
 /// One point-to-plane step: the small rotation `ω` about the centroid `c`
 /// of `xs` and translation `τ` minimising `Σ ((x − y + ω × (x − c) + τ)·n)²`.
-fn plane_step(
-    xs: &[[f64; 3]],
-    pairs: &[(f64, usize, usize)],
-    tp: &[[f64; 3]],
-    tn: &[[f64; 3]],
-) -> Option<Transform> {
+fn plane_step(xs: &[[f64; 3]], ys: &[[f64; 3]], normals: &[[f64; 3]]) -> Option<Transform> {
     let n = xs.len() as f64;
     let mut c = [0.0; 3];
     for x in xs {
@@ -230,12 +325,11 @@ fn plane_step(
     }
     let mut ata = Matrix6::<f64>::zeros();
     let mut atb = Vector6::<f64>::zeros();
-    for (x, p) in xs.iter().zip(pairs) {
-        let nrm = tn[p.2];
+    for ((x, y), &nrm) in xs.iter().zip(ys).zip(normals) {
         let r = sub(*x, c);
         let a = cross(r, nrm);
         let row = Vector6::new(a[0], a[1], a[2], nrm[0], nrm[1], nrm[2]);
-        let b = -dot(sub(*x, tp[p.2]), nrm);
+        let b = -dot(sub(*x, *y), nrm);
         ata += row * row.transpose();
         atb += row * b;
     }
@@ -277,4 +371,22 @@ fn rodrigues(w: [f64; 3]) -> [[f64; 3]; 3] {
             c + k[2] * k[2] * v,
         ],
     ]
+}
+
+/// For every source sample moved by `t`: the distance to its closest target
+/// sample and that sample's id (the k-d tree's answer; exact ties go to
+/// whichever the tree finds first, deterministically). Cost O(s log s).
+///
+/// ```
+/// use bfg_mesh::align::{closest_distances, AlignOptions, Prepared, Transform};
+/// let p = Prepared::new(&bfg_mesh::shapes::icosphere(2), &AlignOptions::default()).unwrap();
+/// let d = closest_distances(&p, &p, &Transform::identity());
+/// assert_eq!(d.len(), p.samples().len());
+/// assert!(d.iter().all(|&(x, _)| x == 0.0));
+/// ```
+pub fn closest_distances(source: &Prepared, target: &Prepared, t: &Transform) -> Vec<(f64, u32)> {
+    closest(source, target, t, 1)
+        .into_iter()
+        .map(|(d2, _, j)| (d2.sqrt(), j as u32))
+        .collect()
 }

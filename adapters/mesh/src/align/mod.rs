@@ -39,6 +39,7 @@ mod transform;
 mod types;
 
 pub use error::AlignError;
+pub use icp::closest_distances;
 pub use kabsch::{kabsch, spread};
 pub use pipeline::{align, align_candidates, icp, principal_axes_align};
 pub use prepared::Prepared;

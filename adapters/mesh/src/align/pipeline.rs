@@ -4,18 +4,23 @@
 
 use super::candidates::{candidates, Candidate};
 use super::error::AlignError;
-use super::icp::{fit_quality, score, surface_icp};
+use super::icp::{fit_quality, score, score_below, surface_icp};
 use super::pca::best_axis_transform;
 use super::prepared::Prepared;
 use super::transform::Transform;
 use super::types::{AlignOptions, AlignPath, Alignment, Refinement, SkeletonShape};
+
+/// A later candidate must beat the best score so far by more than this (in
+/// units of the target diagonal): exact pairs score about 1e-17 whichever
+/// pose wins, and the earlier (feature, lowest dRMS) candidate keeps them.
+const SCORE_MARGIN: f64 = 1e-12;
 
 /// Aligns `source` onto `target`: the returned transform maps source
 /// coordinates to target coordinates.
 ///
 /// 1. Algorithm 5 on the Eq. 7.4 feature distances gives the
 ///    [`AlignOptions::hypotheses`] correspondences of lowest dRMS.
-/// 2. Each is fitted by [`kabsch`] (reflections repaired) and, with
+/// 2. Each is fitted by [`kabsch`](crate::align::kabsch) (reflections repaired) and, with
 ///    [`AlignOptions::feature_icp`], refined by ICP between the features.
 ///    With [`AlignOptions::detect_degenerate`], a correspondence whose
 ///    centred source points have `σ₂/σ₁` below
@@ -75,9 +80,17 @@ pub fn align(
             );
             c.t = t;
             c.repaired |= r;
-            let s = score(source, target, &c.t, opts.trim, stride);
-            if best.as_ref().is_none_or(|(bs, _)| s.total_cmp(bs).is_lt()) {
-                best = Some((s, c));
+            // A candidate must beat the best by the margin; its score stops
+            // early once it cannot (the winner is the same as scoring all).
+            // (A NaN best, which only a NaN pose could give, is replaced.)
+            let bound = match &best {
+                Some((bs, _)) if !bs.is_nan() => bs - SCORE_MARGIN,
+                _ => f64::INFINITY,
+            };
+            if let Some(s) = score_below(source, target, &c.t, opts, stride, bound) {
+                if bound == f64::INFINITY || s < bound {
+                    best = Some((s, c));
+                }
             }
         }
         best.map(|b| b.1).unwrap_or_else(unreachable_candidate)
@@ -178,7 +191,7 @@ fn finish(
     let mut correspondences = winner.pairs;
     correspondences.sort_unstable();
     Alignment {
-        score: Some(score(source, target, &winner.t, opts.trim, 1)),
+        score: Some(score(source, target, &winner.t, opts, 1)),
         transform: winner.t,
         correspondences,
         drms: winner.drms,
@@ -288,7 +301,7 @@ fn finish_surface(
     );
     let (rmse, inl) = fit_quality(source, target, &t, opts);
     Alignment {
-        score: Some(score(source, target, &t, opts.trim, 1)),
+        score: Some(score(source, target, &t, opts, 1)),
         transform: t,
         correspondences: Vec::new(),
         drms: None,

@@ -64,18 +64,28 @@ pub struct AlignOptions {
     /// Surface ICP iterations given to each hypothesis before the best one is
     /// chosen and refined to the end (default 5).
     pub screen_iterations: usize,
+    /// Surface ICP matches both ways: every kept source sample to its
+    /// nearest target sample and every kept target sample to its nearest
+    /// source sample, in one fit (default from measurement).
+    pub symmetric_icp: bool,
     /// Source samples used per surface-ICP iteration and per screening
-    /// score (every k-th sample; default 500); the final quality figures
+    /// score (every k-th sample; default 250); the final quality figures
     /// use all samples.
     pub icp_samples: usize,
     /// Principal-axes poses (the best of the 24 by mean closest-point
     /// distance) that always compete with the feature hypotheses; 0 = only
-    /// when the features are degenerate (then 1). Default 1.
+    /// when the features are degenerate (then 1). Default 3.
     pub pca_candidates: usize,
     /// Fraction of closest-point pairs kept (the nearest ones) by the
-    /// trimmed ICP and the trimmed distance that ranks hypotheses; in
-    /// `(0, 1]`, default 0.8.
+    /// trimmed surface ICP; in `(0, 1]`, default 0.8.
     pub trim: f64,
+    /// Fraction of closest-point distances (the nearest ones) averaged by
+    /// the score that chooses among candidates; in `(0, 1]`, default 1
+    /// (no trimming measured best).
+    pub score_trim: f64,
+    /// Average the score over both directions (source samples to the
+    /// target, target samples to the source); default `true`.
+    pub symmetric_score: bool,
     /// A sample is an inlier when its closest target sample is nearer than
     /// this fraction of the target's bounding-box diagonal (default 0.02).
     pub inlier_distance: f64,
@@ -98,9 +108,12 @@ impl Default for AlignOptions {
             degenerate_ratio: 1e-3,
             icp_iterations: 30,
             screen_iterations: 5,
-            icp_samples: 500,
-            pca_candidates: 1,
+            icp_samples: 250,
+            symmetric_icp: false,
+            pca_candidates: 3,
             trim: 0.8,
+            score_trim: 1.0,
+            symmetric_score: true,
             inlier_distance: 0.02,
             seeding: SeedOptions::default(),
             skeleton: SkeletonOptions::default(),
@@ -145,6 +158,9 @@ impl AlignOptions {
         }
         if !(self.trim > 0.0 && self.trim <= 1.0) {
             return bad("trim must be in (0, 1]");
+        }
+        if !(self.score_trim > 0.0 && self.score_trim <= 1.0) {
+            return bad("score_trim must be in (0, 1]");
         }
         if !(self.degenerate_ratio.is_finite() && self.degenerate_ratio >= 0.0) {
             return bad("degenerate_ratio must be finite and non-negative");
