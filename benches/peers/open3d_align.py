@@ -394,7 +394,12 @@ def write_outputs(a, results, conditions, methods):
     rows = [r for res in results for r in res[0]]
     out = Path(a.output)
     out.mkdir(parents=True, exist_ok=True)
-    with open(out / "cases.csv", "w") as f:
+    # Each file is written beside its place and renamed over it, so that a
+    # reader (bfg align-bench --peers) never sees half a file.
+    def open_new(name):
+        return open(out / (name + ".tmp"), "w")
+
+    with open_new("cases.csv") as f:
         f.write(CASES_HEADER + "\n")
         for method in methods:
             for cond, m, cls, p, q, value, dirs in rows:
@@ -404,7 +409,8 @@ def write_outputs(a, results, conditions, methods):
                 f.write(",".join([cond, m, cls, str(p), str(q), fmt(value), fmt(dirs[0][0]),
                                   fmt(d1[0]) if d1[0] != "" else "", dirs[0][1], d1[1],
                                   str(sum(d[2] for d in dirs))]) + "\n")
-    with open(out / "errors.csv", "w") as f:
+    os.replace(out / "cases.csv.tmp", out / "cases.csv")
+    with open_new("errors.csv") as f:
         f.write(ERRORS_HEADER + "\n")
         classes = sorted({r[2] for r in rows})
         groups = classes + (["HEADLINE"] if any(c in HEADLINE for c in classes) else []) + ["ALL"]
@@ -415,7 +421,8 @@ def write_outputs(a, results, conditions, methods):
                            (g == "ALL" or (g == "HEADLINE" and r[2] in HEADLINE) or r[2] == g)]
                     if sel:
                         f.write(",".join([cond, method, "peer", g, *stats(sel)]) + "\n")
-    with open(out / "timing.csv", "w") as f:
+    os.replace(out / "errors.csv.tmp", out / "errors.csv")
+    with open_new("timing.csv") as f:
         f.write("stage,name,items,mean_ms,median_ms,p90_ms,total_s\n")
         prep = [s for res in results for s in res[1]]
         def line(stage, name, v):
@@ -428,6 +435,7 @@ def write_outputs(a, results, conditions, methods):
         line("analysis", "open3d-downsample-normals-fpfh", prep)
         for method in methods:
             line("align", method, [s for res in results for s in res[2][method]])
+    os.replace(out / "timing.csv.tmp", out / "timing.csv")
     return rows
 
 

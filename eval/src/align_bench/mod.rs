@@ -157,8 +157,23 @@ pub fn run(
     let plan = Plan::benchmark();
     let mut results = pool.install(|| run_cases(&data, &plan, progress));
     let mut peer_note = String::new();
-    if let (Some(text), Some(path)) = (&peers_text, &opts.peers) {
-        let skipped = peers::add_peer_cases(&mut results, text, path)?;
+    if let (Some(early), Some(path)) = (&peers_text, &opts.peers) {
+        // Read again now: a peers run still writing its outputs (the Open3D
+        // script rewrites them after every chunk) has added to them since.
+        // Should the new text not parse, the one read at the start is used.
+        let skipped = match std::fs::read_to_string(path) {
+            Ok(late) => {
+                let mut trial = results.clone();
+                match peers::add_peer_cases(&mut trial, &late, path) {
+                    Ok(k) => {
+                        results = trial;
+                        Ok(k)
+                    }
+                    Err(_) => peers::add_peer_cases(&mut results, early, path),
+                }
+            }
+            Err(_) => peers::add_peer_cases(&mut results, early, path),
+        }?;
         peer_note = format!(
             "peers from {} ({skipped} rows skipped: cases not in this run, or our own methods)\n",
             path.display()
