@@ -211,6 +211,14 @@ fn errors_not_panics() {
         };
         assert!(bad.validate().is_err());
     }
+    let huge = AlignOptions {
+        samples: usize::MAX,
+        ..AlignOptions::default()
+    };
+    assert!(matches!(
+        Prepared::new(&figure().mesh, &huge),
+        Err(AlignError::InvalidOptions(_))
+    ));
     // A NaN initial pose for ICP comes back unchanged, without figures.
     let nan = Transform::translation([f64::NAN, 0.0, 0.0]);
     let a = icp(&figure().prepared, &figure().prepared, &nan, &o);

@@ -143,7 +143,10 @@ impl AlignOptions {
         }
     }
 
-    /// Checks the ranges: `hypotheses ≥ 1`, `samples ≥ 1`, `trim` in
+    /// The most surface samples [`AlignOptions::samples`] may ask for (2²⁶).
+    pub const MAX_SAMPLES: usize = 1 << 26;
+
+    /// Checks the ranges: `hypotheses ≥ 1`, `samples` in `1..=2²⁶`, `trim` in
     /// `(0, 1]`, `degenerate_ratio` and `inlier_distance` finite and ≥ 0.
     ///
     /// # Errors
@@ -153,8 +156,8 @@ impl AlignOptions {
         if self.hypotheses == 0 {
             return bad("hypotheses must be at least 1");
         }
-        if self.samples == 0 {
-            return bad("samples must be at least 1");
+        if self.samples == 0 || self.samples > Self::MAX_SAMPLES {
+            return bad("samples must be between 1 and 2^26");
         }
         if !(self.trim > 0.0 && self.trim <= 1.0) {
             return bad("trim must be in (0, 1]");
