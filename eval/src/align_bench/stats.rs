@@ -41,7 +41,7 @@ pub struct Stats {
     pub mean: f64,
     /// Their median (mean of the two middle values for an even count).
     pub median: f64,
-    /// The area under the performance curve: their sum.
+    /// The area under the performance curve: their sum (NaN without values).
     pub area: f64,
     /// The mean over the cases `P ≠ Q` (NaN if none).
     pub mean_cross: f64,
@@ -82,6 +82,7 @@ impl Stats {
     /// assert_eq!((s.n, s.n_odd, s.failures), (2, 2, 3));
     /// assert!((s.mean - 0.2).abs() < 1e-15 && (s.area - 0.4).abs() < 1e-15);
     /// assert_eq!(s.mean_cross, 0.3);
+    /// assert!(Stats::of([(&d, f64::NAN, 0)]).area.is_nan());
     /// ```
     pub fn of<'a>(values: impl IntoIterator<Item = (&'a Case, f64, usize)>) -> Stats {
         let (mut all, mut cross, mut odd) = (Vec::new(), Vec::new(), Vec::new());
@@ -103,7 +104,12 @@ impl Stats {
             n: all.len(),
             mean: mean(&all),
             median: median(&all),
-            area: all.iter().sum(),
+            // NaN, not Rust's −0.0 empty sum, when the method did not run.
+            area: if all.is_empty() {
+                f64::NAN
+            } else {
+                all.iter().sum()
+            },
             mean_cross: mean(&cross),
             n_odd: odd.len(),
             mean_odd: mean(&odd),
