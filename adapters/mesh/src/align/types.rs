@@ -69,7 +69,7 @@ pub struct AlignOptions {
     /// source sample, in one fit (default `true`).
     pub symmetric_icp: bool,
     /// Source samples used per surface-ICP iteration and per screening
-    /// score (every k-th sample; default 250); the final quality figures
+    /// score (every k-th sample; default 175); the final quality figures
     /// use all samples.
     pub icp_samples: usize,
     /// Principal-axes poses (the best of the 24 by mean closest-point
@@ -108,7 +108,7 @@ impl Default for AlignOptions {
             degenerate_ratio: 1e-3,
             icp_iterations: 30,
             screen_iterations: 5,
-            icp_samples: 250,
+            icp_samples: 175,
             symmetric_icp: true,
             pca_candidates: 3,
             trim: 0.8,
