@@ -2,6 +2,7 @@
 //! the command line. Only parses flags, calls the libraries and prints.
 
 mod align;
+mod align_bench;
 mod summary;
 
 use std::path::{Path, PathBuf};
@@ -74,6 +75,10 @@ enum Command {
     /// Example: bfg align-batch --pairs pairs.txt --out transforms.jsonl -j 2
     #[command(after_help = align::defaults_help())]
     AlignBatch(align::AlignBatchArgs),
+    /// Run the alignment benchmark (the dissertation's Chapter 7): BFG
+    /// alignment, the landmark oracle and classical comparators on
+    /// conditions (i)-(iii); writes CSV, Markdown and SVG curves to -o.
+    AlignBench(align_bench::AlignBenchArgs),
 }
 
 #[derive(Args)]
@@ -273,6 +278,7 @@ fn main() -> ExitCode {
         Command::PsbBench(a) => psb_bench(a),
         Command::Align(a) => align::align_one(a),
         Command::AlignBatch(a) => align::align_batch(a),
+        Command::AlignBench(a) => align_bench::align_bench(a),
     };
     match result {
         Ok(code) => code,
