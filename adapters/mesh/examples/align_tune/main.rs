@@ -31,117 +31,22 @@
 //! class and over the classes (mean of class means), and milliseconds per
 //! alignment (Prepared excluded).
 
+mod dump;
+mod protocol;
+
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
+use std::sync::atomic::Ordering;
+
 use std::time::Instant;
 
-use bfg::SplitMix64;
 use bfg_mesh::align::{
-    align, align_candidates, closest_distances, icp, kabsch, principal_axes_align, transform_mesh,
-    AlignOptions, Prepared, Refinement, Transform,
+    align, align_candidates, icp, kabsch, principal_axes_align, AlignOptions, Prepared, Refinement,
+    Transform,
 };
-use bfg_mesh::{read_mesh, ReadOptions, TriMesh};
 use rayon::prelude::*;
 
-const CLASSES: [&str; 9] = [
-    "Human",
-    "Ant",
-    "Octopus",
-    "Hand",
-    "Armadillo",
-    "Fourleg",
-    "Airplane",
-    "Chair",
-    "Bird",
-];
-
-/// The benchmark's random stream: uniforms and Box–Muller normals in pairs.
-struct Rng {
-    r: SplitMix64,
-    spare: Option<f64>,
-}
-
-impl Rng {
-    fn new(seed: u64) -> Rng {
-        Rng {
-            r: SplitMix64::new(seed),
-            spare: None,
-        }
-    }
-    fn uniform(&mut self) -> f64 {
-        (self.r.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-    }
-    fn normal(&mut self) -> f64 {
-        if let Some(z) = self.spare.take() {
-            return z;
-        }
-        let u1 = 1.0 - self.uniform();
-        let u2 = self.uniform();
-        let r = (-2.0 * u1.ln()).sqrt();
-        let a = 2.0 * std::f64::consts::PI * u2;
-        self.spare = Some(r * a.sin());
-        r * a.cos()
-    }
-}
-
-/// The protocol's random rigid transform for (condition, role, mesh).
-fn rigid(condition: u64, role: u64, mesh: u64, diag: f64) -> Transform {
-    let mut g = Rng::new(0x5EED_0000_0000_0000 ^ (condition << 40) ^ (role << 32) ^ mesh);
-    let q = [g.normal(), g.normal(), g.normal(), g.normal()];
-    let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
-    let [w, x, y, z] = q.map(|v| v / n);
-    let r = [
-        [
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y - w * z),
-            2.0 * (x * z + w * y),
-        ],
-        [
-            2.0 * (x * y + w * z),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z - w * x),
-        ],
-        [
-            2.0 * (x * z - w * y),
-            2.0 * (y * z + w * x),
-            1.0 - 2.0 * (x * x + y * y),
-        ],
-    ];
-    let t = [0, 1, 2].map(|_| (2.0 * g.uniform() - 1.0) * diag);
-    Transform::from_parts(r, t)
-}
-
-/// The protocol's noise: every vertex moved by a random unit vector × diag/100.
-fn noisy(mesh: &TriMesh, id: u64) -> TriMesh {
-    let diag = mesh.bounding_box_diagonal();
-    let mut g = Rng::new(0x0A15_E000_0000_0000 ^ id);
-    let pos: Vec<[f64; 3]> = mesh
-        .positions()
-        .iter()
-        .map(|p| loop {
-            let v = [g.normal(), g.normal(), g.normal()];
-            let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-            if n >= 1e-12 {
-                break [0, 1, 2].map(|k| p[k] + v[k] / n * diag / 100.0);
-            }
-        })
-        .collect();
-    TriMesh::new(pos, mesh.triangles().to_vec()).expect("noise keeps coordinates finite")
-}
-
-struct Case {
-    id: u64,
-    class: usize,
-    diag: f64,
-    landmarks: Vec<u32>,
-    /// X0(mesh), as the source.
-    source: TriMesh,
-    /// X1(noisy mesh) (X1(mesh) under condition i), as the target.
-    target: TriMesh,
-    x0: Transform,
-    x1: Transform,
-    original: TriMesh,
-}
+use protocol::{landmark_error, load, CLASSES, NOISY_LANDMARKS};
 
 #[derive(Clone, Debug)]
 enum Method {
@@ -227,30 +132,6 @@ fn set(o: &mut AlignOptions, key: &str, value: Option<&str>) -> bool {
     true
 }
 
-/// Landmark error (Eq. 7.5) of aligning case `p` onto case `q` with `a`.
-///
-/// The target's landmarks are taken on the noisy target (`lm=noisy`, the
-/// default, as the benchmark reads the protocol) or noise-free (`lm=clean`,
-/// as the tuning tables in docs/alignment.md were measured).
-fn landmark_error(p: &Case, q: &Case, a: &Transform) -> f64 {
-    let k = p.landmarks.len().min(q.landmarks.len());
-    let noisy = NOISY_LANDMARKS.load(std::sync::atomic::Ordering::Relaxed);
-    let mut s = 0.0;
-    for i in 0..k {
-        let x = a.apply(p.x0.apply(p.original.positions()[p.landmarks[i] as usize]));
-        let y = if noisy {
-            q.target.positions()[q.landmarks[i] as usize]
-        } else {
-            q.x1.apply(q.original.positions()[q.landmarks[i] as usize])
-        };
-        s += ((x[0] - y[0]).powi(2) + (x[1] - y[1]).powi(2) + (x[2] - y[2]).powi(2)).sqrt();
-    }
-    s / k.max(1) as f64 / q.diag
-}
-
-/// Whether landmark errors use the noisy target's landmark positions.
-static NOISY_LANDMARKS: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(true);
-
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let mut dir: Option<PathBuf> = None;
@@ -278,10 +159,7 @@ fn main() {
         grid.get(k).cloned().unwrap_or_else(|| vec![d.to_string()])
     };
     let condition: u64 = take("condition", "3")[0].parse().expect("condition");
-    NOISY_LANDMARKS.store(
-        take("lm", "noisy")[0] != "clean",
-        std::sync::atomic::Ordering::Relaxed,
-    );
+    NOISY_LANDMARKS.store(take("lm", "noisy")[0] != "clean", Ordering::Relaxed);
     let ids = take("ids", "even")[0].clone();
     let classes: Vec<String> = grid
         .get("classes")
@@ -467,7 +345,10 @@ fn main() {
         println!(" **{:.3}** | {:.2} |", total / counted.max(1) as f64, ms);
     }
     if let Ok(path) = std::env::var("ALIGN_DUMP") {
-        dump(&path, &cases, &jobs, &methods, &prepared);
+        if let Some(Method::Bfg(_, o)) = methods.iter().find(|m| matches!(m, Method::Bfg(..))) {
+            let key = format!("{:?}/{:?}/{}", o.method, o.skeleton, o.samples);
+            dump::dump(&path, &cases, &jobs, o, &prepared[&key]);
+        }
     }
     if condition == 1 {
         // Condition (i): the worst error of a mesh whose skeleton has a junction.
@@ -498,184 +379,4 @@ fn main() {
             }
         }
     }
-}
-
-fn load(dir: &Path, classes: &[String], ids: &str, condition: u64) -> Vec<Case> {
-    let csv = std::fs::read_to_string(dir.join("classes.csv")).expect("classes.csv");
-    let mut list: Vec<(u64, usize)> = Vec::new();
-    for line in csv.lines().skip(1) {
-        let Some((id, class)) = line.split_once(',') else {
-            continue;
-        };
-        let id: u64 = id.trim().parse().expect("id");
-        let keep = match ids {
-            "even" => id.is_multiple_of(2),
-            "odd" => !id.is_multiple_of(2),
-            _ => true,
-        };
-        if let Some(c) = classes.iter().position(|c| c == class.trim()) {
-            if keep {
-                list.push((id, c));
-            }
-        }
-    }
-    list.par_iter()
-        .filter_map(|&(id, class)| {
-            let lm = std::fs::read_to_string(dir.join(format!("landmarks/{id}.vts"))).ok()?;
-            let landmarks: Vec<u32> = lm
-                .lines()
-                .filter_map(|l| l.split_whitespace().next()?.parse().ok())
-                .collect();
-            let mesh =
-                read_mesh(&dir.join(format!("off/{id}.off")), &ReadOptions::default()).ok()?;
-            let diag = mesh.bounding_box_diagonal();
-            let x0 = rigid(condition, 0, id, diag);
-            let x1 = rigid(condition, 1, id, diag);
-            let target = if condition == 1 {
-                transform_mesh(&mesh, &x1)
-            } else {
-                transform_mesh(&noisy(&mesh, id), &x1)
-            };
-            Some(Case {
-                id,
-                class,
-                diag,
-                landmarks,
-                source: transform_mesh(&mesh, &x0),
-                target,
-                x0,
-                x1,
-                original: mesh,
-            })
-        })
-        .collect()
-}
-
-/// One CSV row per (pair, candidate): the candidate's origin, dRMS, the
-/// source→target and target→source closest-point distances summarised, the
-/// feature residual, and the landmark error (for choosing a selection score).
-fn dump(
-    path: &str,
-    cases: &[Case],
-    jobs: &[(usize, usize)],
-    methods: &[Method],
-    prepared: &BTreeMap<String, Vec<(Prepared, Prepared)>>,
-) {
-    use std::fmt::Write as _;
-    let Some(Method::Bfg(_, o)) = methods.iter().find(|m| matches!(m, Method::Bfg(..))) else {
-        return;
-    };
-    let key = format!("{:?}/{:?}/{}", o.method, o.skeleton, o.samples);
-    let p = &prepared[&key];
-    let rows: Vec<String> = jobs
-        .par_iter()
-        .map(|&(i, j)| {
-            let (s, t) = (&p[i].0, &p[j].1);
-            let all = align_candidates(s, t, o).expect("candidates");
-            let mut out = String::new();
-            for (k, a) in all.iter().enumerate() {
-                let fwd = closest_distances(s, t, &a.transform);
-                let inv = a.transform.inverse();
-                let bwd = closest_distances(t, s, &inv);
-                let diag = t.diagonal();
-                let mut f: Vec<f64> = fwd.iter().map(|x| x.0 / diag).collect();
-                let mut b: Vec<f64> = bwd.iter().map(|x| x.0 / diag).collect();
-                f.sort_by(|x, y| x.total_cmp(y));
-                b.sort_by(|x, y| x.total_cmp(y));
-                let tm = |v: &[f64], q: f64| {
-                    let n = ((v.len() as f64 * q).ceil() as usize).max(1);
-                    v[..n].iter().sum::<f64>() / n as f64
-                };
-                let inl = |v: &[f64], r: f64| {
-                    v.iter().filter(|&&x| x <= r).count() as f64 / v.len() as f64
-                };
-                // Normal agreement of the inliers.
-                let (sn, tn) = (s.sample_normals(), t.sample_normals());
-                let mut nagree = 0.0;
-                for (idx, &(d, jj)) in fwd.iter().enumerate() {
-                    if d / diag <= 0.02 {
-                        let n1 = a.transform.apply_vector(sn[idx]);
-                        let n2 = tn[jj as usize];
-                        if n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2] > 0.7 {
-                            nagree += 1.0;
-                        }
-                    }
-                }
-                nagree /= fwd.len() as f64;
-                // Feature residual: moved source features to the nearest target feature of their kind.
-                let mut fr = 0.0;
-                let mut fc = 0;
-                for fs in s.features() {
-                    let x = a.transform.apply(fs.position);
-                    let best = t
-                        .features()
-                        .iter()
-                        .filter(|g| g.kind == fs.kind)
-                        .map(|g| {
-                            ((x[0] - g.position[0]).powi(2)
-                                + (x[1] - g.position[1]).powi(2)
-                                + (x[2] - g.position[2]).powi(2))
-                            .sqrt()
-                        })
-                        .fold(f64::INFINITY, f64::min);
-                    if best.is_finite() {
-                        fr += best / diag;
-                        fc += 1;
-                    }
-                }
-                let fr = if fc > 0 { fr / fc as f64 } else { f64::NAN };
-                // Symmetric chamfer distance between the skeleton nodes.
-                let chamfer = |a: &[[f64; 3]], b: &[[f64; 3]], t: &Transform| {
-                    a.iter()
-                        .map(|&p| {
-                            let x = t.apply(p);
-                            b.iter()
-                                .map(|q| {
-                                    ((x[0] - q[0]).powi(2)
-                                        + (x[1] - q[1]).powi(2)
-                                        + (x[2] - q[2]).powi(2))
-                                    .sqrt()
-                                })
-                                .fold(f64::INFINITY, f64::min)
-                        })
-                        .sum::<f64>()
-                        / a.len().max(1) as f64
-                };
-                let sks = s.skeleton().positions();
-                let skt = t.skeleton().positions();
-                let skel = 0.5 * (chamfer(sks, skt, &a.transform) + chamfer(skt, sks, &inv)) / diag;
-                let _ = writeln!(
-                    out,
-                    "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
-                    cases[i].id,
-                    cases[j].id,
-                    cases[i].class,
-                    k,
-                    a.path.name(),
-                    a.drms.unwrap_or(f64::NAN),
-                    tm(&f, 0.5),
-                    tm(&f, 0.8),
-                    tm(&f, 0.9),
-                    tm(&f, 1.0),
-                    tm(&b, 0.5),
-                    tm(&b, 0.8),
-                    tm(&b, 1.0),
-                    inl(&f, 0.01),
-                    inl(&f, 0.02),
-                    inl(&f, 0.05),
-                    nagree,
-                    fr,
-                    skel,
-                    landmark_error(&cases[i], &cases[j], &a.transform)
-                );
-            }
-            out
-        })
-        .collect();
-    let mut text = String::from("src,tgt,class,cand,path,drms,f50,f80,f90,f100,b50,b80,b100,in01,in02,in05,nagree,feat,skel,err\n");
-    for r in rows {
-        text.push_str(&r);
-    }
-    std::fs::write(path, text).expect("write dump");
-    eprintln!("wrote {path}");
 }
