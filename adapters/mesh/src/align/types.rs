@@ -66,10 +66,10 @@ pub struct AlignOptions {
     pub screen_iterations: usize,
     /// Surface ICP matches both ways: every kept source sample to its
     /// nearest target sample and every kept target sample to its nearest
-    /// source sample, in one fit (default from measurement).
+    /// source sample, in one fit (default `true`).
     pub symmetric_icp: bool,
     /// Source samples used per surface-ICP iteration and per screening
-    /// score (every k-th sample; default 250); the final quality figures
+    /// score (every k-th sample; default 175); the final quality figures
     /// use all samples.
     pub icp_samples: usize,
     /// Principal-axes poses (the best of the 24 by mean closest-point
@@ -108,8 +108,8 @@ impl Default for AlignOptions {
             degenerate_ratio: 1e-3,
             icp_iterations: 30,
             screen_iterations: 5,
-            icp_samples: 250,
-            symmetric_icp: false,
+            icp_samples: 175,
+            symmetric_icp: true,
             pca_candidates: 3,
             trim: 0.8,
             score_trim: 1.0,
@@ -143,7 +143,10 @@ impl AlignOptions {
         }
     }
 
-    /// Checks the ranges: `hypotheses ≥ 1`, `samples ≥ 1`, `trim` in
+    /// The most surface samples [`AlignOptions::samples`] may ask for (2²⁶).
+    pub const MAX_SAMPLES: usize = 1 << 26;
+
+    /// Checks the ranges: `hypotheses ≥ 1`, `samples` in `1..=2²⁶`, `trim` in
     /// `(0, 1]`, `degenerate_ratio` and `inlier_distance` finite and ≥ 0.
     ///
     /// # Errors
@@ -153,8 +156,8 @@ impl AlignOptions {
         if self.hypotheses == 0 {
             return bad("hypotheses must be at least 1");
         }
-        if self.samples == 0 {
-            return bad("samples must be at least 1");
+        if self.samples == 0 || self.samples > Self::MAX_SAMPLES {
+            return bad("samples must be between 1 and 2^26");
         }
         if !(self.trim > 0.0 && self.trim <= 1.0) {
             return bad("trim must be in (0, 1]");
