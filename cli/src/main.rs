@@ -3,6 +3,7 @@
 
 mod align;
 mod align_bench;
+mod network;
 mod summary;
 
 use std::path::{Path, PathBuf};
@@ -79,6 +80,17 @@ enum Command {
     /// alignment, the landmark oracle and classical comparators on
     /// conditions (i)-(iii); writes CSV, Markdown and SVG curves to -o.
     AlignBench(align_bench::AlignBenchArgs),
+    /// Summarise a network (GraphML, edge list, Matrix Market) by its BFG:
+    /// fronts, segments and cluster sites as GraphML (Gephi, Cytoscape),
+    /// labels.csv (vertex,front,segment,site), diagnostics.json and
+    /// summary.svg in -o; --labels adds the input with the labels.
+    ///
+    /// Example: bfg network power.edges --beta 10 -o power-summary
+    Network(network::NetworkArgs),
+    /// Run the network benchmark: every network of a folder summarised,
+    /// scored (Q, NMI/ARI against NAME.labels.csv) beside random Voronoi
+    /// cells; writes network.csv, network.md and sweep.csv to -o.
+    NetworkBench(network::NetworkBenchArgs),
 }
 
 #[derive(Args)]
@@ -279,6 +291,8 @@ fn main() -> ExitCode {
         Command::Align(a) => align::align_one(a),
         Command::AlignBatch(a) => align::align_batch(a),
         Command::AlignBench(a) => align_bench::align_bench(a),
+        Command::Network(a) => network::network(a),
+        Command::NetworkBench(a) => network::network_bench(a),
     };
     match result {
         Ok(code) => code,

@@ -13,6 +13,8 @@
 //! - [`align_bench`]: the alignment benchmark of the dissertation's
 //!   Chapter 7 (`bfg align-bench`): protocol, cases, methods, tables,
 //!   performance curves.
+//! - [`network_bench`]: the network benchmark (`bfg network-bench`): BFG
+//!   summaries of networks against ground truth and random Voronoi cells.
 //! - [`charts`]: dependency-free SVG bar and line charts.
 //! - [`data`]: where benchmark data is found.
 #![deny(missing_docs)]
@@ -23,4 +25,5 @@ pub mod charts;
 pub mod data;
 pub mod inside;
 pub mod metrics;
+pub mod network_bench;
 pub mod psb;
