@@ -125,7 +125,7 @@ pub fn read_matrix_market_str(text: &str) -> Result<Network, ReadError> {
     let mut edges: Vec<[u32; 2]> = Vec::with_capacity(cap);
     let mut weights: Vec<f64> = Vec::with_capacity(if valued { cap } else { 0 });
     let mut last = (size_no, size_at);
-    while let Some((no, at, l)) = lines.next() {
+    for (no, at, l) in lines {
         let t = l.trim();
         if t.is_empty() || t.starts_with('%') {
             continue;

@@ -58,8 +58,11 @@ pub fn ari(a: &[u32], b: &[u32]) -> f64 {
     (sum_ij - expected) / (max - expected)
 }
 
-/// Cluster sizes of both labellings and the non-empty cells `(i, j, n_ij)`.
-fn table(a: &[u32], b: &[u32]) -> (Vec<u64>, Vec<u64>, Vec<(u32, u32, u64)>, f64) {
+/// Cluster sizes of both labellings, the non-empty cells `(i, j, n_ij)`, n.
+type Table = (Vec<u64>, Vec<u64>, Vec<(u32, u32, u64)>, f64);
+
+/// The contingency table of two labellings.
+fn table(a: &[u32], b: &[u32]) -> Table {
     assert_eq!(a.len(), b.len(), "labellings differ in length");
     let dense = |x: &[u32]| {
         let mut s: Vec<u32> = x.to_vec();

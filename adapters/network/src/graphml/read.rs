@@ -55,7 +55,7 @@ struct Parser<'a> {
     text: &'a [u8],
     keys: Vec<Key>,
     key_index: HashMap<String, usize>,
-    node_index: HashMap<String, u32>,
+    node_index: HashMap<String, u32, FastHash>,
     names: Vec<String>,
     /// Byte of the first edge that named a node not (yet) declared.
     pending: Vec<Option<usize>>,
@@ -96,7 +96,7 @@ pub fn read_graphml_bytes(text: &[u8]) -> Result<Network, ReadError> {
         text,
         keys: Vec::new(),
         key_index: HashMap::new(),
-        node_index: HashMap::new(),
+        node_index: HashMap::with_hasher(FastHash),
         names: Vec::new(),
         pending: Vec::new(),
         edges: Vec::new(),
@@ -224,13 +224,28 @@ impl<'a> Parser<'a> {
     }
 
     fn attr(&self, e: &BytesStart, name: &str, pos: usize) -> Result<Option<String>, ReadError> {
-        for a in e.attributes() {
+        Ok(self.attr_cow(e, name, pos)?.map(|c| c.into_owned()))
+    }
+
+    /// An attribute's unescaped value, borrowed when it has no escapes.
+    fn attr_cow<'e>(
+        &self,
+        e: &'e BytesStart,
+        name: &str,
+        pos: usize,
+    ) -> Result<Option<std::borrow::Cow<'e, str>>, ReadError> {
+        for a in e.attributes().with_checks(false) {
             let a = a.map_err(|err| self.err(pos, format!("malformed attribute: {err}")))?;
             if local(a.key.as_ref()) == name.as_bytes() {
-                let v = a
-                    .unescape_value()
-                    .map_err(|err| self.err(pos, format!("attribute {name}: {err}")))?;
-                return Ok(Some(v.into_owned()));
+                return match a.value {
+                    std::borrow::Cow::Borrowed(b) if !b.contains(&b'&') => std::str::from_utf8(b)
+                        .map(|s| Some(std::borrow::Cow::Borrowed(s)))
+                        .map_err(|err| self.err(pos, format!("attribute {name}: {err}"))),
+                    _ => a
+                        .unescape_value()
+                        .map(|v| Some(std::borrow::Cow::Owned(v.into_owned())))
+                        .map_err(|err| self.err(pos, format!("attribute {name}: {err}"))),
+                };
             }
         }
         Ok(None)
@@ -304,9 +319,13 @@ impl<'a> Parser<'a> {
                 State::InNode
             }
             (State::InGraph, b"edge") => {
-                let s = self.need(e, "source", pos, "edge")?;
-                let t = self.need(e, "target", pos, "edge")?;
-                let directed = match self.attr(e, "directed", pos)?.as_deref() {
+                let s = self
+                    .attr_cow(e, "source", pos)?
+                    .ok_or_else(|| self.err(pos, "<edge> without the required attribute source"))?;
+                let t = self
+                    .attr_cow(e, "target", pos)?
+                    .ok_or_else(|| self.err(pos, "<edge> without the required attribute target"))?;
+                let directed = match self.attr_cow(e, "directed", pos)?.as_deref() {
                     None => self.directed_default,
                     Some("true") => true,
                     Some("false") => false,
@@ -315,8 +334,8 @@ impl<'a> Parser<'a> {
                     }
                 };
                 self.any_directed |= directed;
-                let u = self.reference(s, pos);
-                let v = self.reference(t, pos);
+                let u = self.reference(&s, pos);
+                let v = self.reference(&t, pos);
                 self.edges.push([u, v]);
                 State::InEdge
             }
@@ -529,13 +548,13 @@ impl Parser<'_> {
     }
 
     /// An edge endpoint: a node's dense id, provisional until its `<node>`.
-    fn reference(&mut self, id: String, pos: usize) -> u32 {
-        if let Some(&v) = self.node_index.get(&id) {
+    fn reference(&mut self, id: &str, pos: usize) -> u32 {
+        if let Some(&v) = self.node_index.get(id) {
             return v;
         }
         let v = self.names.len() as u32;
-        self.node_index.insert(id.clone(), v);
-        self.names.push(id);
+        self.node_index.insert(id.to_string(), v);
+        self.names.push(id.to_string());
         self.pending.push(Some(pos));
         v
     }
@@ -567,11 +586,43 @@ impl Parser<'_> {
             a.values.resize(m, None);
         }
         let mut net = Network::new(n, Ids::Names(self.names), self.edges, self.any_directed)
-            .map_err(|e| ReadError::new(e))?;
+            .map_err(ReadError::new)?;
         net.node_attrs = self.node_attrs;
         net.edge_attrs = self.edge_attrs;
         self.notes.append(&mut net.notes);
         net.notes = self.notes;
         Ok(net)
+    }
+}
+
+/// FxHash-style hashing of node ids (one multiply per word): ids come from
+/// the file, and a slow keyed hash dominated reading (HashDoS is not a
+/// concern for a local file read once).
+#[derive(Clone, Copy, Default)]
+struct FastHash;
+
+impl std::hash::BuildHasher for FastHash {
+    type Hasher = FxHasher;
+    fn build_hasher(&self) -> FxHasher {
+        FxHasher(0)
+    }
+}
+
+struct FxHasher(u64);
+
+impl std::hash::Hasher for FxHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        const K: u64 = 0x51_7c_c1_b7_27_22_0a_95;
+        let mut chunks = bytes.chunks_exact(8);
+        for c in &mut chunks {
+            let w = u64::from_le_bytes(c.try_into().expect("8 bytes"));
+            self.0 = (self.0.rotate_left(5) ^ w).wrapping_mul(K);
+        }
+        for &b in chunks.remainder() {
+            self.0 = (self.0.rotate_left(5) ^ b as u64).wrapping_mul(K);
+        }
+    }
+    fn finish(&self) -> u64 {
+        self.0
     }
 }
