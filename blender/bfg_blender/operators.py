@@ -54,7 +54,7 @@ class AnalysisProps:
     smooth: IntProperty(name="Smoothing", default=10, min=0, max=1000,
                         description="Laplacian smoothing iterations of the skeleton")
 
-    def options(self):
+    def analysis_options(self):
         return dict(method=self.method, seed=self.seed, dual=self.dual, tips=self.tips,
                     literal=self.literal, smooth=self.smooth)
 
@@ -113,7 +113,7 @@ class BFG_OT_segment(_Guarded, AnalysisProps, bpy.types.Operator):
         obj = _active_mesh(context)
         if obj.mode != "OBJECT":
             bpy.ops.object.mode_set(mode="OBJECT")
-        a, tri_poly = _analyse(obj, self.options())
+        a, tri_poly = _analyse(obj, self.analysis_options())
         me = obj.data
         labels = meshdata.polygon_labels(a.labels, tri_poly, len(me.polygons))
         n = a.n_segments
@@ -166,7 +166,7 @@ class BFG_OT_skeleton(_Guarded, AnalysisProps, bpy.types.Operator):
         obj = _active_mesh(context)
         if obj.mode != "OBJECT":
             bpy.ops.object.mode_set(mode="OBJECT")
-        a, _ = _analyse(obj, self.options())
+        a, _ = _analyse(obj, self.analysis_options())
         sk = a.skeleton
         coll = obj.users_collection[0] if obj.users_collection else context.scene.collection
         if self.as_armature:
