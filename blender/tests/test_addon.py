@@ -9,7 +9,7 @@ bfg.segment, bfg.skeleton (curve, then armature with automatic weights) and
 bfg.align, and checks them against the CLI (target/release/bfg, or
 $BFG_CLI) and the library; renders the segmented mesh with Workbench to
 $BFG_RENDER (default target/blender/segmented.png). Any failed check raises,
-so Blender exits with code 1.
+and --python-exit-code 1 makes Blender exit with code 1.
 """
 
 import json
@@ -189,10 +189,6 @@ def render(obj):
     check(OUT.is_file() and OUT.stat().st_size > 10_000, f"rendered {OUT} ({time.time() - t:.1f} s)")
 
 
-try:
-    main()
-except Exception:
-    import traceback
-
-    traceback.print_exc()
-    sys.exit(1)
+# An exception escaping the script makes Blender exit with code 1
+# (--python-exit-code 1).
+main()

@@ -141,3 +141,16 @@ def test_write_and_read_back(star, tmp_path):
     np.testing.assert_array_equal(back.faces, star.faces)
     with pytest.raises(ValueError, match="expected .ply or .obj"):
         star.write(tmp_path / "s.stl")
+
+
+def test_module_docstring_example():
+    import doctest
+
+    failed, attempted = doctest.testmod(bfg)
+    assert attempted >= 3 and failed == 0
+
+
+def test_help_shows_docstrings():
+    assert "per face" in bfg.Mesh.segment.__doc__
+    assert "MeshError" in bfg.read_mesh.__doc__
+    assert "4×4" in bfg.Alignment.transform.__doc__

@@ -14,6 +14,8 @@ True
 See docs/python.md for the guide.
 """
 
+import numpy as _numpy  # noqa: F401  (loaded now, not at the first array a call returns)
+
 from ._bfg import (
     AlignError,
     Alignment,
