@@ -1,7 +1,14 @@
 """Headless test of the add-on in the real Blender:
 
-    BFG_SITE=<dir with the bfg package> blender -b --factory-startup \
+    BLENDER_USER_SCRIPTS=target/blender-scripts blender -b --factory-startup \
         --python-exit-code 1 --python blender/tests/test_addon.py
+
+with the wheel installed in target/blender-scripts/modules (`pip install
+--no-deps --target target/blender-scripts/modules bfg-*.whl`), as a user
+installs it in Blender's user scripts. The add-on is then installed from a
+zip of blender/bfg_blender and enabled, as Preferences > Add-ons > Install
+does. Without BLENDER_USER_SCRIPTS, BFG_SITE may name the folder holding the
+bfg package, and the add-on is imported from blender/ and registered.
 
 Imports a Princeton benchmark mesh with bfg.import_mesh (the built-in
 figure, written by the bfg package, when the benchmark is absent), runs
@@ -28,10 +35,12 @@ T0 = time.time()
 REPO = Path(__file__).resolve().parents[2]
 if os.environ.get("BFG_SITE"):
     sys.path.insert(0, os.environ["BFG_SITE"])
-sys.path.insert(0, str(REPO / "blender"))
+if os.environ.get("BLENDER_USER_SCRIPTS"):
+    # A normal start puts <user scripts>/modules on sys.path; --factory-startup
+    # leaves the user's folders out, so the test adds it as Blender would.
+    sys.path.insert(0, os.path.join(os.environ["BLENDER_USER_SCRIPTS"], "modules"))
 
 import bfg  # noqa: E402
-import bfg_blender  # noqa: E402
 
 CLI = Path(os.environ.get("BFG_CLI", REPO / "target" / "release" / "bfg"))
 OUT = Path(os.environ.get("BFG_RENDER", REPO / "target" / "blender" / "segmented.png"))
@@ -59,10 +68,32 @@ def cli_summary(path):
     return json.loads((out / f"{path.stem}.json").read_text())
 
 
+def install_addon():
+    """Installs and enables the add-on as a user would (a zip), or, without
+    a user scripts folder, imports it from the repository."""
+    import addon_utils
+    import shutil
+
+    if os.environ.get("BLENDER_USER_SCRIPTS"):
+        z = shutil.make_archive(str(TMP / "bfg_blender"), "zip", REPO / "blender", "bfg_blender")
+        check(bpy.ops.preferences.addon_install(filepath=z, overwrite=True) == {"FINISHED"},
+              "the add-on installs from a zip")
+        bpy.ops.preferences.addon_enable(module="bfg_blender")
+        check(addon_utils.check("bfg_blender") == (True, True), "the add-on is enabled")
+    else:
+        sys.path.insert(0, str(REPO / "blender"))
+        import bfg_blender
+
+        bfg_blender.register()
+    check(bfg.__file__ is not None, f"bfg {bfg.__version__} from {Path(bfg.__file__).parent}")
+
+
 def main():
-    bfg_blender.register()
+    install_addon()
     check(hasattr(bpy.ops.bfg, "segment") and hasattr(bpy.ops.bfg, "skeleton")
           and hasattr(bpy.ops.bfg, "align"), "the operators are registered")
+    check(bpy.context.scene.bfg.method == "auto" and bpy.context.scene.bfg.refine == "plane",
+          "the panel's settings are registered with their defaults")
     for o in list(bpy.data.objects):  # the factory cube, camera and light
         bpy.data.objects.remove(o)
     psb = find_psb()
