@@ -102,42 +102,9 @@ impl Alignment {
         d.set_item("inlier_fraction", a.inlier_fraction)?;
         d.set_item("score", a.score)?;
         d.set_item("scale", a.transform.scale())?;
-        let pair = |x: &dyn Fn(usize) -> Py<PyAny>| -> PyResult<Bound<'py, PyDict>> {
-            let p = PyDict::new(py);
-            p.set_item("source", x(0))?;
-            p.set_item("target", x(1))?;
-            Ok(p)
-        };
-        d.set_item(
-            "features",
-            pair(&|i| {
-                self.features[i]
-                    .into_pyobject(py)
-                    .unwrap()
-                    .into_any()
-                    .unbind()
-            })?,
-        )?;
-        d.set_item(
-            "diagonal",
-            pair(&|i| {
-                self.diagonal[i]
-                    .into_pyobject(py)
-                    .unwrap()
-                    .into_any()
-                    .unbind()
-            })?,
-        )?;
-        d.set_item(
-            "skeleton",
-            pair(&|i| {
-                self.skeleton[i]
-                    .into_pyobject(py)
-                    .unwrap()
-                    .into_any()
-                    .unbind()
-            })?,
-        )?;
+        d.set_item("features", source_target(py, self.features)?)?;
+        d.set_item("diagonal", source_target(py, self.diagonal)?)?;
+        d.set_item("skeleton", source_target(py, self.skeleton)?)?;
         d.set_item("refine", self.refine)?;
         d.set_item("seconds", self.seconds)?;
         Ok(d)
@@ -152,6 +119,17 @@ impl Alignment {
             opt(self.a.inlier_fraction)
         )
     }
+}
+
+/// `{"source": x[0], "target": x[1]}`, as `bfg align --json` writes pairs.
+fn source_target<'py, T: IntoPyObject<'py> + Copy>(
+    py: Python<'py>,
+    x: [T; 2],
+) -> PyResult<Bound<'py, PyDict>> {
+    let p = PyDict::new(py);
+    p.set_item("source", x[0])?;
+    p.set_item("target", x[1])?;
+    Ok(p)
 }
 
 /// Prepares `mesh`, naming it `what` in errors.

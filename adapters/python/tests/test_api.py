@@ -154,3 +154,15 @@ def test_help_shows_docstrings():
     assert "per face" in bfg.Mesh.segment.__doc__
     assert "MeshError" in bfg.read_mesh.__doc__
     assert "4×4" in bfg.Alignment.transform.__doc__
+
+
+def test_type_stubs_match_the_module(tmp_path):
+    """mypy's stubtest: every name, signature and class of the stub exists
+    at run time with the same parameters, and nothing public is missing."""
+    pytest.importorskip("mypy")
+    import subprocess
+    import sys
+
+    r = subprocess.run([sys.executable, "-m", "mypy.stubtest", "bfg"], capture_output=True,
+                       text=True, cwd=tmp_path)
+    assert r.returncode == 0, r.stdout + r.stderr

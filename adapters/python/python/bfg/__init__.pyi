@@ -1,20 +1,22 @@
 """Type stubs of bfg (the native module bfg._bfg, re-exported)."""
 
 import os
-from typing import Iterable, Literal, Sequence, TypedDict, Union
+from typing import Iterable, Literal, TypedDict, Union, final
+
+from typing_extensions import Unpack
 
 import numpy as np
 import numpy.typing as npt
 
 __version__: str
 
-PathLike = Union[str, os.PathLike[str]]
-MeshLike = Union["Mesh", PathLike]
-Method = Literal["auto", "topo"]
-Dual = Literal["primal", "edge", "fan", "vertex"]
-Tips = Literal["core", "vert", "deepest"]
-Centroid = Literal["core", "vert"]
-Refine = Literal["none", "point", "plane"]
+_PathLike = Union[str, os.PathLike[str]]
+_MeshLike = Union["Mesh", _PathLike]
+_Method = Literal["auto", "topo"]
+_Dual = Literal["primal", "edge", "fan", "vertex"]
+_Tips = Literal["core", "vert", "deepest"]
+_Centroid = Literal["core", "vert"]
+_Refine = Literal["none", "point", "plane"]
 
 class BfgError(Exception):
     """Base class of the errors raised by bfg."""
@@ -31,7 +33,29 @@ class MeshError(BfgError):
 class AlignError(BfgError):
     """An alignment input or option was refused."""
 
-class Report(TypedDict):
+class _AnalysisOptions(TypedDict, total=False):
+    """The flags of ``bfg segment`` / ``bfg skeleton`` as keywords."""
+
+    dual: _Dual
+    method: _Method
+    seed: int
+    tips: _Tips
+    literal: bool
+    absorb_junctions: bool
+    centroid: _Centroid
+    smooth: int
+
+class _AlignOptions(TypedDict, total=False):
+    """The flags of ``bfg align`` as keywords (besides ``refine``)."""
+
+    method: _Method
+    seed: int
+    scale: bool
+    literal: bool
+    hypotheses: int
+    samples: int
+
+class _Report(TypedDict):
     vertices: int
     faces: int
     edges: int
@@ -45,10 +69,11 @@ class Report(TypedDict):
     duplicate_positions: int
     closed_manifold: bool
 
+@final
 class Mesh:
     """A triangle mesh: vertices (n, 3) float64 and faces (m, 3) int; immutable."""
 
-    def __init__(self, vertices: npt.ArrayLike, faces: npt.ArrayLike) -> None: ...
+    def __new__(cls, vertices: npt.ArrayLike, faces: npt.ArrayLike) -> Mesh: ...
     @property
     def vertices(self) -> npt.NDArray[np.float64]: ...
     @property
@@ -57,53 +82,30 @@ class Mesh:
     def n_vertices(self) -> int: ...
     @property
     def n_faces(self) -> int: ...
-    def report(self) -> Report:
+    def report(self) -> _Report:
         """The mesh report of ``bfg info --json``."""
     def analyse(
         self,
         faces: bool = False,
-        *,
-        dual: Dual = "primal",
-        method: Method = "auto",
-        seed: int = 0,
-        tips: Tips = "core",
-        literal: bool = False,
-        absorb_junctions: bool = False,
-        centroid: Centroid = "core",
-        smooth: int = 10,
+        **options: Unpack[_AnalysisOptions],
     ) -> Analysis:
         """AutoBFG/TopoBFG, segmentation and skeleton with the options of ``bfg segment``."""
     def segment(
         self,
         faces: bool = True,
-        *,
-        dual: Dual = "primal",
-        method: Method = "auto",
-        seed: int = 0,
-        tips: Tips = "core",
-        literal: bool = False,
-        absorb_junctions: bool = False,
-        centroid: Centroid = "core",
-        smooth: int = 10,
+        **options: Unpack[_AnalysisOptions],
     ) -> npt.NDArray[np.int64]:
         """One label per face (``bfg segment --faces``) or per vertex."""
     def skeleton(
         self,
         faces: bool = False,
-        *,
-        dual: Dual = "primal",
-        method: Method = "auto",
-        seed: int = 0,
-        tips: Tips = "core",
-        literal: bool = False,
-        absorb_junctions: bool = False,
-        centroid: Centroid = "core",
-        smooth: int = 10,
+        **options: Unpack[_AnalysisOptions],
     ) -> Skeleton:
         """The curve-skeleton of ``bfg skeleton`` with the same options."""
-    def write(self, path: PathLike) -> None:
+    def write(self, path: _PathLike) -> None:
         """Writes .ply (binary) or .obj by extension."""
 
+@final
 class Analysis:
     """The result of Mesh.analyse."""
 
@@ -122,6 +124,7 @@ class Analysis:
     def summary(self) -> dict[str, object]:
         """The numbers of the JSON summary ``bfg segment`` writes."""
 
+@final
 class Skeleton:
     """A BFG curve-skeleton."""
 
@@ -142,6 +145,7 @@ class Skeleton:
     @property
     def length(self) -> float: ...
 
+@final
 class Alignment:
     """The result of bfg.align."""
 
@@ -166,7 +170,7 @@ class Alignment:
     def as_dict(self) -> dict[str, object]:
         """The diagnostics as ``bfg align --json`` writes them."""
 
-def read_mesh(path: PathLike, weld: bool = False) -> Mesh:
+def read_mesh(path: _PathLike, weld: bool = False) -> Mesh:
     """Reads .off, .obj, .ply or .stl; raises MeshError naming file and line or byte."""
 
 def shape(
@@ -178,52 +182,47 @@ def shape(
     """A built-in example mesh."""
 
 def analyse_many(
-    meshes: Iterable[MeshLike],
+    meshes: Iterable[_MeshLike],
     faces: bool = True,
     jobs: int | None = None,
     errors: Literal["raise", "return"] = "raise",
-    *,
-    dual: Dual = "primal",
-    method: Method = "auto",
-    seed: int = 0,
-    tips: Tips = "core",
-    literal: bool = False,
-    absorb_junctions: bool = False,
-    centroid: Centroid = "core",
-    smooth: int = 10,
+    **options: Unpack[_AnalysisOptions],
 ) -> list[Analysis | BfgError]:
     """Analyses many meshes in parallel."""
 
 def align(
-    source: MeshLike,
-    target: MeshLike,
-    refine: Refine | None = None,
-    *,
-    method: Method = "auto",
-    seed: int = 0,
-    scale: bool = False,
-    literal: bool = False,
-    hypotheses: int | None = None,
-    samples: int | None = None,
+    source: _MeshLike,
+    target: _MeshLike,
+    refine: _Refine | None = None,
+    **options: Unpack[_AlignOptions],
 ) -> Alignment:
     """Aligns source onto target as ``bfg align`` does."""
 
 def align_many(
-    pairs: Iterable[tuple[MeshLike, MeshLike]],
-    refine: Refine | None = None,
+    pairs: Iterable[tuple[_MeshLike, _MeshLike]],
+    refine: _Refine | None = None,
     jobs: int | None = None,
     errors: Literal["raise", "return"] = "raise",
-    *,
-    method: Method = "auto",
-    seed: int = 0,
-    scale: bool = False,
-    literal: bool = False,
-    hypotheses: int | None = None,
-    samples: int | None = None,
+    **options: Unpack[_AlignOptions],
 ) -> list[Alignment | BfgError]:
     """Aligns many pairs, preparing each distinct mesh once."""
 
 def segment_colors(labels: npt.ArrayLike) -> npt.NDArray[np.uint8]:
     """The CLI's colour of each label, (n, 3) uint8."""
 
-__all__: Sequence[str]
+__all__ = [
+    "AlignError",
+    "Alignment",
+    "Analysis",
+    "BfgError",
+    "Mesh",
+    "MeshError",
+    "Skeleton",
+    "__version__",
+    "align",
+    "align_many",
+    "analyse_many",
+    "read_mesh",
+    "segment_colors",
+    "shape",
+]
