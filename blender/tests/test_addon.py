@@ -94,6 +94,7 @@ def main():
           and hasattr(bpy.ops.bfg, "align"), "the operators are registered")
     check(bpy.context.scene.bfg.method == "auto" and bpy.context.scene.bfg.refine == "plane",
           "the panel's settings are registered with their defaults")
+    check_panel()
     for o in list(bpy.data.objects):  # the factory cube, camera and light
         bpy.data.objects.remove(o)
     psb = find_psb()
@@ -192,6 +193,57 @@ def main():
     check("broken.off:line 3: file ends after 1 of 3 vertices" in msg and "Traceback" not in msg,
           f"broken file reported: {msg.strip()}")
     print(f"blender add-on test passed in {time.time() - T0:.1f} s")
+
+
+class _FakeOperator:
+    """What layout.operator() returns in the panel, checking every property
+    the panel sets against the operator's real properties."""
+
+    def __init__(self, idname):
+        module, name = idname.split(".")
+        rna = getattr(getattr(bpy.ops, module), name).get_rna_type()
+        object.__setattr__(self, "names", set(rna.properties.keys()))
+        object.__setattr__(self, "idname", idname)
+
+    def __setattr__(self, key, value):
+        if key not in self.names:
+            raise AssertionError(f"the panel sets {key!r}, which {self.idname} does not have")
+
+
+class _FakeLayout:
+    def __init__(self, log):
+        self.log = log
+
+    def column(self, **_):
+        return self
+
+    def row(self, **_):
+        return self
+
+    def separator(self, **_):
+        pass
+
+    def prop(self, data, name, **_):
+        if not hasattr(data, name):
+            raise AssertionError(f"the panel shows a missing setting {name!r}")
+
+    def operator(self, idname, **_):
+        self.log.append(idname)
+        return _FakeOperator(idname)
+
+
+def check_panel():
+    """Runs the panel's draw() on a layout that checks what it is asked."""
+    import types
+
+    panel = next(c for c in bpy.types.Panel.__subclasses__() if c.__name__ == "BFG_PT_panel")
+    for armature in (False, True):
+        bpy.context.scene.bfg.as_armature = armature
+        log = []
+        panel.draw(types.SimpleNamespace(layout=_FakeLayout(log)), bpy.context)
+        check(log == ["bfg.segment", "bfg.skeleton", "bfg.align"],
+              f"the panel draws its three buttons (armature={armature})")
+    bpy.context.scene.bfg.as_armature = False
 
 
 def render(obj):
