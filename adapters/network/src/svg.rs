@@ -9,12 +9,15 @@ use crate::summary::Quotient;
 /// Nodes above which the force layout gives way to the level layout.
 const FORCE_MAX: usize = 1500;
 
+/// The largest share of the frame the nodes' discs cover together.
+const NODE_SHARE: f64 = 0.12;
+
 /// Draws `q` as an SVG of `width` × `width` pixels. Up to 1500 nodes are
 /// placed by a deterministic force layout (Fruchterman–Reingold, 80
 /// iterations, started from the level layout); more by BFS level (x) and
-/// order within the level (y). Node radii are scaled so that the largest
-/// node has radius `width / 12` and areas stay proportional to vertex
-/// counts; `title` is written at the top. Deterministic bytes.
+/// order within the level (y). Node areas are proportional to vertex
+/// counts, scaled so that the discs cover at most 12% of the frame and the
+/// largest has radius at most `width / 12`; `title` is written at the top. Deterministic bytes.
 ///
 /// Cost: O(k² · 80) for the force layout of `k` nodes, O(k + edges) else.
 ///
@@ -50,7 +53,13 @@ pub fn summary_svg(q: &Quotient, width: f64, title: &str) -> String {
         ]
     };
     let max_size = q.sizes.iter().copied().max().unwrap_or(1).max(1) as f64;
-    let r_max = width / 12.0;
+    // The nodes together cover at most `NODE_SHARE` of the frame (so a
+    // summary of many similar sites does not become one red blot), and the
+    // largest has radius at most `width / 12`.
+    let share: f64 = q.sizes.iter().map(|&s| s as f64 / max_size).sum();
+    let frame = (width - 2.0 * margin).powi(2);
+    let r_max =
+        (width / 12.0).min((NODE_SHARE * frame / (std::f64::consts::PI * share.max(1.0))).sqrt());
     let radius = |s: u64| (r_max * (s as f64 / max_size).sqrt()).max(1.0);
     let max_w = q.edges.iter().map(|e| e.2).max().unwrap_or(1) as f64;
     let mut out = String::new();
