@@ -14,6 +14,7 @@ mod error;
 mod mesh;
 pub mod read;
 pub mod report;
+pub mod resample;
 pub mod shapes;
 pub mod write;
 
