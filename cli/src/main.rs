@@ -102,6 +102,11 @@ struct PsbBenchArgs {
     /// Number of TopoBFG seeds (0..N).
     #[arg(long, default_value_t = 6)]
     topo_seeds: u64,
+    /// Also run every variant on each mesh's midpoint subdivision (4× the
+    /// faces) and a ¼-faces simplification; writes resolution.{csv,md}
+    /// (about 5× the analysis time).
+    #[arg(long)]
+    resolution: bool,
 }
 
 #[derive(Args)]
@@ -183,6 +188,11 @@ struct AnalysisArgs {
     /// the literal segmentation, so it implies --literal).
     #[arg(long)]
     absorb_junctions: bool,
+    /// The refinement as tuned before issue 13, its windows counted in
+    /// fronts (RefineOptions::counted; its cuts move with the mesh
+    /// resolution). Kept for comparisons.
+    #[arg(long, conflicts_with_all = ["literal", "absorb_junctions"])]
+    counted_refine: bool,
     /// Skeleton node placement.
     #[arg(long, value_enum, default_value = "core")]
     centroid: CentroidArg,
@@ -250,6 +260,8 @@ impl AnalysisArgs {
                 SegmentMethod::AbsorbJunctions
             } else if self.literal {
                 SegmentMethod::Literal
+            } else if self.counted_refine {
+                SegmentMethod::Refined(bfg::RefineOptions::counted())
             } else {
                 SegmentMethod::refined()
             },
@@ -488,6 +500,7 @@ fn psb_bench(a: PsbBenchArgs) -> Result<ExitCode> {
         classes: a.classes,
         jobs: a.jobs,
         topo_seeds: a.topo_seeds,
+        resolution: a.resolution,
         ..bfg_eval::psb::BenchOptions::new(data, a.output)
     };
     let bar = ProgressBar::new(0);

@@ -20,7 +20,7 @@ mod literal;
 mod refine;
 mod types;
 
-pub use refine::RefineOptions;
+pub use refine::{RefineOptions, WindowScale};
 pub use types::{PartKind, Segmentation};
 
 use crate::bfg::Bfg;
@@ -116,9 +116,13 @@ impl SegmentMethod {
 /// assert_eq!(s.labels, vec![0, 1, 1, 2, 2, 3, 3]);
 /// let s = segment(&g, &b, &SegmentMethod::AbsorbJunctions);
 /// assert_eq!(s.labels, vec![0, 0, 0, 1, 1, 2, 2]); // the centre joins arm 0
-/// // Refined: each one-vertex arm is as thick as the centre, so the
-/// // arms join the body whole: one segment.
+/// // Refined: the arms are too short to cut and stay whole tips; the
+/// // junction becomes a body.
 /// let s = segment(&g, &b, &SegmentMethod::refined());
+/// assert_eq!(s.kinds, vec![PartKind::Body, PartKind::Tip, PartKind::Tip, PartKind::Tip]);
+/// // The refinement as tuned before issue 13 joins these one-vertex arms
+/// // to the body (each is as thick as the centre).
+/// let s = segment(&g, &b, &SegmentMethod::Refined(bfg::RefineOptions::counted()));
 /// assert_eq!(s.kinds, vec![PartKind::Body]);
 /// ```
 pub fn segment<G: Graph + ?Sized>(graph: &G, bfg: &Bfg, method: &SegmentMethod) -> Segmentation {

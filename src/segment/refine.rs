@@ -39,13 +39,17 @@ use crate::union_find::UnionFind;
 
 /// Parameters of [`SegmentMethod::Refined`](crate::SegmentMethod::Refined)
 /// (the four steps are in the module documentation of `segment/refine.rs`,
-/// summarised at [`crate::segment`]). The defaults are the ones measured best on the
-/// Princeton benchmark (AutoBFG, tips = core; tuned on the fan and vertex
-/// duals, then `min_fraction` on the primal graph, whose corner-majority face
-/// labels scored best: 1 − RI 0.249). They were tuned on the benchmark
-/// itself, without a held-out split. A NaN ratio or fraction turns its step
-/// off (no tip cut, no thick-tip join, no split, no merging); a negative
-/// `min_fraction` is 0.
+/// summarised at [`crate::segment`]). The defaults (decision D25) count
+/// the windows in units of each chain's median front size
+/// ([`WindowScale::FrontSize`]`(14)`), so that the same surface meshed
+/// finer or coarser is cut in (nearly) the same places, with `tip_jump`
+/// 1.7 and the thick-tip rule off; these were chosen on half the Princeton
+/// benchmark's classes and reported on the other half, both halves choosing
+/// the same setting (docs/segmentation.md#window-scale).
+/// [`RefineOptions::counted`] is the refinement of decision D13 as it was
+/// tuned before (windows counted in fronts, on the whole benchmark). A NaN
+/// ratio or fraction turns its step off (no tip cut, no thick-tip join, no
+/// split, no merging); a negative `min_fraction` is 0.
 ///
 /// ```
 /// use bfg::{segment, Bfg, Csr, RefineOptions, SegmentMethod};
@@ -59,10 +63,11 @@ use crate::union_find::UnionFind;
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RefineOptions {
-    /// Growth factor that ends a tip part (default 1.5). `f64::INFINITY`
+    /// Growth factor that ends a tip part (default 1.7). `f64::INFINITY`
     /// turns the tip cut off.
     pub tip_jump: f64,
-    /// Fronts a tip part keeps at least, counted from its cap (default 12).
+    /// Fronts a tip part keeps at least, counted from its cap (default 12,
+    /// in the unit of `scale`).
     pub tip_min_fronts: usize,
     /// Fronts before a candidate cut whose median is the limb's size
     /// (default 6).
@@ -72,7 +77,8 @@ pub struct RefineOptions {
     /// A tip part whose last `behind` fronts (before its cut) have a median
     /// size of at least this share of its anchor junction's core size is as
     /// thick as the body it meets (the nose of a fuselage, not a limb) and
-    /// joins that body whole (default 0.5; `f64::INFINITY` turns it off).
+    /// joins that body whole (default `f64::INFINITY`: off; 0.5 in
+    /// [`RefineOptions::counted`]).
     pub thick_tip: f64,
     /// Size ratio that splits a non-tip chain (default 1.4).
     /// `f64::INFINITY` turns chain splitting off.
@@ -84,10 +90,63 @@ pub struct RefineOptions {
     /// Segments below this share of the reached vertices are merged into a
     /// neighbour (default 0.015; 0 keeps every segment).
     pub min_fraction: f64,
+    /// The unit of the five front counts above (`tip_min_fronts`, `behind`,
+    /// `ahead`, `split_window`, `split_min_fronts`): fronts, or a share of
+    /// the BFG's depth ([`WindowScale`]).
+    pub scale: WindowScale,
+}
+
+/// The unit in which [`RefineOptions`] counts fronts along a chain
+/// (docs/segmentation.md#window-scale).
+///
+/// A mesh meshed twice as finely has BFS levels about half as thick, so a
+/// limb crosses about twice as many fronts: a rule that counts fronts
+/// (`Fronts`) cuts a finer mesh differently. `Depth` counts in shares of
+/// the BFG's *depth* `D` (its deepest front level + 1, the number of BFS
+/// levels) instead, so the cut moves with the mesh. Both read only the BFG.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum WindowScale {
+    /// Every count is a number of fronts, as given (the rule of decision
+    /// D13; `RefineOptions::counted`).
+    Fronts,
+    /// Every count `w` is read as `w` fronts *of a BFG with this depth*:
+    /// on a BFG of depth `D` it becomes `max(1, round(w · D / reference))`
+    /// fronts. A non-finite or non-positive reference is `Fronts`.
+    Depth(f64),
+    /// Every count `w` is read as `w` fronts *of a chain whose fronts have
+    /// this median core size*: on a chain whose median front size is `m` it
+    /// becomes `max(1, round(w · m / reference))` fronts. A limb's length
+    /// in fronts and its fronts' size both grow in proportion as the mesh
+    /// gets finer, so their ratio is a property of the shape (how many
+    /// "girths" long it is). Per chain; the tip cut and the chain split use
+    /// their chain's own median. A non-finite or non-positive reference is
+    /// `Fronts`.
+    FrontSize(f64),
 }
 
 impl Default for RefineOptions {
     fn default() -> Self {
+        RefineOptions {
+            tip_jump: 1.7,
+            tip_min_fronts: 12,
+            thick_tip: f64::INFINITY,
+            behind: 6,
+            ahead: 3,
+            split_ratio: 1.4,
+            split_window: 4,
+            split_min_fronts: 4,
+            min_fraction: 0.015,
+            scale: WindowScale::FrontSize(14.0),
+        }
+    }
+}
+
+impl RefineOptions {
+    /// The refinement of decision D13 as it was tuned (on the whole
+    /// benchmark): every window counted in fronts
+    /// ([`WindowScale::Fronts`]). Kept so that comparisons with it stay
+    /// reproducible; its segmentation changes with the mesh resolution.
+    pub fn counted() -> RefineOptions {
         RefineOptions {
             tip_jump: 1.5,
             tip_min_fronts: 12,
@@ -98,6 +157,56 @@ impl Default for RefineOptions {
             split_window: 4,
             split_min_fronts: 4,
             min_fraction: 0.015,
+            scale: WindowScale::Fronts,
+        }
+    }
+
+    /// These options with every front count converted to fronts of a BFG
+    /// of depth `depth` (see [`WindowScale`]); `scale` becomes `Fronts`.
+    /// O(1).
+    ///
+    /// ```
+    /// use bfg::{RefineOptions, WindowScale};
+    /// let o = RefineOptions { scale: WindowScale::Depth(50.0), ..RefineOptions::counted() };
+    /// let at100 = o.in_fronts(100);
+    /// assert_eq!((at100.tip_min_fronts, at100.behind, at100.ahead), (24, 12, 6));
+    /// assert_eq!(o.in_fronts(5).ahead, 1); // never below 1
+    /// ```
+    pub fn in_fronts(&self, depth: usize) -> RefineOptions {
+        match self.scale {
+            WindowScale::Depth(r) if r.is_finite() && r > 0.0 => self.times(depth as f64 / r),
+            WindowScale::FrontSize(_) => *self,
+            _ => RefineOptions {
+                scale: WindowScale::Fronts,
+                ..*self
+            },
+        }
+    }
+
+    /// For a chain whose median front size is `m`: the counts in fronts
+    /// under [`WindowScale::FrontSize`] (otherwise unchanged). O(1).
+    fn for_chain(&self, m: f64) -> RefineOptions {
+        match self.scale {
+            WindowScale::FrontSize(r) if r.is_finite() && r > 0.0 => self.times(m / r),
+            WindowScale::FrontSize(_) => RefineOptions {
+                scale: WindowScale::Fronts,
+                ..*self
+            },
+            _ => *self,
+        }
+    }
+
+    /// Every front count times `k` (rounded, at least 1), in fronts.
+    fn times(&self, k: f64) -> RefineOptions {
+        let w = |n: usize| ((n as f64 * k).round() as usize).max(1);
+        RefineOptions {
+            tip_min_fronts: w(self.tip_min_fronts),
+            behind: w(self.behind),
+            ahead: w(self.ahead),
+            split_window: w(self.split_window),
+            split_min_fronts: w(self.split_min_fronts),
+            scale: WindowScale::Fronts,
+            ..*self
         }
     }
 }
@@ -268,6 +377,11 @@ pub(super) fn refine<G: Graph + ?Sized>(
         "refine: the segmentation is not of this BFG"
     );
     let f = bfg.front_count();
+    let depth = (0..f)
+        .map(|x| bfg.front_level(x) as usize + 1)
+        .max()
+        .unwrap_or(0);
+    let opts = &opts.in_fronts(depth);
     let is_tip = |x: usize| {
         let p = initial.front_segment[x];
         p != NONE && initial.kinds[p as usize] == PartKind::Tip
@@ -308,12 +422,14 @@ pub(super) fn refine<G: Graph + ?Sized>(
 
     // 2 and 3. Tip cuts and chain splits, by core sizes.
     let mut scratch = Vec::new();
+    let base = *opts;
     for c in chains(bfg) {
         let sizes: Vec<usize> = c
             .fronts
             .iter()
             .map(|&x| bfg.core(x as usize).len())
             .collect();
+        let opts = &base.for_chain(median(&sizes, &mut scratch));
         let tip_chain = c.from_cap && c.ends[1] != NONE && is_tip(c.fronts[0] as usize);
         if tip_chain {
             let cut = tip_cut(&sizes, opts, &mut scratch).unwrap_or(sizes.len());
@@ -537,6 +653,107 @@ mod tests {
     }
 
     #[test]
+    fn window_scales_convert_counts_by_hand() {
+        let o = RefineOptions {
+            scale: WindowScale::FrontSize(10.0),
+            ..RefineOptions::counted()
+        };
+        // A chain whose fronts have median size 25: every count × 2.5,
+        // rounded (12 → 30, 6 → 15, 3 → 7.5 → 8, 4 → 10).
+        let c = o.for_chain(25.0);
+        assert_eq!(
+            (
+                c.tip_min_fronts,
+                c.behind,
+                c.ahead,
+                c.split_window,
+                c.split_min_fronts
+            ),
+            (30, 15, 8, 10, 10)
+        );
+        assert_eq!(c.scale, WindowScale::Fronts);
+        // Ratios and the fraction do not change.
+        assert_eq!(
+            (c.tip_jump, c.split_ratio, c.min_fraction),
+            (1.5, 1.4, 0.015)
+        );
+        // Tiny fronts: never below one front.
+        assert_eq!(o.for_chain(1.0).ahead, 1);
+        // FrontSize is per chain: the depth conversion leaves it alone.
+        assert_eq!(o.in_fronts(1000), o);
+        // Fronts is unchanged by either; a bad reference is Fronts.
+        let f = RefineOptions::counted();
+        assert_eq!(f.for_chain(99.0), f);
+        assert_eq!(f.in_fronts(99), f);
+        let bad = RefineOptions {
+            scale: WindowScale::Depth(f64::NAN),
+            ..f
+        };
+        assert_eq!(bad.in_fronts(99), f);
+        let bad = RefineOptions {
+            scale: WindowScale::FrontSize(-1.0),
+            ..f
+        };
+        assert_eq!(bad.for_chain(50.0), f);
+    }
+
+    /// The broom of `junction_free_chain_splits_where_the_size_jumps` at
+    /// two resolutions: a handle `w` vertices wide and `12 w` fronts long
+    /// ending in a head of `5 w` rows of `5 w` vertices (`w = 2` is the
+    /// same shape meshed twice as finely). With `FrontSize` windows (here
+    /// 1 front per unit of median front size: 4 windows of `4 w`... fronts,
+    /// converted per chain) the junction-free chain is cut exactly where
+    /// the handle meets the head at both resolutions.
+    #[test]
+    fn front_size_scale_cuts_the_broom_at_both_resolutions() {
+        for w in [1usize, 2] {
+            let len = 12 * w;
+            let mut e: Vec<(usize, usize)> = Vec::new();
+            let h = |i: usize, j: usize| i * w + j; // handle vertex (level i, column j)
+            for i in 0..len {
+                for j in 0..w {
+                    if j + 1 < w {
+                        e.push((h(i, j), h(i, j + 1)));
+                    }
+                    if i + 1 < len {
+                        e.push((h(i, j), h(i + 1, j)));
+                    }
+                }
+            }
+            let side = 5 * w;
+            let head = |r: usize, c: usize| len * w + side * r + c;
+            for r in 0..side {
+                for c in 0..side {
+                    if c + 1 < side {
+                        e.push((head(r, c), head(r, c + 1)));
+                    }
+                    if r + 1 < side {
+                        e.push((head(r, c), head(r + 1, c)));
+                    }
+                }
+            }
+            for c in 0..side {
+                e.push((h(len - 1, c % w), head(0, c)));
+            }
+            let n = len * w + side * side;
+            let g = Csr::from_edges(n, e).unwrap();
+            let seeds: Vec<usize> = (0..w).collect();
+            let b = Bfg::new(&g, &seeds).unwrap().distill().bfg;
+            let s = literal(&b);
+            let o = RefineOptions {
+                scale: WindowScale::FrontSize(1.0),
+                min_fraction: 0.0,
+                ..RefineOptions::counted()
+            };
+            let r = refine(&g, &b, &s, &o);
+            assert_eq!(r.segment_count(), 2, "w = {w}");
+            // The handle is one segment, the head the other.
+            assert!(r.labels[..len * w].iter().all(|&l| l == 0), "w = {w}");
+            assert!(r.labels[len * w..].iter().all(|&l| l == 1), "w = {w}");
+        }
+    }
+
+    #[test]
     fn merge_small_goes_to_the_most_shared_neighbour() {
         // Path 0..6 labelled 0 0 0 1 2 2: segment 1 (one vertex) touches 0
         // and 2 once each → the smaller id, 0.
@@ -555,12 +772,17 @@ mod tests {
         let g = Csr::from_edges(7, [(0, 1), (1, 2), (0, 3), (3, 4), (0, 5), (5, 6)]).unwrap();
         let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
         let s = literal(&b);
-        // Thick-tip rule off: arms of 2 fronts are shorter than
-        // tip_min_fronts, so nothing is cut; the junction is the body.
+        // Thick-tip rule off (as in the default): arms of 2 fronts are
+        // shorter than tip_min_fronts, so nothing is cut; the junction is
+        // the body.
         let o = RefineOptions {
             thick_tip: f64::INFINITY,
-            ..RefineOptions::default()
+            ..RefineOptions::counted()
         };
+        assert_eq!(
+            refine(&g, &b, &s, &RefineOptions::default()),
+            refine(&g, &b, &s, &o)
+        );
         let r = refine(&g, &b, &s, &o);
         assert_eq!(r.labels, vec![0, 1, 1, 2, 2, 3, 3]);
         assert_eq!(
@@ -570,7 +792,7 @@ mod tests {
         assert_eq!(r.front_segment, vec![0, 1, 2, 3, 1, 2, 3]);
         // Default (0.5): each arm's median size 1 is ≥ 0.5 × the centre's
         // core size 1, so every arm is as thick as the body: one segment.
-        let r = refine(&g, &b, &s, &RefineOptions::default());
+        let r = refine(&g, &b, &s, &RefineOptions::counted());
         assert_eq!(r.labels, vec![0; 7]);
         assert_eq!(r.kinds, vec![PartKind::Body]);
     }
@@ -606,7 +828,7 @@ mod tests {
         assert_eq!(s.segment_count(), 1);
         let o = RefineOptions {
             min_fraction: 0.0,
-            ..RefineOptions::default()
+            ..RefineOptions::counted()
         };
         let r = refine(&g, &b, &s, &o);
         // Sizes 1 ×12, 5 ×5; with w = 4, m = 4, boundaries 10..=13 all have
@@ -619,7 +841,7 @@ mod tests {
         // With a large minimum the head (25 of 37) swallows the handle.
         let o = RefineOptions {
             min_fraction: 0.5,
-            ..RefineOptions::default()
+            ..RefineOptions::counted()
         };
         let r = refine(&g, &b, &s, &o);
         assert_eq!(r.segment_count(), 1);

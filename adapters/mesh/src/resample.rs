@@ -303,11 +303,7 @@ mod tests {
 
     #[test]
     fn repeated_corner_uses_the_corner() {
-        let m = TriMesh::new(
-            vec![[0.0, 0.0, 0.0], [2.0, 0.0, 0.0]],
-            vec![[0, 0, 1]],
-        )
-        .unwrap();
+        let m = TriMesh::new(vec![[0.0, 0.0, 0.0], [2.0, 0.0, 0.0]], vec![[0, 0, 1]]).unwrap();
         let s = subdivide_midpoint(&m).unwrap();
         assert_eq!(s.mesh.vertex_count(), 3); // one real edge (0, 1)
         assert_eq!(s.mesh.triangles()[0], [0, 0, 2]);
@@ -326,7 +322,11 @@ mod tests {
         let m = shapes::torus(60, 30, 2.0, 0.6);
         let s = simplify(&m, m.face_count() / 4);
         let r = report(&s);
-        assert!(s.face_count() <= m.face_count() / 4 + 8, "{}", s.face_count());
+        assert!(
+            s.face_count() <= m.face_count() / 4 + 8,
+            "{}",
+            s.face_count()
+        );
         assert!(r.is_closed_manifold(), "{r}");
         assert_eq!(r.genus, vec![Some(1)]);
         assert_eq!(r.isolated_vertices, 0);
@@ -343,7 +343,10 @@ mod tests {
         for f in 0..m.face_count() {
             assert_eq!(map[4 * f + 3], f as u32);
         }
-        assert_eq!(nearest_faces(&TriMesh::default(), &m), vec![NONE; m.face_count()]);
+        assert_eq!(
+            nearest_faces(&TriMesh::default(), &m),
+            vec![NONE; m.face_count()]
+        );
     }
 
     proptest! {

@@ -3,12 +3,13 @@
 //! | name | what |
 //! |---|---|
 //! | `auto-<domain>[-<tips>][-absorb]` | AutoBFG on `primal` (vertex labels → faces by majority), `edge`, `fan` or `vertex` dual; tips `core` (default, no suffix), `vert`, `deepest`; `-absorb` = junction absorption |
-//! | `auto-<domain>-refine` | AutoBFG, the literal parts re-cut by front sizes (`bfg::SegmentMethod::Refined`) |
+//! | `auto-<domain>-refine` | AutoBFG, the literal parts re-cut by front sizes (`bfg::SegmentMethod::Refined`, the default options) |
+//! | `auto-primal-refine-counted` | the same with `bfg::RefineOptions::counted()`: the refinement as tuned before issue 13, windows counted in fronts |
 //! | `topo-<group>-s<k>` | TopoBFG with SplitMix64 seed `k` ([`topo_groups`]: `topo-fan`, `topo-primal` literal, `topo-vertex-refine`) |
 //! | `topo-<group>` | the mean over the seeds (an aggregate row, not run) |
 //! | `None`, `Every`, `Human` | one segment; a segment per face; each human against the other humans |
 
-use bfg::{SeedOptions, SegmentMethod, SkeletonOptions, TipRule};
+use bfg::{RefineOptions, SeedOptions, SegmentMethod, SkeletonOptions, TipRule};
 use bfg_mesh::analyse::{AnalyseOptions, Domain, Method};
 use bfg_mesh::dual::DualKind;
 
@@ -107,13 +108,15 @@ pub fn topo_groups() -> [TopoGroup; 3] {
 ///   negative control, with core tips only): 20;
 /// - the refined segmentation ([`bfg::SegmentMethod::Refined`]), AutoBFG on the primal graph,
 ///   fan and vertex duals (`auto-<domain>-refine`): 3;
+/// - `auto-primal-refine-counted`: the refinement as tuned before issue 13
+///   ([`RefineOptions::counted`], windows counted in fronts), for comparison;
 /// - the [`topo_groups`] with seeds `0..topo_seeds`.
 ///
 /// Skeleton options are the defaults throughout.
 ///
 /// ```
 /// let v = bfg_eval::psb::methods::variants(6);
-/// assert_eq!(v.len(), 20 + 3 + 18);
+/// assert_eq!(v.len(), 20 + 3 + 1 + 18);
 /// assert_eq!(v[0].name, "auto-primal");
 /// assert!(v.iter().any(|x| x.name == "topo-fan-s5"));
 /// assert!(v.iter().any(|x| x.name == "auto-vertex-refine"));
@@ -159,6 +162,13 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
             },
         });
     }
+    out.push(Variant {
+        name: "auto-primal-refine-counted".into(),
+        options: AnalyseOptions {
+            segment: SegmentMethod::Refined(RefineOptions::counted()),
+            ..AnalyseOptions::default()
+        },
+    });
     for group in topo_groups() {
         for seed in 0..topo_seeds {
             out.push(Variant {
@@ -186,7 +196,7 @@ mod tests {
         let mut names: Vec<&str> = v.iter().map(|x| x.name.as_str()).collect();
         names.sort();
         names.dedup();
-        assert_eq!(names.len(), 41);
+        assert_eq!(names.len(), 42);
         let plain = v.iter().find(|x| x.name == "auto-primal").unwrap();
         assert_eq!(plain.options.segment, SegmentMethod::Literal);
         let best = v.iter().find(|x| x.name == "auto-primal-refine").unwrap();

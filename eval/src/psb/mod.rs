@@ -29,6 +29,7 @@
 //! | `timing.csv` | per mesh: faces, analysis seconds per variant |
 //! | `seg/<method>/<N>.seg` | the face labels of every variant on every mesh |
 //! | `charts/<metric>.svg` | bars per class + ALL for a few methods (Figures 6.4–6.7) |
+//! | `resolution.{csv,md}` | with `--resolution`: every variant also on a 4× subdivided and a ¼-faces simplified copy ([`resolution`]) |
 //! | `skeleton.md`, `table6_1.csv`, `table6_2.csv`, `table6_3.csv`, `table4_1.csv`, `loops.csv` | skeleton measures beside the dissertation's |
 #![deny(missing_docs)]
 
@@ -38,6 +39,7 @@ pub mod dissertation;
 mod error;
 pub mod gallery;
 pub mod methods;
+pub mod resolution;
 pub mod run;
 pub mod segmentation;
 pub mod skeleton_measures;
@@ -76,6 +78,9 @@ pub struct BenchOptions {
     pub jobs: Option<usize>,
     /// TopoBFG seeds `0..topo_seeds` (6 in the benchmark).
     pub topo_seeds: u64,
+    /// Also run every variant on a 4× subdivided and a ¼-faces simplified
+    /// copy of each mesh ([`resolution`]; `resolution.{csv,md}`).
+    pub resolution: bool,
 }
 
 impl BenchOptions {
@@ -95,6 +100,7 @@ impl BenchOptions {
             classes: None,
             jobs: None,
             topo_seeds: 6,
+            resolution: false,
         }
     }
 }
@@ -187,7 +193,8 @@ pub fn run(
     progress(Progress::Started {
         meshes: data.meshes.len(),
     });
-    let (results, failed) = pool.install(|| run_meshes(&data, &variants, &opts.out, progress));
+    let (results, failed) =
+        pool.install(|| run_meshes(&data, &variants, &opts.out, opts.resolution, progress));
     if results.is_empty() {
         return Err(BenchError::new(format!(
             "every mesh failed; the first: {}",
@@ -247,6 +254,19 @@ pub fn run(
         &tables::skeleton_md(&sk.inside, &sk.auto, &sk.topo, sk.loops),
     )?;
 
+    let resolution_text = if opts.resolution {
+        let rows = resolution::resolution_rows(&results, &variants, RULE);
+        write_file(
+            &out.join("resolution.csv"),
+            &resolution::resolution_csv(&rows),
+        )?;
+        let md = resolution::resolution_md(&rows, results.len());
+        write_file(&out.join("resolution.md"), &md)?;
+        md
+    } else {
+        String::new()
+    };
+
     let wall_seconds = start.elapsed().as_secs_f64();
     let mut text = String::new();
     text.push_str(&format!(
@@ -259,6 +279,10 @@ pub fn run(
     text.push_str(&headline(&table.best, &sk, wall_seconds, out));
     text.push_str(&cpu_line(&cpu));
     text.push('\n');
+    if !resolution_text.is_empty() {
+        text.push('\n');
+        text.push_str(&resolution_text);
+    }
     Ok(Summary {
         out: out.clone(),
         meshes: results.len(),

@@ -26,6 +26,7 @@ use crate::psb::clock::{CpuClock, PhaseTimes};
 use crate::psb::dataset::{Dataset, MeshEntry};
 use crate::psb::error::BenchError;
 use crate::psb::methods::Variant;
+use crate::psb::resolution::{measure, ResolutionRecord};
 use crate::psb::skeleton_measures::{inside_count, BfgCounts, SkeletonRecord};
 
 /// What the run reports while it works, through its callback:
@@ -77,6 +78,8 @@ pub struct MeshResult {
     pub skeleton: SkeletonRecord,
     /// CPU seconds per phase.
     pub cpu: PhaseTimes,
+    /// The resolution test (`--resolution`), when asked for.
+    pub resolution: Option<ResolutionRecord>,
 }
 
 /// Runs `variants` on every mesh of `data`, writing face labels under
@@ -97,6 +100,7 @@ pub fn run_meshes(
     data: &Dataset,
     variants: &[Variant],
     out: &Path,
+    resolution: bool,
     progress: &(dyn Fn(Progress<'_>) + Sync),
 ) -> (Vec<MeshResult>, Vec<(u32, String)>) {
     let outcomes: Vec<(u32, Result<MeshResult, String>)> = data
@@ -104,7 +108,9 @@ pub fn run_meshes(
         .par_iter()
         .with_max_len(1)
         .map(|entry| {
-            let r = catch_unwind(AssertUnwindSafe(|| run_mesh(data, entry, variants, out)));
+            let r = catch_unwind(AssertUnwindSafe(|| {
+                run_mesh(data, entry, variants, out, resolution)
+            }));
             let r = match r {
                 Ok(Ok(m)) => Ok(m),
                 Ok(Err(e)) => Err(e.to_string()),
@@ -249,6 +255,7 @@ fn run_mesh(
     entry: &MeshEntry,
     variants: &[Variant],
     out: &Path,
+    resolution: bool,
 ) -> Result<MeshResult, BenchError> {
     let mut cpu = PhaseTimes::default();
     let mut clock = CpuClock::start();
@@ -271,6 +278,7 @@ fn run_mesh(
     let mut auto = None;
     let mut topo = None;
     let (mut samples, mut inside, mut inside_seconds) = (0, 0, 0.0);
+    let mut all_labels = Vec::new();
     for v in variants {
         let mut clock = CpuClock::start();
         let a = analyse(&mesh, &v.options);
@@ -288,6 +296,9 @@ fn run_mesh(
         write_seg(w, &labels)
             .map_err(|e| BenchError::new(format!("{}: write error: {e}", seg_path.display())))?;
         cpu.write += clock.lap();
+        if resolution {
+            all_labels.push(labels);
+        }
         if auto.is_none() && is_skeleton_run(&v.options, Method::Auto) {
             auto = Some(BfgCounts::of(&a));
             let t = Instant::now();
@@ -316,6 +327,12 @@ fn run_mesh(
         None => BfgCounts::of(&analyse(&mesh, &AnalyseOptions::default())),
     };
     let mut clock = CpuClock::start();
+    let resolution = if resolution {
+        Some(measure(&mesh, &ev, &humans, variants, &all_labels)?)
+    } else {
+        None
+    };
+    cpu.analyse += clock.lap();
     let genus = bfg_mesh::report::report(&mesh).genus_total();
     cpu.skeleton += clock.lap();
     Ok(MeshResult {
@@ -338,6 +355,7 @@ fn run_mesh(
             inside_seconds,
         },
         cpu,
+        resolution,
     })
 }
 
