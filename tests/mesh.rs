@@ -20,6 +20,27 @@ fn skeleton_loops_follow_genus() {
     assert_eq!(skeleton_loops(&shapes::double_torus(20_000)), 2);
 }
 
+/// Issue 13: the refinement that counted fronts (`RefineOptions::counted`)
+/// merged one to three limbs of the figure into the body at 30k and 50k
+/// vertices; the default keeps five tip parts at those sizes and on the
+/// midpoint subdivision of the 20k figure (the same surface, 4× the faces).
+#[test]
+fn figure_keeps_five_limbs_at_every_resolution() {
+    let fine = bfg_mesh::resample::subdivide_midpoint(&shapes::figure(20_000))
+        .unwrap()
+        .mesh;
+    for mesh in [
+        shapes::figure(5_000),
+        shapes::figure(30_000),
+        shapes::figure(50_000),
+        fine,
+    ] {
+        let a = analyse(&mesh, &AnalyseOptions::default());
+        let [tips, _, _] = a.segmentation.kind_counts();
+        assert_eq!(tips, 5, "{} vertices", mesh.vertex_count());
+    }
+}
+
 #[test]
 fn figure_segments_into_five_limbs() {
     let mesh = shapes::figure(20_000);

@@ -51,17 +51,19 @@ fn limit_one_on_three_classes() {
         "seg/auto-vertex-refine/41.seg",
         "gallery.png",
         "seg/topo-primal-s1/21.seg",
+        "seg/auto-primal-refine-counted/41.seg",
     ] {
         assert!(out.join(f).is_file(), "missing {f}");
     }
     assert!(!out.join("seg/topo-fan-s2").exists()); // two seeds only
+    assert!(!out.join("resolution.csv").exists()); // not asked for
 
     let csv = std::fs::read_to_string(out.join("segmentation.csv")).unwrap();
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines[0], "method,class,CD,HD,Rm,Rf,RI,GCE,LCE");
-    // 20 literal AutoBFG + 3 refined + 3×2 TopoBFG seeds + 3 TopoBFG means
-    // + None, Every, Human, each with 3 classes and ALL.
-    assert_eq!(lines.len(), 1 + (20 + 3 + 6 + 3 + 3) * 4);
+    // 20 literal AutoBFG + 3 refined + refine-counted + 3×2 TopoBFG seeds
+    // + 3 TopoBFG means + None, Every, Human, each with 3 classes and ALL.
+    assert_eq!(lines.len(), 1 + (20 + 3 + 1 + 6 + 3 + 3) * 4);
     let rows = |m: &str| -> Vec<Vec<&str>> {
         lines
             .iter()
@@ -94,7 +96,10 @@ fn limit_one_on_three_classes() {
     }
     let timing = std::fs::read_to_string(out.join("timing.csv")).unwrap();
     assert_eq!(timing.lines().count(), 4);
-    assert_eq!(fields(timing.lines().next().unwrap()).len(), 3 + 20 + 3 + 6);
+    assert_eq!(
+        fields(timing.lines().next().unwrap()).len(),
+        3 + 20 + 3 + 1 + 6
+    );
     let loops = std::fs::read_to_string(out.join("loops.csv")).unwrap();
     assert_eq!(loops.lines().count(), 4);
     // Tables 6.2 (AutoBFG) and 6.3 (TopoBFG seed 0): a row per class + ALL.
@@ -105,5 +110,57 @@ fn limit_one_on_three_classes() {
     }
     let svg = std::fs::read_to_string(out.join("charts/RI.svg")).unwrap();
     assert!(svg.starts_with("<svg") && svg.contains("Glasses"));
+    std::fs::remove_dir_all(&out).unwrap();
+}
+
+/// `--resolution` on the first Ant mesh: every variant on the 4× and ¼
+/// copies, three rows per variant in `resolution.csv`, the table printed.
+#[test]
+fn resolution_on_one_mesh() {
+    let Some(data) = bfg_eval::data::psb_or_skip("psb_bench resolution") else {
+        return;
+    };
+    let out = std::env::temp_dir().join(format!("bfg_psb_res_{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let opts = bfg_eval::psb::BenchOptions {
+        limit: Some(1),
+        classes: Some(vec!["Ant".to_string()]),
+        jobs: Some(2),
+        topo_seeds: 1,
+        resolution: true,
+        ..bfg_eval::psb::BenchOptions::new(data, out.clone())
+    };
+    let summary = bfg_eval::psb::run(&opts, &|_| {}).unwrap();
+    assert_eq!((summary.meshes, summary.failed.len()), (1, 0));
+    assert!(summary.text.contains("# Resolution test (1 meshes)"));
+    let csv = std::fs::read_to_string(out.join("resolution.csv")).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(
+        lines[0],
+        "method,copy,CD,HD,Rm,Rf,RI,GCE,LCE,RI_vs_original"
+    );
+    let variants = 20 + 3 + 1 + 3;
+    assert_eq!(lines.len(), 1 + 3 * variants);
+    // The original row of each variant equals its segmentation.csv ALL row.
+    let seg = std::fs::read_to_string(out.join("segmentation.csv")).unwrap();
+    let all = seg
+        .lines()
+        .find(|l| l.starts_with("auto-primal-refine,ALL,"))
+        .unwrap();
+    let orig = lines
+        .iter()
+        .find(|l| l.starts_with("auto-primal-refine,original,"))
+        .unwrap();
+    assert_eq!(
+        all.split(',').skip(2).collect::<Vec<_>>(),
+        orig.split(',').skip(2).take(7).collect::<Vec<_>>()
+    );
+    for l in lines
+        .iter()
+        .filter(|l| l.contains(",4x,") || l.contains(",quarter,"))
+    {
+        let vs: f64 = l.rsplit(',').next().unwrap().parse().unwrap();
+        assert!((0.0..=1.0).contains(&vs), "{l}");
+    }
     std::fs::remove_dir_all(&out).unwrap();
 }

@@ -137,7 +137,7 @@ pub fn resolution_rows(
 }
 
 fn cd(s: &Scores) -> String {
-    s.cd.map_or(String::new(), |c| format!("{c:.3}"))
+    s.cd.map_or(String::new(), |c| format!("{c:.6}"))
 }
 
 /// `resolution.csv`: `method,copy,CD,HD,Rm,Rf,RI,GCE,LCE,RI_vs_original`
