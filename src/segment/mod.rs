@@ -18,9 +18,10 @@
 mod absorb;
 mod literal;
 mod refine;
+mod refine_options;
 mod types;
 
-pub use refine::{RefineOptions, WindowScale};
+pub use refine_options::{RefineOptions, WindowScale};
 pub use types::{PartKind, Segmentation};
 
 use crate::bfg::Bfg;

@@ -57,7 +57,8 @@ pub struct AnalyseOptions {
 
 /// The defaults are the settings that measured best on the Princeton
 /// benchmark: AutoBFG with core tips and the refined segmentation
-/// ([`SegmentMethod::refined`]) on the mesh vertices, whose
+/// ([`SegmentMethod::refined`], whose windows since decision D25 stretch
+/// with the mesh resolution) on the mesh vertices, whose
 /// [`MeshAnalysis::face_labels`] (majority of the corners) were also the
 /// best face segmentation, ahead of every dual graph.
 /// [`AnalyseOptions::literal`] is the dissertation's algorithm.

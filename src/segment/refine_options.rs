@@ -1,0 +1,177 @@
+//! The parameters of the refined segmentation ([`RefineOptions`]) and the
+//! unit its front counts are read in ([`WindowScale`]); the algorithm is in
+//! `refine.rs`.
+
+/// Parameters of [`SegmentMethod::Refined`](crate::SegmentMethod::Refined)
+/// (the four steps are in the module documentation of `segment/refine.rs`,
+/// summarised at [`crate::segment`]). The defaults (decision D25) count
+/// the windows in units of each chain's median front size
+/// ([`WindowScale::FrontSize`]`(14)`), so that the same surface meshed
+/// finer or coarser is cut in (nearly) the same places, with `tip_jump`
+/// 1.7 and the thick-tip rule off; these were chosen on half the Princeton
+/// benchmark's classes and reported on the other half, both halves choosing
+/// the same setting (docs/segmentation.md#window-scale).
+/// [`RefineOptions::counted`] is the refinement of decision D13 as it was
+/// tuned before (windows counted in fronts, on the whole benchmark). A NaN
+/// ratio or fraction turns its step off (no tip cut, no thick-tip join, no
+/// split, no merging); a negative `min_fraction` is 0.
+///
+/// ```
+/// use bfg::{segment, Bfg, Csr, RefineOptions, SegmentMethod};
+/// // A path of 12 vertices seeded at vertex 0: one tip part with fronts of
+/// // constant size, so refinement finds nothing to cut.
+/// let g = Csr::from_edges(12, (0..11).map(|i| (i, i + 1))).unwrap();
+/// let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
+/// let keep_all = RefineOptions { min_fraction: 0.0, ..RefineOptions::default() };
+/// let s = segment(&g, &b, &SegmentMethod::Refined(keep_all));
+/// assert_eq!(s.segment_count(), 1);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RefineOptions {
+    /// Growth factor that ends a tip part (default 1.7). `f64::INFINITY`
+    /// turns the tip cut off.
+    pub tip_jump: f64,
+    /// Fronts a tip part keeps at least, counted from its cap (default 12,
+    /// in the unit of `scale`).
+    pub tip_min_fronts: usize,
+    /// Fronts before a candidate cut whose median is the limb's size
+    /// (default 6).
+    pub behind: usize,
+    /// Fronts from a candidate cut whose median is compared (default 3).
+    pub ahead: usize,
+    /// A tip part whose last `behind` fronts (before its cut) have a median
+    /// size of at least this share of its anchor junction's core size is as
+    /// thick as the body it meets (the nose of a fuselage, not a limb) and
+    /// joins that body whole (default `f64::INFINITY`: off; 0.5 in
+    /// [`RefineOptions::counted`]).
+    pub thick_tip: f64,
+    /// Size ratio that splits a non-tip chain (default 1.4).
+    /// `f64::INFINITY` turns chain splitting off.
+    pub split_ratio: f64,
+    /// Window on each side of a candidate split (default 4).
+    pub split_window: usize,
+    /// Shortest piece a split leaves, in fronts (default 4).
+    pub split_min_fronts: usize,
+    /// Segments below this share of the reached vertices are merged into a
+    /// neighbour (default 0.015; 0 keeps every segment).
+    pub min_fraction: f64,
+    /// The unit of the five front counts above (`tip_min_fronts`, `behind`,
+    /// `ahead`, `split_window`, `split_min_fronts`): fronts, or a share of
+    /// the BFG's depth ([`WindowScale`]).
+    pub scale: WindowScale,
+}
+
+/// The unit in which [`RefineOptions`] counts fronts along a chain
+/// (docs/segmentation.md#window-scale).
+///
+/// A mesh meshed twice as finely has BFS levels about half as thick, so a
+/// limb crosses about twice as many fronts: a rule that counts fronts
+/// (`Fronts`) cuts a finer mesh differently. `Depth` counts in shares of
+/// the BFG's *depth* `D` (its deepest front level + 1, the number of BFS
+/// levels) instead, so the cut moves with the mesh. Both read only the BFG.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum WindowScale {
+    /// Every count is a number of fronts, as given (the rule of decision
+    /// D13; `RefineOptions::counted`).
+    Fronts,
+    /// Every count `w` is read as `w` fronts *of a BFG with this depth*:
+    /// on a BFG of depth `D` it becomes `max(1, round(w · D / reference))`
+    /// fronts. A non-finite or non-positive reference is `Fronts`.
+    Depth(f64),
+    /// Every count `w` is read as `w` fronts *of a chain whose fronts have
+    /// this median core size*: on a chain whose median front size is `m` it
+    /// becomes `max(1, round(w · m / reference))` fronts. A limb's length
+    /// in fronts and its fronts' size both grow in proportion as the mesh
+    /// gets finer, so their ratio is a property of the shape (how many
+    /// "girths" long it is). Per chain; the tip cut and the chain split use
+    /// their chain's own median. A non-finite or non-positive reference is
+    /// `Fronts`.
+    FrontSize(f64),
+}
+
+impl Default for RefineOptions {
+    fn default() -> Self {
+        RefineOptions {
+            tip_jump: 1.7,
+            tip_min_fronts: 12,
+            thick_tip: f64::INFINITY,
+            behind: 6,
+            ahead: 3,
+            split_ratio: 1.4,
+            split_window: 4,
+            split_min_fronts: 4,
+            min_fraction: 0.015,
+            scale: WindowScale::FrontSize(14.0),
+        }
+    }
+}
+
+impl RefineOptions {
+    /// The refinement of decision D13 as it was tuned (on the whole
+    /// benchmark): every window counted in fronts
+    /// ([`WindowScale::Fronts`]). Kept so that comparisons with it stay
+    /// reproducible; its segmentation changes with the mesh resolution.
+    pub fn counted() -> RefineOptions {
+        RefineOptions {
+            tip_jump: 1.5,
+            tip_min_fronts: 12,
+            thick_tip: 0.5,
+            behind: 6,
+            ahead: 3,
+            split_ratio: 1.4,
+            split_window: 4,
+            split_min_fronts: 4,
+            min_fraction: 0.015,
+            scale: WindowScale::Fronts,
+        }
+    }
+
+    /// These options with every front count converted to fronts of a BFG
+    /// of depth `depth` (see [`WindowScale`]); `scale` becomes `Fronts`.
+    /// O(1).
+    ///
+    /// ```
+    /// use bfg::{RefineOptions, WindowScale};
+    /// let o = RefineOptions { scale: WindowScale::Depth(50.0), ..RefineOptions::counted() };
+    /// let at100 = o.in_fronts(100);
+    /// assert_eq!((at100.tip_min_fronts, at100.behind, at100.ahead), (24, 12, 6));
+    /// assert_eq!(o.in_fronts(5).ahead, 1); // never below 1
+    /// ```
+    pub fn in_fronts(&self, depth: usize) -> RefineOptions {
+        match self.scale {
+            WindowScale::Depth(r) if r.is_finite() && r > 0.0 => self.times(depth as f64 / r),
+            WindowScale::FrontSize(_) => *self,
+            _ => RefineOptions {
+                scale: WindowScale::Fronts,
+                ..*self
+            },
+        }
+    }
+
+    /// For a chain whose median front size is `m`: the counts in fronts
+    /// under [`WindowScale::FrontSize`] (otherwise unchanged). O(1).
+    pub(crate) fn for_chain(&self, m: f64) -> RefineOptions {
+        match self.scale {
+            WindowScale::FrontSize(r) if r.is_finite() && r > 0.0 => self.times(m / r),
+            WindowScale::FrontSize(_) => RefineOptions {
+                scale: WindowScale::Fronts,
+                ..*self
+            },
+            _ => *self,
+        }
+    }
+
+    /// Every front count times `k` (rounded, at least 1), in fronts.
+    fn times(&self, k: f64) -> RefineOptions {
+        let w = |n: usize| ((n as f64 * k).round() as usize).max(1);
+        RefineOptions {
+            tip_min_fronts: w(self.tip_min_fronts),
+            behind: w(self.behind),
+            ahead: w(self.ahead),
+            split_window: w(self.split_window),
+            split_min_fronts: w(self.split_min_fronts),
+            scale: WindowScale::Fronts,
+            ..*self
+        }
+    }
+}

@@ -1,0 +1,244 @@
+//! Unit tests of `refine.rs`.
+use super::*;
+use crate::graph::Csr;
+use crate::segment::literal::literal;
+use crate::segment::refine_options::WindowScale;
+
+#[test]
+fn tip_cut_finds_the_first_jump() {
+    let o = RefineOptions {
+        tip_min_fronts: 2,
+        behind: 3,
+        ahead: 3,
+        ..RefineOptions::default()
+    };
+    let mut sc = Vec::new();
+    // Limb of size 4, then the body from index 5. At i = 4 the median
+    // ahead, of (4, 9, 9), is already 9 > 1.5 · 4: the cut comes one
+    // front before the step (measured better on the benchmark: people
+    // cut limbs a little before the body widens).
+    assert_eq!(tip_cut(&[4, 4, 4, 4, 4, 9, 9, 9], &o, &mut sc), Some(4));
+    // A single large front (noise) is not a jump: at i = 3 the median
+    // of (9, 4, 4) is 4.
+    assert_eq!(tip_cut(&[4, 4, 4, 9, 4, 4, 4], &o, &mut sc), None);
+    // Constant size: no cut.
+    assert_eq!(tip_cut(&[4; 8], &o, &mut sc), None);
+    // A jump before tip_min_fronts is ignored: 1 → 2 at i = 1.
+    assert_eq!(tip_cut(&[1, 2, 2, 2], &o, &mut sc), None);
+}
+
+#[test]
+fn chain_splits_pick_the_strongest_first() {
+    let mut sc = Vec::new();
+    // 2,2,2,2 | 8,8,8,8 | 3,3,3,3 with w = 2, m = 2. Upper medians of
+    // the windows: i = 3: (2,2) | (2,8) → 2 | 8, ratio 4; i = 4: (2,2) |
+    // (8,8), ratio 4; i = 8: (8,8) | (3,3), 8/3; i = 9: (8,3) | (3,3)
+    // → 8 | 3, 8/3. Means break the ties: i = 3 has 2 | 5 (2.5), i = 4
+    // has 2 | 8 (4), so 4 wins; i = 8 has 8 | 3, i = 9 has 5.5 | 3,
+    // so 8 wins. Both are at least m = 2 apart.
+    let s = [2, 2, 2, 2, 8, 8, 8, 8, 3, 3, 3, 3];
+    assert_eq!(chain_splits(&s, 2, 1.5, 2, &mut sc), vec![4, 8]);
+    // With m = 5 only the stronger step (ratio 4) fits: pieces of at
+    // least 5 fronts allow boundaries 5..=7 only, where the medians
+    // are 8 | 8 at 5 and 6 and 8 | 8 (upper of (8,3)) at 7: none.
+    assert!(chain_splits(&s, 2, 1.5, 5, &mut sc).is_empty());
+    // Ratio below the threshold: nothing.
+    assert!(chain_splits(&s, 2, 5.0, 2, &mut sc).is_empty());
+    // Too short for two pieces.
+    assert!(chain_splits(&[1, 9], 1, 1.5, 2, &mut sc).is_empty());
+}
+
+#[test]
+fn window_scales_convert_counts_by_hand() {
+    let o = RefineOptions {
+        scale: WindowScale::FrontSize(10.0),
+        ..RefineOptions::counted()
+    };
+    // A chain whose fronts have median size 25: every count × 2.5,
+    // rounded (12 → 30, 6 → 15, 3 → 7.5 → 8, 4 → 10).
+    let c = o.for_chain(25.0);
+    assert_eq!(
+        (
+            c.tip_min_fronts,
+            c.behind,
+            c.ahead,
+            c.split_window,
+            c.split_min_fronts
+        ),
+        (30, 15, 8, 10, 10)
+    );
+    assert_eq!(c.scale, WindowScale::Fronts);
+    // Ratios and the fraction do not change.
+    assert_eq!(
+        (c.tip_jump, c.split_ratio, c.min_fraction),
+        (1.5, 1.4, 0.015)
+    );
+    // Tiny fronts: never below one front.
+    assert_eq!(o.for_chain(1.0).ahead, 1);
+    // FrontSize is per chain: the depth conversion leaves it alone.
+    assert_eq!(o.in_fronts(1000), o);
+    // Fronts is unchanged by either; a bad reference is Fronts.
+    let f = RefineOptions::counted();
+    assert_eq!(f.for_chain(99.0), f);
+    assert_eq!(f.in_fronts(99), f);
+    let bad = RefineOptions {
+        scale: WindowScale::Depth(f64::NAN),
+        ..f
+    };
+    assert_eq!(bad.in_fronts(99), f);
+    let bad = RefineOptions {
+        scale: WindowScale::FrontSize(-1.0),
+        ..f
+    };
+    assert_eq!(bad.for_chain(50.0), f);
+}
+
+/// The broom of `junction_free_chain_splits_where_the_size_jumps` at
+/// two resolutions: a handle `w` vertices wide and `12 w` fronts long
+/// ending in a head of `5 w` rows of `5 w` vertices (`w = 2` is the
+/// same shape meshed twice as finely). With `FrontSize` windows (here
+/// 1 front per unit of median front size: 4 windows of `4 w`... fronts,
+/// converted per chain) the junction-free chain is cut exactly where
+/// the handle meets the head at both resolutions.
+#[test]
+fn front_size_scale_cuts_the_broom_at_both_resolutions() {
+    for w in [1usize, 2] {
+        let len = 12 * w;
+        let mut e: Vec<(usize, usize)> = Vec::new();
+        let h = |i: usize, j: usize| i * w + j; // handle vertex (level i, column j)
+        for i in 0..len {
+            for j in 0..w {
+                if j + 1 < w {
+                    e.push((h(i, j), h(i, j + 1)));
+                }
+                if i + 1 < len {
+                    e.push((h(i, j), h(i + 1, j)));
+                }
+            }
+        }
+        let side = 5 * w;
+        let head = |r: usize, c: usize| len * w + side * r + c;
+        for r in 0..side {
+            for c in 0..side {
+                if c + 1 < side {
+                    e.push((head(r, c), head(r, c + 1)));
+                }
+                if r + 1 < side {
+                    e.push((head(r, c), head(r + 1, c)));
+                }
+            }
+        }
+        for c in 0..side {
+            e.push((h(len - 1, c % w), head(0, c)));
+        }
+        let n = len * w + side * side;
+        let g = Csr::from_edges(n, e).unwrap();
+        let seeds: Vec<usize> = (0..w).collect();
+        let b = Bfg::new(&g, &seeds).unwrap().distill().bfg;
+        let s = literal(&b);
+        let o = RefineOptions {
+            scale: WindowScale::FrontSize(1.0),
+            min_fraction: 0.0,
+            ..RefineOptions::counted()
+        };
+        let r = refine(&g, &b, &s, &o);
+        assert_eq!(r.segment_count(), 2, "w = {w}");
+        // The handle is one segment, the head the other.
+        assert!(r.labels[..len * w].iter().all(|&l| l == 0), "w = {w}");
+        assert!(r.labels[len * w..].iter().all(|&l| l == 1), "w = {w}");
+    }
+}
+
+#[test]
+fn merge_small_goes_to_the_most_shared_neighbour() {
+    // Path 0..6 labelled 0 0 0 1 2 2: segment 1 (one vertex) touches 0
+    // and 2 once each → the smaller id, 0.
+    let g = Csr::from_edges(6, (0..5).map(|i| (i, i + 1))).unwrap();
+    let root = merge_small(&g, &[0, 0, 0, 1, 2, 2], 3, 2);
+    assert_eq!(root, vec![0, 0, 2]);
+    // Nothing below the minimum: unchanged.
+    assert_eq!(merge_small(&g, &[0, 0, 0, 1, 2, 2], 3, 1), vec![0, 1, 2]);
+}
+
+#[test]
+fn thin_arms_stay_tips_and_thick_ones_join_the_body() {
+    // Star: centre 0, arms 0-1-2, 0-3-4, 0-5-6, seeded at the centre.
+    // Fronts: {0} (junction), {1}, {3}, {5}, then caps {2}, {4}, {6};
+    // every front has one core vertex.
+    let g = Csr::from_edges(7, [(0, 1), (1, 2), (0, 3), (3, 4), (0, 5), (5, 6)]).unwrap();
+    let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
+    let s = literal(&b);
+    // Thick-tip rule off (as in the default): arms of 2 fronts are
+    // shorter than tip_min_fronts, so nothing is cut; the junction is
+    // the body.
+    let o = RefineOptions {
+        thick_tip: f64::INFINITY,
+        ..RefineOptions::counted()
+    };
+    assert_eq!(
+        refine(&g, &b, &s, &RefineOptions::default()),
+        refine(&g, &b, &s, &o)
+    );
+    let r = refine(&g, &b, &s, &o);
+    assert_eq!(r.labels, vec![0, 1, 1, 2, 2, 3, 3]);
+    assert_eq!(
+        r.kinds,
+        vec![PartKind::Body, PartKind::Tip, PartKind::Tip, PartKind::Tip]
+    );
+    assert_eq!(r.front_segment, vec![0, 1, 2, 3, 1, 2, 3]);
+    // Default (0.5): each arm's median size 1 is ≥ 0.5 × the centre's
+    // core size 1, so every arm is as thick as the body: one segment.
+    let r = refine(&g, &b, &s, &RefineOptions::counted());
+    assert_eq!(r.labels, vec![0; 7]);
+    assert_eq!(r.kinds, vec![PartKind::Body]);
+}
+
+/// A "broom": a handle (path) of 12 single-vertex fronts ending in a
+/// wide head. Seeded at the handle's end, the fronts have size 1 along
+/// the handle and 5 in the head, so the chain splits there.
+#[test]
+fn junction_free_chain_splits_where_the_size_jumps() {
+    let mut e: Vec<(usize, usize)> = (0..11).map(|i| (i, i + 1)).collect();
+    // Head: 5 rows of 5 vertices, each row a path, rows joined
+    // vertex-to-vertex; row 0 joined to vertex 11 at every vertex.
+    let row = |r: usize, c: usize| 12 + 5 * r + c;
+    for r in 0..5 {
+        for c in 0..5 {
+            if c + 1 < 5 {
+                e.push((row(r, c), row(r, c + 1)));
+            }
+            if r + 1 < 5 {
+                e.push((row(r, c), row(r + 1, c)));
+            }
+        }
+    }
+    for c in 0..5 {
+        e.push((11, row(0, c)));
+    }
+    let g = Csr::from_edges(37, e).unwrap();
+    let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
+    // Fronts: 12 single vertices (levels 0..11), then 5 rows of 5.
+    assert_eq!(b.front_count(), 17);
+    assert_eq!(b.kind_counts()[3], 0);
+    let s = literal(&b);
+    assert_eq!(s.segment_count(), 1);
+    let o = RefineOptions {
+        min_fraction: 0.0,
+        ..RefineOptions::counted()
+    };
+    let r = refine(&g, &b, &s, &o);
+    // Sizes 1 ×12, 5 ×5; with w = 4, m = 4, boundaries 10..=13 all have
+    // upper medians 1 | 5, and the window means pick i = 12 (1 | 5).
+    assert_eq!(r.segment_count(), 2);
+    assert!(r.labels[..12].iter().all(|&l| l == 0));
+    assert!(r.labels[12..].iter().all(|&l| l == 1));
+    // The first piece keeps the part it was (the path was a tip part).
+    assert_eq!(r.kinds, vec![PartKind::Tip, PartKind::Body]);
+    // With a large minimum the head (25 of 37) swallows the handle.
+    let o = RefineOptions {
+        min_fraction: 0.5,
+        ..RefineOptions::counted()
+    };
+    let r = refine(&g, &b, &s, &o);
+    assert_eq!(r.segment_count(), 1);
+}
