@@ -37,70 +37,7 @@ use crate::bfg::{Bfg, FrontKind};
 use crate::graph::{Graph, NONE};
 use crate::union_find::UnionFind;
 
-/// Parameters of [`SegmentMethod::Refined`](crate::SegmentMethod::Refined)
-/// (the four steps are in the module documentation of `segment/refine.rs`,
-/// summarised at [`crate::segment`]). The defaults are the ones measured best on the
-/// Princeton benchmark (AutoBFG, tips = core; tuned on the fan and vertex
-/// duals, then `min_fraction` on the primal graph, whose corner-majority face
-/// labels scored best: 1 − RI 0.249). They were tuned on the benchmark
-/// itself, without a held-out split. A NaN ratio or fraction turns its step
-/// off (no tip cut, no thick-tip join, no split, no merging); a negative
-/// `min_fraction` is 0.
-///
-/// ```
-/// use bfg::{segment, Bfg, Csr, RefineOptions, SegmentMethod};
-/// // A path of 12 vertices seeded at vertex 0: one tip part with fronts of
-/// // constant size, so refinement finds nothing to cut.
-/// let g = Csr::from_edges(12, (0..11).map(|i| (i, i + 1))).unwrap();
-/// let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
-/// let keep_all = RefineOptions { min_fraction: 0.0, ..RefineOptions::default() };
-/// let s = segment(&g, &b, &SegmentMethod::Refined(keep_all));
-/// assert_eq!(s.segment_count(), 1);
-/// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct RefineOptions {
-    /// Growth factor that ends a tip part (default 1.5). `f64::INFINITY`
-    /// turns the tip cut off.
-    pub tip_jump: f64,
-    /// Fronts a tip part keeps at least, counted from its cap (default 12).
-    pub tip_min_fronts: usize,
-    /// Fronts before a candidate cut whose median is the limb's size
-    /// (default 6).
-    pub behind: usize,
-    /// Fronts from a candidate cut whose median is compared (default 3).
-    pub ahead: usize,
-    /// A tip part whose last `behind` fronts (before its cut) have a median
-    /// size of at least this share of its anchor junction's core size is as
-    /// thick as the body it meets (the nose of a fuselage, not a limb) and
-    /// joins that body whole (default 0.5; `f64::INFINITY` turns it off).
-    pub thick_tip: f64,
-    /// Size ratio that splits a non-tip chain (default 1.4).
-    /// `f64::INFINITY` turns chain splitting off.
-    pub split_ratio: f64,
-    /// Window on each side of a candidate split (default 4).
-    pub split_window: usize,
-    /// Shortest piece a split leaves, in fronts (default 4).
-    pub split_min_fronts: usize,
-    /// Segments below this share of the reached vertices are merged into a
-    /// neighbour (default 0.015; 0 keeps every segment).
-    pub min_fraction: f64,
-}
-
-impl Default for RefineOptions {
-    fn default() -> Self {
-        RefineOptions {
-            tip_jump: 1.5,
-            tip_min_fronts: 12,
-            thick_tip: 0.5,
-            behind: 6,
-            ahead: 3,
-            split_ratio: 1.4,
-            split_window: 4,
-            split_min_fronts: 4,
-            min_fraction: 0.015,
-        }
-    }
-}
+use super::refine_options::RefineOptions;
 
 /// A maximal path (or cycle) of non-junction fronts, in walking order, and
 /// the junction at each end ([`NONE`] where there is none).
@@ -268,6 +205,11 @@ pub(super) fn refine<G: Graph + ?Sized>(
         "refine: the segmentation is not of this BFG"
     );
     let f = bfg.front_count();
+    let depth = (0..f)
+        .map(|x| bfg.front_level(x) as usize + 1)
+        .max()
+        .unwrap_or(0);
+    let opts = &opts.in_fronts(depth);
     let is_tip = |x: usize| {
         let p = initial.front_segment[x];
         p != NONE && initial.kinds[p as usize] == PartKind::Tip
@@ -308,12 +250,14 @@ pub(super) fn refine<G: Graph + ?Sized>(
 
     // 2 and 3. Tip cuts and chain splits, by core sizes.
     let mut scratch = Vec::new();
+    let base = *opts;
     for c in chains(bfg) {
         let sizes: Vec<usize> = c
             .fronts
             .iter()
             .map(|&x| bfg.core(x as usize).len())
             .collect();
+        let opts = &base.for_chain(median(&sizes, &mut scratch));
         let tip_chain = c.from_cap && c.ends[1] != NONE && is_tip(c.fronts[0] as usize);
         if tip_chain {
             let cut = tip_cut(&sizes, opts, &mut scratch).unwrap_or(sizes.len());
@@ -487,141 +431,5 @@ fn merge_small<G: Graph + ?Sized>(graph: &G, labels: &[u32], k: usize, min: usiz
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::graph::Csr;
-    use crate::segment::literal::literal;
-
-    #[test]
-    fn tip_cut_finds_the_first_jump() {
-        let o = RefineOptions {
-            tip_min_fronts: 2,
-            behind: 3,
-            ahead: 3,
-            ..RefineOptions::default()
-        };
-        let mut sc = Vec::new();
-        // Limb of size 4, then the body from index 5. At i = 4 the median
-        // ahead, of (4, 9, 9), is already 9 > 1.5 · 4: the cut comes one
-        // front before the step (measured better on the benchmark: people
-        // cut limbs a little before the body widens).
-        assert_eq!(tip_cut(&[4, 4, 4, 4, 4, 9, 9, 9], &o, &mut sc), Some(4));
-        // A single large front (noise) is not a jump: at i = 3 the median
-        // of (9, 4, 4) is 4.
-        assert_eq!(tip_cut(&[4, 4, 4, 9, 4, 4, 4], &o, &mut sc), None);
-        // Constant size: no cut.
-        assert_eq!(tip_cut(&[4; 8], &o, &mut sc), None);
-        // A jump before tip_min_fronts is ignored: 1 → 2 at i = 1.
-        assert_eq!(tip_cut(&[1, 2, 2, 2], &o, &mut sc), None);
-    }
-
-    #[test]
-    fn chain_splits_pick_the_strongest_first() {
-        let mut sc = Vec::new();
-        // 2,2,2,2 | 8,8,8,8 | 3,3,3,3 with w = 2, m = 2. Upper medians of
-        // the windows: i = 3: (2,2) | (2,8) → 2 | 8, ratio 4; i = 4: (2,2) |
-        // (8,8), ratio 4; i = 8: (8,8) | (3,3), 8/3; i = 9: (8,3) | (3,3)
-        // → 8 | 3, 8/3. Means break the ties: i = 3 has 2 | 5 (2.5), i = 4
-        // has 2 | 8 (4), so 4 wins; i = 8 has 8 | 3, i = 9 has 5.5 | 3,
-        // so 8 wins. Both are at least m = 2 apart.
-        let s = [2, 2, 2, 2, 8, 8, 8, 8, 3, 3, 3, 3];
-        assert_eq!(chain_splits(&s, 2, 1.5, 2, &mut sc), vec![4, 8]);
-        // With m = 5 only the stronger step (ratio 4) fits: pieces of at
-        // least 5 fronts allow boundaries 5..=7 only, where the medians
-        // are 8 | 8 at 5 and 6 and 8 | 8 (upper of (8,3)) at 7: none.
-        assert!(chain_splits(&s, 2, 1.5, 5, &mut sc).is_empty());
-        // Ratio below the threshold: nothing.
-        assert!(chain_splits(&s, 2, 5.0, 2, &mut sc).is_empty());
-        // Too short for two pieces.
-        assert!(chain_splits(&[1, 9], 1, 1.5, 2, &mut sc).is_empty());
-    }
-
-    #[test]
-    fn merge_small_goes_to_the_most_shared_neighbour() {
-        // Path 0..6 labelled 0 0 0 1 2 2: segment 1 (one vertex) touches 0
-        // and 2 once each → the smaller id, 0.
-        let g = Csr::from_edges(6, (0..5).map(|i| (i, i + 1))).unwrap();
-        let root = merge_small(&g, &[0, 0, 0, 1, 2, 2], 3, 2);
-        assert_eq!(root, vec![0, 0, 2]);
-        // Nothing below the minimum: unchanged.
-        assert_eq!(merge_small(&g, &[0, 0, 0, 1, 2, 2], 3, 1), vec![0, 1, 2]);
-    }
-
-    #[test]
-    fn thin_arms_stay_tips_and_thick_ones_join_the_body() {
-        // Star: centre 0, arms 0-1-2, 0-3-4, 0-5-6, seeded at the centre.
-        // Fronts: {0} (junction), {1}, {3}, {5}, then caps {2}, {4}, {6};
-        // every front has one core vertex.
-        let g = Csr::from_edges(7, [(0, 1), (1, 2), (0, 3), (3, 4), (0, 5), (5, 6)]).unwrap();
-        let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
-        let s = literal(&b);
-        // Thick-tip rule off: arms of 2 fronts are shorter than
-        // tip_min_fronts, so nothing is cut; the junction is the body.
-        let o = RefineOptions {
-            thick_tip: f64::INFINITY,
-            ..RefineOptions::default()
-        };
-        let r = refine(&g, &b, &s, &o);
-        assert_eq!(r.labels, vec![0, 1, 1, 2, 2, 3, 3]);
-        assert_eq!(
-            r.kinds,
-            vec![PartKind::Body, PartKind::Tip, PartKind::Tip, PartKind::Tip]
-        );
-        assert_eq!(r.front_segment, vec![0, 1, 2, 3, 1, 2, 3]);
-        // Default (0.5): each arm's median size 1 is ≥ 0.5 × the centre's
-        // core size 1, so every arm is as thick as the body: one segment.
-        let r = refine(&g, &b, &s, &RefineOptions::default());
-        assert_eq!(r.labels, vec![0; 7]);
-        assert_eq!(r.kinds, vec![PartKind::Body]);
-    }
-
-    /// A "broom": a handle (path) of 12 single-vertex fronts ending in a
-    /// wide head. Seeded at the handle's end, the fronts have size 1 along
-    /// the handle and 5 in the head, so the chain splits there.
-    #[test]
-    fn junction_free_chain_splits_where_the_size_jumps() {
-        let mut e: Vec<(usize, usize)> = (0..11).map(|i| (i, i + 1)).collect();
-        // Head: 5 rows of 5 vertices, each row a path, rows joined
-        // vertex-to-vertex; row 0 joined to vertex 11 at every vertex.
-        let row = |r: usize, c: usize| 12 + 5 * r + c;
-        for r in 0..5 {
-            for c in 0..5 {
-                if c + 1 < 5 {
-                    e.push((row(r, c), row(r, c + 1)));
-                }
-                if r + 1 < 5 {
-                    e.push((row(r, c), row(r + 1, c)));
-                }
-            }
-        }
-        for c in 0..5 {
-            e.push((11, row(0, c)));
-        }
-        let g = Csr::from_edges(37, e).unwrap();
-        let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
-        // Fronts: 12 single vertices (levels 0..11), then 5 rows of 5.
-        assert_eq!(b.front_count(), 17);
-        assert_eq!(b.kind_counts()[3], 0);
-        let s = literal(&b);
-        assert_eq!(s.segment_count(), 1);
-        let o = RefineOptions {
-            min_fraction: 0.0,
-            ..RefineOptions::default()
-        };
-        let r = refine(&g, &b, &s, &o);
-        // Sizes 1 ×12, 5 ×5; with w = 4, m = 4, boundaries 10..=13 all have
-        // upper medians 1 | 5, and the window means pick i = 12 (1 | 5).
-        assert_eq!(r.segment_count(), 2);
-        assert!(r.labels[..12].iter().all(|&l| l == 0));
-        assert!(r.labels[12..].iter().all(|&l| l == 1));
-        // The first piece keeps the part it was (the path was a tip part).
-        assert_eq!(r.kinds, vec![PartKind::Tip, PartKind::Body]);
-        // With a large minimum the head (25 of 37) swallows the handle.
-        let o = RefineOptions {
-            min_fraction: 0.5,
-            ..RefineOptions::default()
-        };
-        let r = refine(&g, &b, &s, &o);
-        assert_eq!(r.segment_count(), 1);
-    }
-}
+#[path = "refine_tests.rs"]
+mod tests;
