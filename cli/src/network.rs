@@ -8,8 +8,8 @@ use std::process::ExitCode;
 
 use anyhow::{Context, Result};
 use bfg_network::{
-    labelled_network, quotient_network, read_network, summarise, summary_svg, sweep, write_graphml,
-    EdgeListOptions, IdMode, SiteMethod, SiteRule, SummaryOptions,
+    best_beta, labelled_network, quotient_network, read_network, summarise, summary_svg, sweep,
+    write_graphml, EdgeListOptions, IdMode, SiteMethod, SiteRule, SummaryOptions,
 };
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -90,12 +90,7 @@ pub fn network(a: NetworkArgs) -> Result<ExitCode> {
         }
         write(&a.output, "sweep.csv", &csv)?;
         chosen_by = "sweep (highest Q)";
-        let best = rows.iter().max_by(|x, y| {
-            x.modularity
-                .total_cmp(&y.modularity)
-                .then(y.beta.cmp(&x.beta))
-        });
-        SiteRule::Beta(best.map_or(2, |r| r.beta))
+        SiteRule::Beta(best_beta(&rows).unwrap_or(2))
     } else if let Some(k) = a.sites {
         chosen_by = "target site count";
         SiteRule::Target(k)

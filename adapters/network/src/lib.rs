@@ -38,7 +38,7 @@ pub use network::{AttrType, AttrValue, Attribute, Ids, Network};
 pub use quality::modularity;
 pub use read::{read_graphml, read_network, Format};
 pub use summary::{
-    summarise, sweep, Diagnostics, Labels, Quotient, SiteMethod, SiteRule, Summary, SummaryOptions,
-    SweepRow, SMALL_WORLD_SHARE,
+    best_beta, summarise, sweep, Diagnostics, Labels, Quotient, SiteMethod, SiteRule, Summary,
+    SummaryOptions, SweepRow, SMALL_WORLD_SHARE,
 };
 pub use svg::summary_svg;

@@ -31,6 +31,40 @@ pyo3::create_exception!(
      option out of range); ``str(e)`` says which."
 );
 
+pyo3::create_exception!(
+    bfg,
+    NetworkError,
+    BfgError,
+    "A network could not be read or built.\n\n\
+     ``str(e)`` is the library's message, e.g. ``'a.edges: line 2 (byte 4): expected two \
+     vertex ids'``. Attributes: ``path`` (str or None), ``line`` (1-based), ``offset`` \
+     (0-based byte) and ``reason`` (the message without path and place)."
+);
+
+/// The Python exception for a network reader's error, with its parts as
+/// attributes.
+pub fn network_error(py: Python<'_>, e: &bfg_network::ReadError) -> PyErr {
+    let err = NetworkError::new_err(e.to_string());
+    let value = err.value(py);
+    let path = (!e.file.as_os_str().is_empty()).then(|| e.file.display().to_string());
+    let _ = value.setattr("path", path);
+    let _ = value.setattr("line", e.line);
+    let _ = value.setattr("offset", e.byte);
+    let _ = value.setattr("reason", e.message.as_str());
+    err
+}
+
+/// A [`NetworkError`] without a file or position (an edge array's problem).
+pub fn network_input_error(py: Python<'_>, msg: String) -> PyErr {
+    let err = NetworkError::new_err(msg.clone());
+    let value = err.value(py);
+    for k in ["path", "line", "offset"] {
+        let _ = value.setattr(k, py.None());
+    }
+    let _ = value.setattr("reason", msg);
+    err
+}
+
 /// The Python exception for a mesh error, with its parts as attributes.
 pub fn mesh_error(py: Python<'_>, e: &RustMeshError) -> PyErr {
     let err = MeshError::new_err(e.to_string());

@@ -7,7 +7,8 @@
 //! library options, with the CLI's names), `mesh.rs` (`Mesh`, `read_mesh`,
 //! `shape`), `analysis.rs` (`Analysis`, `Skeleton`), `batch.rs` (inputs,
 //! per-item failures, `analyse_many`), `align.rs` (`align`, `align_many`,
-//! `Alignment`). Every call that computes releases the GIL
+//! `Alignment`), `network.rs` (the native halves of `bfg.summary`).
+//! Every call that computes releases the GIL
 //! (`Python::detach`, PyO3's new name of `allow_threads`); batch functions
 //! run on a rayon pool.
 
@@ -16,6 +17,7 @@ mod analysis;
 mod batch;
 mod errors;
 mod mesh;
+mod network;
 mod options;
 
 use numpy::{PyArray2, PyArrayMethods, PyReadonlyArray1};
@@ -54,6 +56,7 @@ fn _bfg(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("BfgError", py.get_type::<errors::BfgError>())?;
     m.add("MeshError", py.get_type::<errors::MeshError>())?;
     m.add("AlignError", py.get_type::<errors::AlignError>())?;
+    m.add("NetworkError", py.get_type::<errors::NetworkError>())?;
     m.add_class::<mesh::Mesh>()?;
     m.add_class::<analysis::Analysis>()?;
     m.add_class::<analysis::Skeleton>()?;
@@ -64,6 +67,8 @@ fn _bfg(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(align::align, m)?)?;
     m.add_function(wrap_pyfunction!(align::align_many, m)?)?;
     m.add_function(wrap_pyfunction!(segment_colors, m)?)?;
+    m.add_function(wrap_pyfunction!(network::_summary_edges, m)?)?;
+    m.add_function(wrap_pyfunction!(network::_summary_file, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

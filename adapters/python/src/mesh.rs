@@ -38,7 +38,7 @@ impl Mesh {
     }
 }
 
-fn as_array<'py>(
+pub(crate) fn as_array<'py>(
     py: Python<'py>,
     x: &Bound<'py, PyAny>,
     dtype: &str,
@@ -254,7 +254,7 @@ impl Mesh {
     }
 }
 
-fn shape_of(x: &Bound<'_, PyAny>) -> Vec<usize> {
+pub(crate) fn shape_of(x: &Bound<'_, PyAny>) -> Vec<usize> {
     x.getattr("shape")
         .and_then(|s| s.extract())
         .unwrap_or_default()

@@ -173,6 +173,26 @@ pub fn sweep(graph: &Csr, seed: u64, method: SiteMethod) -> Vec<SweepRow> {
         .collect()
 }
 
+/// The β a sweep settles on: the row of highest modularity, ties to the
+/// smaller β (what `bfg network --sweep` uses); `None` for no rows.
+/// O(rows).
+///
+/// ```
+/// use bfg_network::{best_beta, SweepRow};
+/// let r = |beta, modularity| SweepRow { beta, sites: 1, modularity };
+/// assert_eq!(best_beta(&[r(2, 0.1), r(3, 0.4), r(5, 0.4)]), Some(3));
+/// assert_eq!(best_beta(&[]), None);
+/// ```
+pub fn best_beta(rows: &[SweepRow]) -> Option<usize> {
+    rows.iter()
+        .max_by(|x, y| {
+            x.modularity
+                .total_cmp(&y.modularity)
+                .then(y.beta.cmp(&x.beta))
+        })
+        .map(|r| r.beta)
+}
+
 fn base(graph: &Csr, seed: u64) -> Summary {
     let n = graph.vertex_count();
     let a = topo_bfg(graph, seed, &SeedOptions::default());

@@ -1,9 +1,11 @@
 """bfg: breadth-first graphs of triangle meshes — segmentation into parts,
-curve-skeletons and rigid alignment — from numpy arrays or mesh files.
+curve-skeletons and rigid alignment — from numpy arrays or mesh files; and
+BFG summaries of networks (``bfg.summary(G)`` for a networkx graph, an edge
+array or a network file).
 
 The computations are the Rust library's (the same code as the ``bfg``
 command line), so results are identical to ``bfg segment``, ``bfg skeleton``
-and ``bfg align`` with the same options; every call releases the GIL.
+``bfg align`` and ``bfg network`` with the same options; every call releases the GIL.
 
 >>> import bfg
 >>> mesh = bfg.shape("star", size=3000, arms=5)      # or bfg.read_mesh("a.off")
@@ -23,6 +25,7 @@ from ._bfg import (
     BfgError,
     Mesh,
     MeshError,
+    NetworkError,
     Skeleton,
     __version__,
     align,
@@ -33,8 +36,7 @@ from ._bfg import (
     shape,
 )
 
-# Network summaries (``bfg.summary(G, ...)`` from a networkx graph or an edge
-# array) will be added here from the network crate; see docs/python.md.
+from .network import Quotient, SmallWorldWarning, Summary, summary
 
 __all__ = [
     "AlignError",
@@ -43,7 +45,11 @@ __all__ = [
     "BfgError",
     "Mesh",
     "MeshError",
+    "NetworkError",
+    "Quotient",
     "Skeleton",
+    "SmallWorldWarning",
+    "Summary",
     "__version__",
     "align",
     "align_many",
@@ -51,4 +57,5 @@ __all__ = [
     "read_mesh",
     "segment_colors",
     "shape",
+    "summary",
 ]

@@ -33,6 +33,19 @@ class MeshError(BfgError):
 class AlignError(BfgError):
     """An alignment input or option was refused."""
 
+class NetworkError(BfgError):
+    """A network could not be read or built; str(e) names the file and line or byte."""
+
+    path: str | None
+    line: int | None
+    offset: int | None
+    reason: str
+
+from .network import Quotient as Quotient
+from .network import SmallWorldWarning as SmallWorldWarning
+from .network import Summary as Summary
+from .network import summary as summary
+
 class _AnalysisOptions(TypedDict, total=False):
     """The flags of ``bfg segment`` / ``bfg skeleton`` as keywords."""
 
@@ -217,7 +230,11 @@ __all__ = [
     "BfgError",
     "Mesh",
     "MeshError",
+    "NetworkError",
+    "Quotient",
     "Skeleton",
+    "SmallWorldWarning",
+    "Summary",
     "__version__",
     "align",
     "align_many",
@@ -225,4 +242,5 @@ __all__ = [
     "read_mesh",
     "segment_colors",
     "shape",
+    "summary",
 ]
