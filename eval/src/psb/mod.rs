@@ -230,10 +230,15 @@ pub fn run(
         .collect();
     write_charts(&out.join("charts"), &table, &classes)?;
 
-    // The gallery, with the best AutoBFG variant.
-    if let Some(v) = variants.iter().find(|v| v.name == table.best) {
+    // The gallery shows what users get: the variant with the library's
+    // default options (when it was run), else the best AutoBFG variant.
+    let shown = variants
+        .iter()
+        .find(|v| v.options == bfg_mesh::analyse::AnalyseOptions::default())
+        .or_else(|| variants.iter().find(|v| v.name == table.best));
+    if let Some(v) = shown {
         let path = out.join("gallery.png");
-        gallery::write_gallery(&data, &v.options, &table.best, 320, &path)?;
+        gallery::write_gallery(&data, &v.options, &v.name, 320, &path)?;
     }
 
     // Skeleton tables.
