@@ -5,7 +5,7 @@
 use std::collections::HashMap;
 
 use crate::error::ReadError;
-use crate::network::{AttrType, AttrValue, Attribute, Ids, Network};
+use crate::network::{Attribute, Ids, Network};
 
 /// How edge-list ids become vertices.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -248,16 +248,7 @@ pub fn read_edge_list_str(text: &str, opts: &EdgeListOptions) -> Result<Network,
     };
     let mut net = Network::new(n, ids, edges, false).map_err(ReadError::new)?;
     if has_weight {
-        net.edge_attrs.push(Attribute {
-            id: "weight".to_string(),
-            name: "weight".to_string(),
-            ty: AttrType::Double,
-            default: None,
-            values: weights
-                .into_iter()
-                .map(|w| Some(AttrValue::Float(w)))
-                .collect(),
-        });
+        net.edge_attrs.push(Attribute::weights(weights));
     }
     if header_skipped {
         net.notes

@@ -3,7 +3,7 @@
 //! `general`, `symmetric`, `skew-symmetric` or `hermitian`.
 
 use crate::error::ReadError;
-use crate::network::{AttrType, AttrValue, Attribute, Ids, Network};
+use crate::network::{Attribute, Ids, Network};
 
 /// Reads a Matrix Market coordinate matrix from memory as a graph: entry
 /// `(i, j)` is an edge between vertices `i - 1` and `j - 1` (ids `1..=n`,
@@ -190,16 +190,7 @@ pub fn read_matrix_market_str(text: &str) -> Result<Network, ReadError> {
             .push("general (unsymmetric) matrix: entries taken as undirected edges".to_string());
     }
     if valued {
-        net.edge_attrs.push(Attribute {
-            id: "weight".to_string(),
-            name: "weight".to_string(),
-            ty: AttrType::Double,
-            default: None,
-            values: weights
-                .into_iter()
-                .map(|w| Some(AttrValue::Float(w)))
-                .collect(),
-        });
+        net.edge_attrs.push(Attribute::weights(weights));
     }
     Ok(net)
 }

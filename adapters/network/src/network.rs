@@ -134,6 +134,27 @@ pub struct Attribute {
 }
 
 impl Attribute {
+    /// A `weight` column of doubles, one per element (how edge-list and
+    /// Matrix Market weights are kept). O(n).
+    ///
+    /// ```
+    /// let a = bfg_network::Attribute::weights(vec![0.5, 2.0]);
+    /// assert_eq!(a.name, "weight");
+    /// assert_eq!(a.get(1), Some(&bfg_network::AttrValue::Float(2.0)));
+    /// ```
+    pub fn weights(weights: Vec<f64>) -> Attribute {
+        Attribute {
+            id: "weight".to_string(),
+            name: "weight".to_string(),
+            ty: AttrType::Double,
+            default: None,
+            values: weights
+                .into_iter()
+                .map(|w| Some(AttrValue::Float(w)))
+                .collect(),
+        }
+    }
+
     /// The value on element `i`: its own, else the default.
     pub fn get(&self, i: usize) -> Option<&AttrValue> {
         self.values
