@@ -1,5 +1,8 @@
 //! Reading benchmark: a ~1M-vertex closed mesh (a grid torus) as ASCII OFF
-//! and as binary little-endian PLY, read with `bfg_mesh::read`.
+//! and as binary little-endian PLY, read with `bfg_mesh::read`; and the two
+//! float parsers side by side (`str::parse::<f64>`, the reader's before,
+//! and `fast_float2::parse`, its now) on the OFF's 3M coordinate tokens, so
+//! one run shows both (docs/robustness.md#reading-speed).
 //!
 //! `cargo bench --bench read`; throughput is reported in elements
 //! (vertices + faces) per second. Sample size 10 and short measurement times
@@ -113,6 +116,48 @@ fn bench_read(c: &mut Criterion) {
                 "{name}: {:.1} ms CPU per read, {:.1} M elements/s of CPU time",
                 ns / 1e6,
                 elements as f64 / ns * 1e3
+            );
+        }
+    }
+    // The float parsers alone, on the coordinate tokens of the OFF text.
+    let text = off_text(&mesh);
+    let tokens: Vec<&str> = text
+        .lines()
+        .skip(2)
+        .take(mesh.positions().len())
+        .flat_map(str::split_ascii_whitespace)
+        .collect();
+    let mut g = c.benchmark_group("parse_3M_coordinates");
+    g.sample_size(10)
+        .warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(4))
+        .throughput(Throughput::Elements(tokens.len() as u64));
+    let std_parse = || {
+        tokens
+            .iter()
+            .map(|t| t.parse::<f64>().unwrap())
+            .sum::<f64>()
+    };
+    let fast_parse = || {
+        tokens
+            .iter()
+            .map(|t| fast_float2::parse::<f64, _>(t).unwrap())
+            .sum::<f64>()
+    };
+    assert_eq!(std_parse().to_bits(), fast_parse().to_bits());
+    g.bench_function("std_str_parse", |b| b.iter(|| black_box(std_parse())));
+    g.bench_function("fast_float2", |b| b.iter(|| black_box(fast_parse())));
+    g.finish();
+    for (name, parse) in [
+        ("std_str_parse", &std_parse as &dyn Fn() -> f64),
+        ("fast_float2", &fast_parse),
+    ] {
+        if let Some(t0) = thread_cpu_ns() {
+            black_box(parse());
+            let ns = (thread_cpu_ns().unwrap_or(t0) - t0) as f64;
+            println!(
+                "{name}: {:.1} M tokens/s of CPU time",
+                tokens.len() as f64 / ns * 1e3
             );
         }
     }

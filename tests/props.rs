@@ -2,7 +2,7 @@
 
 use std::collections::BTreeSet;
 
-use bfg::{auto_bfg, topo_bfg, Bfg, Csr, FrontKind, SeedOptions, TipRule};
+use bfg::{auto_bfg, topo_bfg, Bfg, Csr, SeedOptions, TipRule};
 use proptest::prelude::*;
 
 use crate::reference::{adjacency, as_reference, reference_bfg, reference_distill};
@@ -39,114 +39,14 @@ fn tree_like() -> impl Strategy<Value = (usize, Vec<(usize, usize)>, Vec<usize>)
     })
 }
 
-fn cycle_rank(n_fronts: usize, edges: &BTreeSet<(u32, u32)>) -> usize {
-    // Components by union–find, independently of the crate.
-    let mut p: Vec<usize> = (0..n_fronts).collect();
-    fn find(p: &mut [usize], x: usize) -> usize {
-        let mut x = x;
-        while p[x] != x {
-            x = p[x];
-        }
-        x
-    }
-    let mut c = n_fronts;
-    for &(a, b) in edges {
-        let (ra, rb) = (find(&mut p, a as usize), find(&mut p, b as usize));
-        if ra != rb {
-            p[ra] = rb;
-            c -= 1;
-        }
-    }
-    edges.len() + c - n_fronts
-}
-
+/// SPEC §2 I1–I3, I5 and §3 against the reference ([`crate::invariants::check_bfg`],
+/// shared with the fuzz targets); a violation panics, which proptest shrinks.
 fn check_invariants(
     n: usize,
     edges: &[(usize, usize)],
     seeds: &[usize],
 ) -> Result<(), TestCaseError> {
-    let g = Csr::from_edges(n, edges.iter().copied()).unwrap();
-    let adj = adjacency(n, edges);
-    let fast = Bfg::new(&g, seeds).unwrap();
-    let naive = reference_bfg(&adj, seeds);
-    // Same fronts, numbering, levels and edges as the reference (I1, I2).
-    prop_assert_eq!(as_reference(&fast), naive.clone());
-
-    // I1 directly: partition of the reached vertices, no edge inside a level
-    // between two fronts.
-    let mut seen = vec![false; n];
-    for f in 0..fast.front_count() {
-        for &v in fast.core(f) {
-            prop_assert!(!seen[v as usize]);
-            seen[v as usize] = true;
-            prop_assert_eq!(fast.front_of(v as usize), Some(f));
-        }
-    }
-    for v in 0..n {
-        prop_assert_eq!(seen[v], fast.level(v).is_some());
-        prop_assert_eq!(!seen[v], fast.unreached().contains(&(v as u32)));
-    }
-    for (u, w) in g.edges() {
-        if let (Some(lu), Some(lw)) = (fast.level(u), fast.level(w)) {
-            prop_assert!(lu.abs_diff(lw) <= 1);
-            if lu == lw {
-                prop_assert_eq!(fast.front_of(u), fast.front_of(w));
-            } else {
-                // I2: the edge is a front edge.
-                let (a, b) = if lu < lw { (u, w) } else { (w, u) };
-                let e = [
-                    fast.front_of(a).unwrap() as u32,
-                    fast.front_of(b).unwrap() as u32,
-                ];
-                prop_assert!(fast.edges().binary_search(&e).is_ok());
-            }
-        }
-    }
-    // Kinds by degree.
-    for f in 0..fast.front_count() {
-        prop_assert_eq!(
-            fast.kind(f),
-            FrontKind::from_degree(fast.front_neighbors(f).len())
-        );
-    }
-    // I3: BFG components = seeded graph components.
-    let comps = bfg::Components::new(&g);
-    let seeded: BTreeSet<u32> = seeds.iter().map(|&s| comps.of[s]).collect();
-    prop_assert_eq!(fast.component_count(), seeded.len());
-    // I5: loops are the cycle rank.
-    prop_assert_eq!(fast.loops(), cycle_rank(fast.front_count(), &naive.edges));
-
-    // Distillation against the reference; loops preserved; σ rounds never
-    // trim the longest cap segment; vert(f) partitions the reached vertices.
-    let d = fast.distill();
-    let (rd, rounds) = reference_distill(&naive, &vec![0; naive.fronts.len()]);
-    prop_assert_eq!(as_reference(&d.bfg), rd);
-    prop_assert_eq!(d.rounds, rounds);
-    prop_assert!(d.rounds >= 1);
-    prop_assert_eq!(d.bfg.loops(), fast.loops());
-    for t in d.trace.iter().filter(|t| t.round > 0) {
-        let max = *t.lengths.iter().max().unwrap();
-        for (l, cut) in t.lengths.iter().zip(&t.trimmed) {
-            if *l == max {
-                prop_assert!(!cut, "a σ round trimmed a longest cap segment");
-            }
-        }
-    }
-    let mut seen = vec![false; n];
-    for f in 0..d.bfg.front_count() {
-        for v in d.bfg.vert(f) {
-            prop_assert!(!seen[v as usize]);
-            seen[v as usize] = true;
-            prop_assert_eq!(d.bfg.front_of(v as usize), Some(f));
-        }
-    }
-    for v in 0..n {
-        prop_assert_eq!(seen[v], fast.level(v).is_some());
-    }
-    // A BFG without junctions is never trimmed.
-    if fast.kind_counts()[3] == 0 {
-        prop_assert_eq!(&d.bfg, &fast);
-    }
+    crate::invariants::check_bfg(n, edges, seeds);
     Ok(())
 }
 
@@ -259,6 +159,23 @@ proptest! {
             // Fronts come component by component.
             let groups: Vec<u32> = (0..a.bfg.front_count()).map(|f| a.bfg.front_group(f)).collect();
             prop_assert!(groups.windows(2).all(|w| w[0] <= w[1]));
+        }
+    }
+
+    /// The drivers, every segmentation method and the skeleton keep the
+    /// SPEC §4–§5 invariants ([`crate::invariants`], shared with the `core`
+    /// fuzz target).
+    #[test]
+    fn drivers_segmentations_and_skeletons_keep_the_invariants((n, e, _s) in graph_and_seeds(), seed in any::<u64>()) {
+        let g = Csr::from_edges(n, e.iter().copied()).unwrap();
+        let pos: Vec<[f64; 3]> = (0..n).map(|i| [(i as f64 * 0.37).sin(), (i as f64).cos(), i as f64 * 0.01]).collect();
+        for a in [auto_bfg(&g, &pos, &SeedOptions::default()), topo_bfg(&g, seed, &SeedOptions::default())] {
+            crate::invariants::check_analysis(&g, &a);
+            for m in [bfg::SegmentMethod::Literal, bfg::SegmentMethod::AbsorbJunctions, bfg::SegmentMethod::refined()] {
+                crate::invariants::check_segmentation(&a.bfg, &bfg::segment(&g, &a.bfg, &m));
+            }
+            let sk = bfg::Skeleton::new(&a.bfg, &pos, &bfg::SkeletonOptions::default());
+            crate::invariants::check_skeleton(&a.bfg, &sk, pos.iter().flatten().all(|c| c.abs() < crate::invariants::FINITE_RANGE));
         }
     }
 

@@ -108,9 +108,15 @@ impl Surface {
         })
     }
 
-    /// The nearest sample to `q`: (squared distance, sample id).
+    /// The nearest sample to `q`: (squared distance, sample id); for a
+    /// query with a NaN or infinite coordinate (a transformed sample of a
+    /// mesh whose coordinates overflow), `(f64::INFINITY, 0)` — kiddo
+    /// panics on NaN distances (found by the `align` fuzz target).
     #[inline]
     pub fn nearest(&self, q: &[f64; 3]) -> (f64, usize) {
+        if !q.iter().all(|c| c.is_finite()) {
+            return (f64::INFINITY, 0);
+        }
         let nn = self.tree.nearest_one::<SquaredEuclidean>(q);
         (nn.distance, nn.item as usize)
     }
