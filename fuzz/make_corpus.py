@@ -118,6 +118,25 @@ def main():
         + bytes(x for p in TET_V for c in p for x in (8 + c, 0)) + bytes(x for t in TET_F for i in t for x in (i, 0))
         + bytes([0, 10, 0, 0, 0, 0, 0, 0, 100, 4, 2, 1, 0, 0]))
     put("align", "zeros", bytes(128))
+    # Networks. GraphML: the last 4 bytes are summary options.
+    g = ('<?xml version="1.0"?>\n<graphml xmlns="http://graphml.graphdrawing.org/xmlns">\n'
+         '<key id="w" for="edge" attr.name="weight" attr.type="double"/>\n'
+         '<graph id="G" edgedefault="undirected">\n'
+         + "".join(f'<node id="n{i}"/>\n' for i in range(6))
+         + "".join(f'<edge source="n{a}" target="n{b}"><data key="w">1.5</data></edge>\n'
+                   for a, b in [(0, 1), (1, 2), (2, 0), (2, 3), (3, 4), (4, 5), (5, 3)])
+         + "</graph>\n</graphml>\n")
+    put("graphml", "two_triangles", g + "\0\1\2\3")
+    put("graphml", "doctype", '<?xml version="1.0"?><!DOCTYPE g [<!ENTITY a "aaaa"><!ENTITY b "&a;&a;&a;">]>'
+        '<graphml><graph edgedefault="directed"><node id="&b;"/><edge source="x" target="y"/></graph></graphml>\0\0\0\0')
+    put("graphml", "nested", "<graphml>" + "<graph>" * 50 + "</graph>" * 50 + "</graphml>\0\0\0\0")
+    put("edge_list", "numbers", "\0# comment\n0 1\n1 2\n2 0\n2 3 0.5\n")
+    put("edge_list", "names", "\1a,b\nb,c\nc,a\n")
+    put("edge_list", "index", "\2% x\n1 5\n5 9\n")
+    put("matrix_market", "pattern", "%%MatrixMarket matrix coordinate pattern symmetric\n% c\n4 4 4\n2 1\n3 2\n4 3\n4 1\n")
+    put("matrix_market", "real", "%%MatrixMarket matrix coordinate real general\n3 3 2\n1 2 0.5\n2 3 -1\n")
+    put("network_summary", "path", bytes([9, 8, 0]) + b"".join(bytes([i, 0, i + 1, 0]) for i in range(8)) + bytes(8))
+    put("network_summary", "zeros", bytes(64))
 
 
 if __name__ == "__main__":

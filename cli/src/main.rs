@@ -204,6 +204,14 @@ struct AnalysisArgs {
     /// Merge vertices with identical positions after reading (STL always is).
     #[arg(long)]
     weld: bool,
+    /// Refuse mesh files larger than this many bytes, before reading them
+    /// (reading takes up to ~6x the size of a text file in memory).
+    #[arg(long, default_value_t = 16 << 30, value_name = "BYTES")]
+    max_bytes: u64,
+    /// Refuse meshes with more vertices than this, before analysing them
+    /// (the analysis takes ~300 bytes per vertex; docs/robustness.md).
+    #[arg(long, default_value_t = 100_000_000, value_name = "N")]
+    max_vertices: usize,
 }
 
 #[derive(Args)]
@@ -276,8 +284,28 @@ impl AnalysisArgs {
         }
     }
 
+    /// Reads `path` within the --max-bytes / --max-vertices limits.
     fn read(&self, path: &Path) -> Result<TriMesh> {
-        Ok(read_mesh(path, &ReadOptions { weld: self.weld })?)
+        let size = std::fs::metadata(path)
+            .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?
+            .len();
+        if size > self.max_bytes {
+            anyhow::bail!(
+                "{}: the file is {size} bytes, more than --max-bytes {}; raise the limit to read it",
+                path.display(),
+                self.max_bytes
+            );
+        }
+        let mesh = read_mesh(path, &ReadOptions { weld: self.weld })?;
+        if mesh.vertex_count() > self.max_vertices {
+            anyhow::bail!(
+                "{}: the mesh has {} vertices, more than --max-vertices {}; raise the limit to analyse it",
+                path.display(),
+                mesh.vertex_count(),
+                self.max_vertices
+            );
+        }
+        Ok(mesh)
     }
 }
 

@@ -137,3 +137,55 @@ pub fn header_count(d: &mut Draw) -> u64 {
         _ => 1_000_000_000_000,
     }
 }
+
+/// Networks up to this many vertices are also summarised.
+const SUMMARY_MAX: usize = 4096;
+
+/// What any network a reader accepts must satisfy: a graph of its vertex
+/// count; small ones are summarised (see [`check_summary`]).
+pub fn check_network(net: &bfg_network::Network, d: &mut Draw) {
+    let g = net.graph();
+    if g.vertex_count() <= SUMMARY_MAX {
+        check_summary(g, d);
+    }
+}
+
+/// The network summary of `g` with drawn options: one label of each kind
+/// per vertex, every label below its quotient's node count, quotient sizes
+/// summing to the vertex count, finite diagnostics; the β sweep with β
+/// increasing and sites not increasing; deterministic.
+pub fn check_summary(g: &bfg::Csr, d: &mut Draw) {
+    use bfg_network::{summarise, sweep, SiteMethod, SiteRule, SummaryOptions};
+    let n = g.vertex_count();
+    let k = d.below(6);
+    let opts = SummaryOptions {
+        seed: u64::from(d.u16()),
+        sites: if d.u8() % 2 == 0 {
+            SiteRule::Beta(k)
+        } else {
+            SiteRule::Target(k)
+        },
+        method: if d.u8() % 2 == 0 {
+            SiteMethod::Nearest
+        } else {
+            SiteMethod::Refined
+        },
+    };
+    let s = summarise(g, &opts);
+    for (labels, q) in [
+        (&s.labels.front, &s.fronts),
+        (&s.labels.segment, &s.segments),
+        (&s.labels.site, &s.sites),
+    ] {
+        assert_eq!(labels.len(), n);
+        assert!(labels.iter().all(|&l| (l as usize) < q.node_count()));
+        assert_eq!(q.sizes.iter().sum::<u64>(), n as u64);
+    }
+    assert_eq!(s.diagnostics.vertices, n);
+    assert!(s.diagnostics.modularity.iter().all(|m| !m.is_nan()));
+    assert_eq!(summarise(g, &opts).labels.site, s.labels.site);
+    let rows = sweep(g, opts.seed, opts.method);
+    assert!(rows
+        .windows(2)
+        .all(|w| w[0].beta < w[1].beta && w[0].sites >= w[1].sites));
+}
