@@ -434,8 +434,11 @@ fn segment_one(a: &SegmentArgs, path: &Path) -> Result<()> {
     let mesh = a.analysis.read(path)?;
     let read_seconds = read_start.elapsed().as_secs_f64();
     let opts = a.analysis.options();
-    let result = analyse(&mesh, &opts);
+    // The report first: its edge table is freed before the analysis, whose
+    // result is kept, begins (the peak is the larger of the two, not their
+    // sum; docs/robustness.md#memory).
     let report = bfg_mesh::report::report(&mesh);
+    let result = analyse(&mesh, &opts);
     let dir = &a.output;
     let stem = stem(path);
     let ply_opts = write::PlyOptions { ascii: a.ascii };

@@ -59,6 +59,12 @@ pub(crate) fn finish(
             ),
         ));
     }
+    // Readers grow their vectors by doubling: give back the unused
+    // capacity (up to half of each, 24 B/vertex on a large mesh) before the
+    // mesh is analysed (docs/robustness.md#memory).
+    let (mut positions, mut triangles) = (positions, triangles);
+    positions.shrink_to_fit();
+    triangles.shrink_to_fit();
     Ok(TriMesh::from_parts_unchecked(positions, triangles))
 }
 
