@@ -4,7 +4,8 @@
 //! `Prepared::new` on a mesh drawn from the bytes (one to 40 vertices,
 //! degenerate and repeated faces, huge coordinates), `align` of it to a
 //! second mesh — a drawn rigid motion of the first, or another drawn mesh —
-//! and `icp` / `principal_axes_align`: an `Ok` transform is finite.
+//! and `icp` / `principal_axes_align`: no panic, and the transforms are
+//! finite when the coordinates are below `FINITE_RANGE` (1e150).
 #![no_main]
 use bfg_fuzz::Draw;
 use bfg_mesh::align::{
@@ -118,13 +119,21 @@ fuzz_target!(|data: &[u8]| {
         return;
     };
     assert!(p.diagonal().is_finite() || a.bounding_box_diagonal().is_infinite());
+    // Finite results are promised for coordinates below FINITE_RANGE
+    // (docs/robustness.md#numerical-range): beyond it sums of coordinates
+    // (centroids) may overflow, and only "no panic" is asserted.
+    let finite = [&a, &b].iter().all(|m| {
+        m.positions()
+            .iter()
+            .flatten()
+            .all(|c| c.abs() < bfg_fuzz::invariants::FINITE_RANGE)
+    });
     if let Ok(r) = align(&p, &q, &opts) {
         assert!(
-            r.transform.is_finite() || !p.diagonal().is_finite() || !q.diagonal().is_finite(),
+            r.transform.is_finite() || !finite,
             "align gave a non-finite transform"
         );
     }
-    let finite = p.diagonal().is_finite() && q.diagonal().is_finite();
     let r = icp(&p, &q, &Transform::identity(), &opts);
     assert!(
         r.transform.is_finite() || !finite,

@@ -217,3 +217,40 @@ fn regression_far_away_mesh_does_not_panic_the_kd_tree() {
     let r = align(&p, &q, &opts).unwrap();
     assert_eq!(r.correspondences.is_empty(), r.drms.is_none());
 }
+
+/// Found by the `align` fuzz target: a mesh 3.6e307 from the origin. The
+/// centroid sums overflow, so the transform is not finite — documented
+/// behaviour beyond the finite range (docs/robustness.md#numerical-range),
+/// and no panic.
+#[test]
+fn regression_beyond_the_finite_range_alignment_answers_without_a_panic() {
+    let pos = vec![
+        [-4.0, -8.0, 0.0],
+        [1.0, -7.875, -6.0],
+        [-6.21484375, 5.562701372587764e-309, 0.1875],
+        [-3.92578125, -8.0, -7.5390625],
+        [-8.0, -8.0, -8.0],
+        [-7.00390625, -7.0, -8.0],
+        [-7.01171875, -3.720660694942353e-103, 2.0390625],
+        [-6.0, -7.0, -8.0],
+        [-7.0, -5.0, -7.0],
+    ];
+    let faces = vec![[2, 6, 8], [0, 3, 6], [6, 6, 0], [0, 0, 0]];
+    let a = TriMesh::new(pos, faces).unwrap();
+    let b = transform_mesh(
+        &a,
+        &Transform::translation([-3.6218229334726067e307, 0.0, -8.0]),
+    );
+    let opts = AlignOptions {
+        scale: true,
+        hypotheses: 1,
+        samples: 1,
+        icp_iterations: 0,
+        screen_iterations: 0,
+        ..AlignOptions::default()
+    };
+    let p = Prepared::new(&a, &opts).unwrap();
+    let q = Prepared::new(&b, &opts).unwrap();
+    let r = align(&p, &q, &opts).unwrap();
+    assert!(!r.transform.is_finite());
+}
