@@ -18,10 +18,14 @@ pub(super) struct Side {
 /// repeated index are left out.
 ///
 /// Built in O(V + F) plus the sort of each vertex's list of higher
-/// neighbours (counting sort on the smaller endpoint).
+/// neighbours (counting sort on the smaller endpoint). Memory: 8 bytes per
+/// side, 12 per edge and 4 per vertex — `u32` offsets suffice because a
+/// mesh has at most `u32::MAX / 3` faces, so at most `u32::MAX` sides, and
+/// a face id shifted left by one, with the direction in the low bit, fits
+/// in a `u32` (docs/robustness.md#memory).
 pub(super) struct EdgeSides {
     /// `starts[e]..starts[e + 1]` are the sides of edge `e`.
-    starts: Vec<usize>,
+    starts: Vec<u32>,
     /// Endpoints `(lo, hi)` of each edge.
     ends: Vec<(u32, u32)>,
     sides: Vec<Side>,
@@ -31,7 +35,7 @@ impl EdgeSides {
     pub(super) fn new(mesh: &TriMesh) -> EdgeSides {
         let n = mesh.positions().len();
         // Counting sort of the sides by their smaller endpoint.
-        let mut offsets = vec![0usize; n + 1];
+        let mut offsets = vec![0u32; n + 1];
         for t in mesh.triangles() {
             for k in 0..3 {
                 let (a, b) = (t[k], t[(k + 1) % 3]);
@@ -43,16 +47,17 @@ impl EdgeSides {
         for v in 0..n {
             offsets[v + 1] += offsets[v];
         }
-        let total = offsets[n];
+        let total = offsets[n] as usize;
         let mut cursor = offsets.clone();
-        // (hi, face, forward) per side.
-        let mut raw = vec![(0u32, 0u32, false); total];
+        // (hi, face << 1 | forward) per side: sorting these pairs sorts by
+        // (hi, face, forward).
+        let mut raw = vec![(0u32, 0u32); total];
         for (f, t) in mesh.triangles().iter().enumerate() {
             for k in 0..3 {
                 let (a, b) = (t[k], t[(k + 1) % 3]);
                 if a != b {
                     let lo = a.min(b) as usize;
-                    raw[cursor[lo]] = (a.max(b), f as u32, a < b);
+                    raw[cursor[lo] as usize] = (a.max(b), (f as u32) << 1 | u32::from(a < b));
                     cursor[lo] += 1;
                 }
             }
@@ -61,20 +66,27 @@ impl EdgeSides {
         let mut starts = Vec::with_capacity(total / 2 + 1);
         let mut ends = Vec::with_capacity(total / 2);
         for lo in 0..n {
-            let list = &mut raw[offsets[lo]..offsets[lo + 1]];
+            let (from, to) = (offsets[lo] as usize, offsets[lo + 1] as usize);
+            let list = &mut raw[from..to];
             list.sort_unstable();
-            let base = offsets[lo];
             for (i, s) in list.iter().enumerate() {
                 if i == 0 || list[i - 1].0 != s.0 {
-                    starts.push(base + i);
+                    starts.push((from + i) as u32);
                     ends.push((lo as u32, s.0));
                 }
             }
         }
-        starts.push(total);
+        drop(offsets);
+        starts.push(total as u32);
+        starts.shrink_to_fit();
+        ends.shrink_to_fit();
+        // In place: (u32, u32) and Side have the same size and alignment.
         let sides = raw
             .into_iter()
-            .map(|(_, face, forward)| Side { face, forward })
+            .map(|(_, packed)| Side {
+                face: packed >> 1,
+                forward: packed & 1 == 1,
+            })
             .collect();
         EdgeSides {
             starts,
@@ -92,6 +104,6 @@ impl EdgeSides {
     }
 
     pub(super) fn sides(&self, e: usize) -> &[Side] {
-        &self.sides[self.starts[e]..self.starts[e + 1]]
+        &self.sides[self.starts[e] as usize..self.starts[e + 1] as usize]
     }
 }
