@@ -4,44 +4,14 @@
 //! the pattern of tests/memory.rs). Bytes are deterministic, so the bound
 //! is a real assertion; the time is only printed.
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
-
 use bfg_mesh::read::{read_obj, read_off, read_ply, read_stl};
 use bfg_mesh::MeshErrorKind;
 
-struct Counting;
-
-static CURRENT: AtomicUsize = AtomicUsize::new(0);
-static PEAK: AtomicUsize = AtomicUsize::new(0);
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let p = unsafe { System.alloc(layout) };
-        if !p.is_null() {
-            let now = CURRENT.fetch_add(layout.size(), Ordering::SeqCst) + layout.size();
-            PEAK.fetch_max(now, Ordering::SeqCst);
-        }
-        p
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) };
-        CURRENT.fetch_sub(layout.size(), Ordering::SeqCst);
-    }
-}
+#[path = "../../../tests/counting_alloc.rs"]
+mod counting_alloc;
+use counting_alloc::peak_extra;
 
 type Reader = fn(&[u8]) -> Result<bfg_mesh::TriMesh, bfg_mesh::MeshError>;
-
-#[global_allocator]
-static A: Counting = Counting;
-
-/// Peak bytes allocated beyond those live before, while `f` runs.
-fn peak_extra<T>(f: impl FnOnce() -> T) -> (T, usize) {
-    let base = CURRENT.load(Ordering::SeqCst);
-    PEAK.store(base, Ordering::SeqCst);
-    let r = f();
-    (r, PEAK.load(Ordering::SeqCst) - base)
-}
 
 #[test]
 fn headers_claiming_a_trillion_elements_are_refused_without_allocating() {
