@@ -62,8 +62,9 @@ impl<'a> Iterator for Tokens<'a> {
 /// the correctly rounded result of Rust's `str::parse::<f64>` (an optional
 /// sign, digits with an optional point, an optional exponent; `inf`,
 /// `infinity` and `nan` in any case, which callers reject), parsed by
-/// `fast-float2` (Eisel–Lemire), about four times faster than `str::parse`
-/// on mesh coordinates (docs/robustness.md#reading-speed). The property
+/// `fast-float2` (Eisel–Lemire, as std's parser): on bytes, so without
+/// the UTF-8 check, and 16–29% faster than `str::parse` on mesh
+/// coordinates (docs/robustness.md#reading-speed). The property
 /// test `fast_float_agrees_with_std` checks the two agree.
 #[inline]
 pub(crate) fn parse_f64(token: &[u8]) -> Option<f64> {
