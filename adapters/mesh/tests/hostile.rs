@@ -500,9 +500,19 @@ fn thousands_of_tiny_components() {
 #[test]
 fn one_triangle() {
     let m = read_off(&b"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"[..]).unwrap();
-    let a = analyse(&m, &AnalyseOptions::default());
+    // The literal segmentation keeps the triangle whole; the default refined
+    // one (front-size windows, decision D34) cuts the seed vertex's cap from
+    // the opposite edge: on a 3-vertex mesh its windows are under one front.
+    let literal = AnalyseOptions {
+        segment: bfg::SegmentMethod::Literal,
+        ..AnalyseOptions::default()
+    };
+    let a = analyse(&m, &literal);
     assert_eq!(a.segmentation.labels, vec![0, 0, 0]);
     assert_eq!(a.segmentation.segment_count(), 1);
+    let a = analyse(&m, &AnalyseOptions::default());
+    assert_eq!(a.segmentation.labels, vec![0, 1, 1]);
+    assert_eq!(a.segmentation.segment_count(), 2);
     let r = report(&m);
     assert_eq!(
         (r.components, r.boundary_edges, r.genus.clone()),
