@@ -47,6 +47,10 @@ pub struct NetworkArgs {
     /// (labelled.graphml: bfg_front, bfg_segment, bfg_site) for Gephi.
     #[arg(long)]
     labels: bool,
+    /// Write `summary_seconds` as 0 in diagnostics.json, so that the outputs
+    /// are byte-identical across runs and thread counts (docs/determinism.md).
+    #[arg(long)]
+    no_timing: bool,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -104,7 +108,11 @@ pub fn network(a: NetworkArgs) -> Result<ExitCode> {
     };
     let t = std::time::Instant::now();
     let s = summarise(g, &opts);
-    let seconds = t.elapsed().as_secs_f64();
+    let seconds = if a.no_timing {
+        0.0
+    } else {
+        t.elapsed().as_secs_f64()
+    };
     let d = &s.diagnostics;
 
     write(

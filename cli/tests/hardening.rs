@@ -131,9 +131,9 @@ fn align_batch_output_is_identical_for_1_2_and_8_threads_and_across_runs() {
     }
 }
 
-/// `bfg network` has no `-j`; RAYON_NUM_THREADS sets its pool. It has no
-/// `--no-timing` either: `summary_seconds` in diagnostics.json is the one
-/// value allowed to differ, and is blanked before comparing.
+/// `bfg network` has no `-j`; RAYON_NUM_THREADS sets its pool. With
+/// `--no-timing` every output file, diagnostics.json included, is compared
+/// byte for byte.
 #[test]
 fn network_outputs_are_identical_for_1_2_and_8_threads_and_across_runs() {
     let dir = scratch("hard_network");
@@ -155,18 +155,15 @@ fn network_outputs_are_identical_for_1_2_and_8_threads_and_across_runs() {
         let o = bfg()
             .current_dir(&dir)
             .env("RAYON_NUM_THREADS", n)
-            .args(["network", "net.txt", "--labels", "-o"])
+            .args(["network", "net.txt", "--labels", "--no-timing", "-o"])
             .arg(&out)
             .output()
             .unwrap();
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-        let mut got = files(&out);
+        let got = files(&out);
         assert!(got.contains_key("labels.csv"), "{:?}", got.keys());
-        let diag = got.get_mut("diagnostics.json").expect("diagnostics.json");
-        let mut v: serde_json::Value = serde_json::from_slice(diag).unwrap();
-        assert!(v["summary_seconds"].is_number(), "{v}");
-        v["summary_seconds"] = serde_json::Value::Null;
-        *diag = serde_json::to_vec(&v).unwrap();
+        let v: serde_json::Value = serde_json::from_slice(&got["diagnostics.json"]).unwrap();
+        assert_eq!(v["summary_seconds"], 0.0, "{v}");
         match &first {
             None => first = Some(got),
             Some(f) => assert!(*f == got, "RAYON_NUM_THREADS={n} differs"),
