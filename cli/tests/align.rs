@@ -3,33 +3,13 @@
 //! recovered (printed and in JSON), the outputs are written, a bad mesh fails
 //! its pairs only, and the JSONL output does not depend on the thread count.
 
+mod common;
+use common::{bfg, scratch, write_off};
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
 use bfg_mesh::TriMesh;
-
-fn bfg() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_bfg"))
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-/// Writes `mesh` as OFF with every coordinate exact (shortest round-trip).
-fn write_off(path: &Path, mesh: &TriMesh) {
-    let mut s = format!("OFF\n{} {} 0\n", mesh.vertex_count(), mesh.face_count());
-    for p in mesh.positions() {
-        s += &format!("{} {} {}\n", p[0], p[1], p[2]);
-    }
-    for t in mesh.triangles() {
-        s += &format!("3 {} {} {}\n", t[0], t[1], t[2]);
-    }
-    std::fs::write(path, s).unwrap();
-}
 
 /// A rigid motion `x -> R x + t`, as a row-major 4 × 4 matrix.
 type Mat = [[f64; 4]; 4];

@@ -2,30 +2,10 @@
 //! file without stopping the batch, and byte-identical outputs whatever the
 //! thread count.
 
+mod common;
+use common::{bfg, scratch, write_off};
+
 use std::path::{Path, PathBuf};
-use std::process::Command;
-
-fn bfg() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_bfg"))
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn write_off(path: &Path, mesh: &bfg_mesh::TriMesh) {
-    let mut s = format!("OFF\n{} {} 0\n", mesh.vertex_count(), mesh.face_count());
-    for p in mesh.positions() {
-        s += &format!("{} {} {}\n", p[0], p[1], p[2]);
-    }
-    for t in mesh.triangles() {
-        s += &format!("3 {} {} {}\n", t[0], t[1], t[2]);
-    }
-    std::fs::write(path, s).unwrap();
-}
 
 fn inputs(dir: &Path) -> (PathBuf, PathBuf, PathBuf) {
     let off = dir.join("figure.off");
