@@ -3,9 +3,9 @@
 Chapter 7), on exactly the same cases, so that the README's comparison is
 reproducible. Not part of CI.
 
-    python3 benches/peers/open3d_align.py -o /work/open3d-out \
+    python3 benches/peers/open3d_align.py -o out/open3d \
         [--data DIR] [--classes Human,Ant] [--limit N] [--conditions iii] [-j 2]
-    target/release/bfg align-bench -o /work/align-out --peers /work/open3d-out/cases.csv
+    target/release/bfg align-bench -o out/align --peers out/open3d/cases.csv
 
 Methods (Open3D's own pipelines, the recipe of its global-registration
 tutorial, voxel = 1/50 of the target's bounding-box diagonal):
@@ -15,7 +15,7 @@ tutorial, voxel = 1/50 of the target's bounding-box diagonal):
   open3d-fgr-icp: the same features, Fast Global Registration, then the same ICP.
 
 The protocol (random rigid transforms, vertex noise, landmark error, cases) is
-`/work/align-api.md`'s and `eval/src/align_bench/protocol.rs`'s, reimplemented
+that of docs/benchmark.md (alignment benchmark) and `eval/src/align_bench/protocol.rs`, reimplemented
 here line by line: SplitMix64, uniform = (next >> 11) * 2^-53, Box-Muller
 normals in pairs, seeds 0x5EED_0000_0000_0000 ^ (c << 40) ^ (r << 32) ^ m and
 0x0A15_E000_0000_0000 ^ m. Run `--self-test` to check it against hand values
