@@ -1,8 +1,7 @@
 //! Lexing text mesh formats (OFF, OBJ, ASCII PLY): lines with their
 //! numbers, whitespace tokens, numbers, positions, and excerpts of bad
-//! tokens for messages. Nothing here allocates per token.
-
-use std::io::{self, BufRead};
+//! tokens for messages. Nothing here allocates per token. Reading the
+//! lines themselves is [`super::block`].
 
 use crate::MeshErrorKind;
 
@@ -158,72 +157,6 @@ fn parse_int_slow(token: &[u8]) -> Int {
     }
 }
 
-/// Line-by-line reading of a text file with one reusable buffer, counting
-/// 1-based line numbers.
-pub(crate) struct Lines<R> {
-    reader: R,
-    buf: Vec<u8>,
-    /// Number of the line last returned (0 before the first).
-    pub line: usize,
-}
-
-impl<R: BufRead> Lines<R> {
-    pub(crate) fn new(reader: R) -> Self {
-        Lines {
-            reader,
-            buf: Vec::with_capacity(256),
-            line: 0,
-        }
-    }
-
-    /// The next line (without its line break) with its number, or `None` at
-    /// the end of the file.
-    pub(crate) fn next_line(&mut self) -> io::Result<Option<(usize, &[u8])>> {
-        self.buf.clear();
-        if self.reader.read_until(b'\n', &mut self.buf)? == 0 {
-            return Ok(None);
-        }
-        self.line += 1;
-        let mut s = &self.buf[..];
-        if let [rest @ .., b'\n'] = s {
-            s = rest;
-        }
-        if let [rest @ .., b'\r'] = s {
-            s = rest;
-        }
-        Ok(Some((self.line, s)))
-    }
-
-    /// The next line that is not blank once the part from `comment` on is
-    /// removed, with that part removed, and its number; `None` at the end of
-    /// the file.
-    pub(crate) fn next_content(&mut self, comment: u8) -> io::Result<Option<(usize, &[u8])>> {
-        let end = loop {
-            self.buf.clear();
-            if self.reader.read_until(b'\n', &mut self.buf)? == 0 {
-                return Ok(None);
-            }
-            self.line += 1;
-            // `contains` on bytes is a vectorised memchr: most lines have no
-            // comment, and their first byte already shows they have content,
-            // so the common case never walks the line byte by byte.
-            let end = if self.buf.contains(&comment) {
-                self.buf.iter().position(|&b| b == comment).unwrap_or(0)
-            } else {
-                self.buf.len()
-            };
-            if self.buf[..end].iter().any(|b| !b.is_ascii_whitespace()) {
-                let mut end = end;
-                while matches!(self.buf[end - 1], b'\n' | b'\r') {
-                    end -= 1;
-                }
-                break end;
-            }
-        };
-        Ok(Some((self.line, &self.buf[..end])))
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -301,14 +234,5 @@ mod tests {
             proptest::prop_assert_eq!(parse_f64(x.to_string().as_bytes()).map(f64::to_bits), Some(x.to_bits()));
             proptest::prop_assert_eq!(parse_f64(format!("{x:e}").as_bytes()).map(f64::to_bits), Some(x.to_bits()));
         }
-    }
-
-    #[test]
-    fn lines_strip_comments_and_count() {
-        let text = b"a # x\r\n\n   # only comment\nb\n";
-        let mut l = Lines::new(&text[..]);
-        assert_eq!(l.next_content(b'#').unwrap(), Some((1, &b"a "[..])));
-        assert_eq!(l.next_content(b'#').unwrap(), Some((4, &b"b"[..])));
-        assert_eq!(l.next_content(b'#').unwrap(), None);
     }
 }

@@ -23,6 +23,7 @@ use std::path::Path;
 use crate::{MeshError, MeshErrorKind, TriMesh};
 
 pub(crate) mod assemble;
+mod block;
 mod lex;
 mod obj;
 mod off;

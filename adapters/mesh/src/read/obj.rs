@@ -17,7 +17,8 @@
 use std::io::BufRead;
 
 use super::assemble::{fan, finish, read_error, too_many_vertices};
-use super::lex::{parse_position, show, tokens, Lines};
+use super::block::Block as Lines;
+use super::lex::{parse_position, show, tokens};
 use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 
 /// Reads the vertices (`v`) and faces (`f`) of a Wavefront OBJ file.

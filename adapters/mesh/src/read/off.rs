@@ -3,7 +3,8 @@
 use std::io::BufRead;
 
 use super::assemble::{cap, fan, finish, read_error, too_many_vertices};
-use super::lex::{parse_int, parse_position, show, tokens, Int, Lines};
+use super::block::{Block, Num};
+use super::lex::{parse_int, show, Int};
 use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 
 /// Reads an OFF mesh.
@@ -19,7 +20,8 @@ use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 /// can exceed `F`. Anything after the last face is ignored. Binary OFF and
 /// 4-dimensional OFF are rejected.
 ///
-/// Cost: one pass, O(size of the file), one reused line buffer.
+/// Cost: one pass, O(size of the file); the file is read in 256 KiB
+/// blocks and numbers are parsed in place (no copy per line).
 ///
 /// # Errors
 /// A [`MeshError`] at [`Location::Line`] for: a missing or unknown header
@@ -40,30 +42,37 @@ use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 /// assert_eq!(err.to_string(), "line 3: file ends after 1 of 3 vertices");
 /// ```
 pub fn read_off(reader: impl BufRead) -> Result<TriMesh, MeshError> {
-    let mut lines = Lines::new(reader);
+    let mut lx = Block::new(reader);
     let err =
         |kind, line: usize, msg: String| MeshError::new(kind, Some(Location::Line(line)), msg);
     macro_rules! next {
         () => {{
-            let line = lines.line;
-            lines
-                .next_content(b'#')
+            let line = lx.line;
+            lx.content_line()
                 .map_err(|e| read_error(Location::Line(line + 1), e))?
         }};
     }
+    // The tokens of the cursor's line (header lines only: a few tokens).
+    let line_tokens = |lx: &mut Block<_>| {
+        let mut v: Vec<Vec<u8>> = Vec::new();
+        while let Some(t) = lx.token() {
+            v.push(t.to_vec());
+        }
+        lx.skip_line();
+        v
+    };
 
     // Header keyword, maybe followed by the counts.
-    let Some((ln, first)) = next!() else {
+    let Some(ln) = next!() else {
         return Err(err(
             Kind::Empty,
             0,
             "empty file: expected an OFF header ('OFF', 'COFF', 'NOFF', …)".into(),
         ));
     };
-    let mut toks = tokens(first);
-    let keyword = toks.next().unwrap_or_default();
-    let dims_follow = parse_keyword(keyword).map_err(|(kind, m)| err(kind, ln, m))?;
-    let mut counts: Vec<Vec<u8>> = toks.map(<[u8]>::to_vec).collect();
+    let mut counts = line_tokens(&mut lx);
+    let keyword = counts.remove(0);
+    let dims_follow = parse_keyword(&keyword).map_err(|(kind, m)| err(kind, ln, m))?;
     if counts
         .first()
         .is_some_and(|t| t.eq_ignore_ascii_case(b"BINARY"))
@@ -92,14 +101,14 @@ pub fn read_off(reader: impl BufRead) -> Result<TriMesh, MeshError> {
         if !counts.is_empty() {
             break;
         }
-        let Some((ln, l)) = next!() else {
+        let Some(ln) = next!() else {
             return Err(err(
                 Kind::UnexpectedEof,
-                lines.line,
+                lx.line,
                 "file ends in the header: expected the counts 'V F E'".into(),
             ));
         };
-        counts = tokens(l).map(<[u8]>::to_vec).collect();
+        counts = line_tokens(&mut lx);
         count_line = ln;
     }
     if counts.len() < 2 {
@@ -131,14 +140,39 @@ pub fn read_off(reader: impl BufRead) -> Result<TriMesh, MeshError> {
 
     let mut positions: Vec<[f64; 3]> = Vec::with_capacity(cap(nv));
     for i in 0..nv {
-        let Some((ln, l)) = next!() else {
+        let Some(ln) = next!() else {
             return Err(err(
                 Kind::UnexpectedEof,
-                lines.line,
+                lx.line,
                 format!("file ends after {i} of {nv} vertices"),
             ));
         };
-        let p = parse_position(i, &mut tokens(l)).map_err(|(k, m)| err(k, ln, m))?;
+        let mut p = [0.0; 3];
+        for (k, c) in p.iter_mut().enumerate() {
+            *c = match lx.float() {
+                Num::Ok(x) if x.is_finite() => x,
+                Num::Ok(_) => {
+                    let m = format!(
+                        "vertex {i}: coordinate '{}' is not finite (expected a finite number)",
+                        show(lx.last_token())
+                    );
+                    return Err(err(Kind::NonFiniteCoordinate, ln, m));
+                }
+                Num::Bad => {
+                    let m = format!(
+                        "vertex {i}: expected a number, found '{}'",
+                        show(lx.last_token())
+                    );
+                    return Err(err(Kind::InvalidNumber, ln, m));
+                }
+                Num::End => {
+                    let m = format!("vertex {i}: expected 3 coordinates, found {k}");
+                    return Err(err(Kind::CountMismatch, ln, m));
+                }
+            };
+        }
+        // Texture coordinates, colours, normals after the position.
+        lx.skip_line();
         if positions.len() == TriMesh::MAX_VERTICES {
             let (kind, msg) = too_many_vertices();
             return Err(err(kind, ln, msg));
@@ -149,18 +183,16 @@ pub fn read_off(reader: impl BufRead) -> Result<TriMesh, MeshError> {
     let mut triangles: Vec<[u32; 3]> = Vec::with_capacity(cap(nf));
     let mut poly: Vec<u32> = Vec::with_capacity(16);
     for j in 0..nf {
-        let Some((ln, l)) = next!() else {
+        let Some(ln) = next!() else {
             return Err(err(
                 Kind::UnexpectedEof,
-                lines.line,
+                lx.line,
                 format!("file ends after {j} of {nf} faces"),
             ));
         };
-        let mut t = tokens(l);
-        let first = t.next().unwrap_or_default();
-        let n = match parse_int(first) {
-            Int::Ok(n) if n >= 3 => n,
-            Int::Ok(n) => {
+        let n = match lx.int() {
+            Num::Ok(Int::Ok(n)) if n >= 3 => n,
+            Num::Ok(Int::Ok(n)) => {
                 return Err(err(
                     Kind::CountMismatch,
                     ln,
@@ -173,42 +205,47 @@ pub fn read_off(reader: impl BufRead) -> Result<TriMesh, MeshError> {
                     ln,
                     format!(
                         "face {j}: expected the number of its vertices, found '{}'",
-                        show(first)
+                        show(lx.last_token())
                     ),
                 ))
             }
         };
         poly.clear();
         for k in 0..n {
-            let Some(tok) = t.next() else {
-                return Err(err(
-                    Kind::CountMismatch,
-                    ln,
-                    format!("face {j}: expected {n} vertex indices, found {k}"),
-                ));
-            };
-            let idx = match parse_int(tok) {
-                Int::Ok(v) if v < nv => v as u32,
-                Int::Ok(_) | Int::Negative => {
+            let idx = match lx.int() {
+                Num::Ok(Int::Ok(v)) if v < nv => v as u32,
+                Num::Ok(Int::Ok(_) | Int::Negative) => {
                     return Err(err(
                         Kind::IndexOutOfRange,
                         ln,
                         format!(
                             "face {j}: vertex index {} is out of range (expected 0..{nv})",
-                            show(tok)
+                            show(lx.last_token())
                         ),
                     ))
                 }
-                Int::Bad => {
+                Num::Ok(Int::Bad) | Num::Bad => {
                     return Err(err(
                         Kind::InvalidNumber,
                         ln,
-                        format!("face {j}: expected a vertex index, found '{}'", show(tok)),
+                        format!(
+                            "face {j}: expected a vertex index, found '{}'",
+                            show(lx.last_token())
+                        ),
+                    ))
+                }
+                Num::End => {
+                    return Err(err(
+                        Kind::CountMismatch,
+                        ln,
+                        format!("face {j}: expected {n} vertex indices, found {k}"),
                     ))
                 }
             };
             poly.push(idx);
         }
+        // A face colour after the indices.
+        lx.skip_line();
         fan(&poly, &mut triangles);
     }
     finish(positions, triangles)

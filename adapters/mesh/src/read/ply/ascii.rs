@@ -8,7 +8,7 @@ use ply_rs_bw::ply::{Header, Property, PropertyAccess, PropertyAccessResult};
 use super::header::{Layout, Skip};
 use super::shared::{add_face, check_vertex, plural, singular, Soup};
 use crate::read::assemble::{cap, read_error, too_many_vertices};
-use crate::read::lex::Lines;
+use crate::read::block::Block as Lines;
 use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 
 /// Converts a `ply-rs-bw` face list to `i64` indices.
