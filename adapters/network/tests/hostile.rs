@@ -93,3 +93,155 @@ fn empty_and_one_vertex_networks() {
     assert_eq!(s.labels.site, vec![0]);
     assert_eq!(s.sites.node_count(), 1);
 }
+
+/// A document with one string node key `k` and `body` inside `<graph>`.
+fn with_key(body: &str) -> String {
+    format!("<graphml><key id=\"k\" for=\"node\" attr.name=\"label\" attr.type=\"string\"/><graph>{body}</graph></graphml>")
+}
+
+#[test]
+fn deep_unknown_elements_in_graph_node_and_data_are_skipped() {
+    let depth = 100_000;
+    let (open, close) = ("<x:deep>".repeat(depth), "</x:deep>".repeat(depth));
+    // Inside <graph>: skipped with their children; the nodes around them
+    // are read.
+    let n = read_graphml_bytes(
+        with_key(&format!(
+            "<node id=\"a\"/>{open}<node id=\"hidden\"/>{close}<node id=\"b\"/>"
+        ))
+        .as_bytes(),
+    )
+    .unwrap();
+    assert_eq!(n.graph().vertex_count(), 2);
+    assert_eq!((n.id(0), n.id(1)), ("a".into(), "b".into()));
+    // Inside <data>: foreign markup (as yEd's) is not read, its text
+    // neither; the text outside it is the value.
+    let n = read_graphml_bytes(
+        with_key(&format!(
+            "<node id=\"a\"><data key=\"k\">lab{open}ignored{close}el</data></node>"
+        ))
+        .as_bytes(),
+    )
+    .unwrap();
+    let label = n.node_attr("label").unwrap();
+    assert_eq!(
+        label.get(0),
+        Some(&bfg_network::AttrValue::Str("label".into()))
+    );
+    // Never closed: the end of the file inside <graphml>, at its last byte.
+    let doc = with_key(&format!("<node id=\"a\">{open}"));
+    let doc = &doc[..doc.len() - "</graph></graphml>".len()];
+    assert_eq!(
+        graphml_err(doc),
+        format!(
+            "<input>: line 1 (byte {}): unexpected end of file inside <graphml>",
+            doc.len()
+        )
+    );
+    // Closed by the wrong name deep down: quick-xml's mismatch, with the
+    // byte of the closing tag.
+    let doc = with_key(&format!("<node id=\"a\">{open}</y>{close}</node>"));
+    let at = doc.find("</y>").unwrap();
+    let e = graphml_err(&doc);
+    assert!(
+        e.starts_with(&format!("<input>: line 1 (byte {at}): malformed XML: "))
+            && e.contains("x:deep"),
+        "{e}"
+    );
+}
+
+#[test]
+fn nested_graphml_elements_are_refused_where_they_start() {
+    let depth = 100_000;
+    // <graph> in <node>, 100,000 deep: refused at the first one.
+    let doc = with_key(&format!(
+        "<node id=\"a\">\n{}{}</node>",
+        "<graph><node id=\"n\">".repeat(depth),
+        "</node></graph>".repeat(depth)
+    ));
+    let at = doc.find("<graph><node id=\"n\">").unwrap();
+    assert_eq!(
+        graphml_err(&doc),
+        format!("<input>: line 2 (byte {at}): nested <graph> is not supported")
+    );
+    // <node> in <node>: refused (it used to be skipped, losing the node).
+    let doc = with_key(&format!(
+        "<node id=\"a\">\n{}{}</node>",
+        "<node id=\"n\">".repeat(depth),
+        "</node>".repeat(depth)
+    ));
+    let at = doc.find("<node id=\"n\">").unwrap();
+    assert_eq!(
+        graphml_err(&doc),
+        format!("<input>: line 2 (byte {at}): <node> inside <node>: expected <node> directly inside <graph>")
+    );
+    let doc = with_key(
+        "<node id=\"a\"/><edge source=\"a\" target=\"a\"><edge source=\"a\" target=\"a\"/></edge>",
+    );
+    let at = doc.rfind("<edge").unwrap();
+    assert_eq!(
+        graphml_err(&doc),
+        format!("<input>: line 1 (byte {at}): <edge> inside <edge>: expected <edge> directly inside <graph>")
+    );
+    // <data> in <data>, 100,000 deep: the inner ones are markup inside the
+    // value, not read; the outer text is the value.
+    let doc = with_key(&format!(
+        "<node id=\"a\"><data key=\"k\">v{}{}</data></node>",
+        "<data key=\"k\">w".repeat(depth),
+        "</data>".repeat(depth)
+    ));
+    let n = read_graphml_bytes(doc.as_bytes()).unwrap();
+    assert_eq!(
+        n.node_attr("label").unwrap().get(0),
+        Some(&bfg_network::AttrValue::Str("v".into()))
+    );
+}
+
+#[test]
+fn long_values_and_many_attributes() {
+    // A node id of 4 MiB is read whole; messages that name it show 60
+    // characters and its length.
+    let long = "n".repeat(4 << 20);
+    let doc = with_key(&format!("<node id=\"{long}\"/><node id=\"b\"/>"));
+    let n = read_graphml_bytes(doc.as_bytes()).unwrap();
+    assert_eq!(n.id(0).len(), 4 << 20);
+    let doc = with_key(&format!("<node id=\"{long}\"/>\n<node id=\"{long}\"/>"));
+    let at = doc.rfind("<node").unwrap();
+    assert_eq!(
+        graphml_err(&doc),
+        format!(
+            "<input>: line 2 (byte {at}): duplicate node id \"{}… ({} bytes)\"",
+            "n".repeat(60),
+            4 << 20
+        )
+    );
+    // A 4 MiB value that is not the key's type: the message is short.
+    let doc = format!(
+        "<graphml><key id=\"w\" for=\"node\" attr.name=\"w\" attr.type=\"double\"/><graph><node id=\"a\"><data key=\"w\">{}</data></node></graph></graphml>",
+        "x".repeat(4 << 20)
+    );
+    let e = graphml_err(&doc);
+    assert!(e.len() < 300, "{} bytes", e.len());
+    assert!(
+        e.ends_with(&format!(
+            "<data key=\"w\">: \"{}… ({} bytes)\" is not a double value",
+            "x".repeat(60),
+            4 << 20
+        )),
+        "{e}"
+    );
+    // 100,000 attributes on a node, its id last: read (each lookup is one
+    // pass over the attributes, not a duplicate check of every pair).
+    let attrs: String = (0..100_000).map(|i| format!(" a{i}=\"{i}\"")).collect();
+    let doc = with_key(&format!(
+        "<node{attrs} id=\"a\"/><node id=\"b\"{attrs}/><edge{attrs} source=\"a\" target=\"b\"/>"
+    ));
+    let n = read_graphml_bytes(doc.as_bytes()).unwrap();
+    assert_eq!((n.graph().vertex_count(), n.graph().edge_count()), (2, 1));
+    // An attribute value that never ends: malformed XML at the attribute.
+    let doc = format!("<graphml><graph><node id=\"{}", "q".repeat(1 << 20));
+    let e = graphml_err(&doc);
+    assert!(e.starts_with("<input>: line 1 (byte "), "{e}");
+    assert!(e.contains("malformed XML"), "{e}");
+    assert!(e.len() < 300, "{} bytes", e.len());
+}

@@ -81,7 +81,12 @@ struct Parser<'a> {
 /// A [`ReadError`] with line and byte for malformed XML, an undefined
 /// entity, an unknown key or type, a value that does not parse as its key's
 /// type, a duplicate node id, an edge endpoint that is no node, nested
-/// graphs or hyperedges.
+/// graphs, a `<node>` or `<edge>` inside a `<node>` or `<edge>`, or
+/// hyperedges. Values from the file are cut to 60 characters in messages.
+///
+/// Nesting costs no stack: the reader is a state machine with depth
+/// counters, so unknown elements nested 100,000 deep (inside `<graph>`,
+/// `<node>` or `<data>`) are skipped in one pass; memory is O(file size).
 ///
 /// ```
 /// let xml = r#"<graphml><key id="w" for="edge" attr.name="weight" attr.type="double"/>
@@ -114,6 +119,19 @@ pub fn read_graphml_bytes(text: &[u8]) -> Result<Network, ReadError> {
     p.run()?;
     p.finish()
 }
+
+/// At most [`SHORT`] characters of a value from the file, for messages: a
+/// longer one (an id or a `<data>` text of megabytes) is cut, with "…" and
+/// its length in bytes, so no message echoes a whole hostile value.
+fn short(s: &str) -> std::borrow::Cow<'_, str> {
+    match s.char_indices().nth(SHORT) {
+        None => s.into(),
+        Some((cut, _)) => format!("{}… ({} bytes)", &s[..cut], s.len()).into(),
+    }
+}
+
+/// Characters of a file's value that a message shows (see [`short`]).
+const SHORT: usize = 60;
 
 fn local(name: &[u8]) -> &[u8] {
     match name.iter().rposition(|&c| c == b':') {
@@ -202,7 +220,8 @@ impl<'a> Parser<'a> {
                                 return Err(self.err(
                                     pos,
                                     format!(
-                                        "undefined entity &{name}; (only the five XML entities and character references are read; DTD entities are never expanded)"
+                                        "undefined entity &{}; (only the five XML entities and character references are read; DTD entities are never expanded)",
+                                        short(&name)
                                     ),
                                 ))
                             }
@@ -307,7 +326,10 @@ impl<'a> Parser<'a> {
                     Some(o) => {
                         return Err(self.err(
                             pos,
-                            format!("edgedefault {o:?}: expected directed or undirected"),
+                            format!(
+                                "edgedefault {:?}: expected directed or undirected",
+                                short(o)
+                            ),
                         ))
                     }
                 };
@@ -330,7 +352,10 @@ impl<'a> Parser<'a> {
                     Some("true") => true,
                     Some("false") => false,
                     Some(o) => {
-                        return Err(self.err(pos, format!("directed={o:?}: expected true or false")))
+                        return Err(self.err(
+                            pos,
+                            format!("directed={:?}: expected true or false", short(o)),
+                        ))
                     }
                 };
                 self.any_directed |= directed;
@@ -345,6 +370,22 @@ impl<'a> Parser<'a> {
             (State::InNode | State::InEdge, b"graph") => {
                 return Err(self.err(pos, "nested <graph> is not supported"))
             }
+            (State::InNode | State::InEdge, b"node" | b"edge") => {
+                let (inner, outer) = (
+                    String::from_utf8_lossy(name),
+                    if state == State::InNode {
+                        "node"
+                    } else {
+                        "edge"
+                    },
+                );
+                return Err(self.err(
+                    pos,
+                    format!(
+                        "<{inner}> inside <{outer}>: expected <{inner}> directly inside <graph>"
+                    ),
+                ));
+            }
             (State::InNode | State::InEdge | State::InGraph, b"data") => {
                 let owner = match state {
                     State::InNode => Owner::Node,
@@ -353,7 +394,10 @@ impl<'a> Parser<'a> {
                 };
                 let key = self.need(e, "key", pos, "data")?;
                 let k = *self.key_index.get(&key).ok_or_else(|| {
-                    self.err(pos, format!("<data key=\"{key}\">: no <key> with this id"))
+                    self.err(
+                        pos,
+                        format!("<data key=\"{}\">: no <key> with this id", short(&key)),
+                    )
                 })?;
                 let dom = self.keys[k].domain;
                 let ok = matches!(
@@ -367,7 +411,8 @@ impl<'a> Parser<'a> {
                     return Err(self.err(
                         pos,
                         format!(
-                            "<data key=\"{key}\">: the key is for {:?} elements, not this one",
+                            "<data key=\"{}\">: the key is for {:?} elements, not this one",
+                            short(&key),
                             dom
                         )
                         .to_lowercase(),
@@ -408,8 +453,8 @@ impl<'a> Parser<'a> {
                         pos,
                         format!(
                             "<data key=\"{}\">: {:?} is not a {} value",
-                            key.attr.id,
-                            self.data_text,
+                            short(&key.attr.id),
+                            short(&self.data_text),
                             ty.name()
                         ),
                     )
@@ -443,7 +488,7 @@ impl<'a> Parser<'a> {
                         pos,
                         format!(
                             "<default>: {:?} is not a {} value",
-                            self.data_text,
+                            short(&self.data_text),
                             ty.name()
                         ),
                     )
@@ -468,23 +513,27 @@ impl<'a> Parser<'a> {
     fn key(&mut self, e: &BytesStart, pos: usize) -> Result<usize, ReadError> {
         let id = self.need(e, "id", pos, "key")?;
         if self.key_index.contains_key(&id) {
-            return Err(self.err(pos, format!("duplicate <key id=\"{id}\">")));
+            return Err(self.err(pos, format!("duplicate <key id=\"{}\">", short(&id))));
         }
         let name = self.attr(e, "attr.name", pos)?;
         let name = match name {
             Some(n) => n,
             None => {
-                return Err(self.err(pos, format!("<key id=\"{id}\"> without attr.name")));
+                return Err(self.err(
+                    pos,
+                    format!("<key id=\"{}\"> without attr.name", short(&id)),
+                ));
             }
         };
         let ty = match self.attr(e, "attr.type", pos)? {
             Some(t) => AttrType::from_name(&t).ok_or_else(|| {
                 self.err(pos, format!(
-                    "<key id=\"{id}\">: attr.type {t:?} is not one of boolean, int, long, float, double, string"
+                    "<key id=\"{}\">: attr.type {:?} is not one of boolean, int, long, float, double, string",
+                    short(&id), short(&t)
                 ))
             })?,
             None => {
-                self.notes.push(format!("key {id:?} has no attr.type: read as string"));
+                self.notes.push(format!("key {:?} has no attr.type: read as string", short(&id)));
                 AttrType::String
             }
         };
@@ -496,7 +545,11 @@ impl<'a> Parser<'a> {
             Some(o) => {
                 return Err(self.err(
                     pos,
-                    format!("<key id=\"{id}\">: for={o:?} is not supported"),
+                    format!(
+                        "<key id=\"{}\">: for={:?} is not supported",
+                        short(&id),
+                        short(o)
+                    ),
                 ))
             }
         };
@@ -531,7 +584,7 @@ impl Parser<'_> {
     fn declare(&mut self, id: String, pos: usize) -> Result<(), ReadError> {
         if let Some(&v) = self.node_index.get(&id) {
             if self.pending[v as usize].take().is_none() {
-                return Err(self.err(pos, format!("duplicate node id {id:?}")));
+                return Err(self.err(pos, format!("duplicate node id {:?}", short(&id))));
             }
             self.current_node = v as usize;
             return Ok(());
@@ -570,7 +623,7 @@ impl Parser<'_> {
                 pos,
                 format!(
                     "dangling edge endpoint: node {:?} is named by an edge but has no <node> element",
-                    self.names[v]
+                    short(&self.names[v])
                 ),
             ));
         }
