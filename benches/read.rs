@@ -1,5 +1,5 @@
-//! Reading benchmark: a ~1M-vertex closed mesh (a grid torus) as ASCII OFF
-//! and as binary little-endian PLY, read with `bfg_mesh::read`; and the two
+//! Reading benchmark: a ~1M-vertex closed mesh (a grid torus) as ASCII OFF,
+//! as OBJ and as binary little-endian PLY, read with `bfg_mesh::read`; and the two
 //! float parsers side by side (`str::parse::<f64>`, the reader's before,
 //! and `fast_float2::parse`, its now) on the OFF's 3M coordinate tokens, so
 //! one run shows both (docs/robustness.md#reading-speed).
@@ -15,7 +15,7 @@ use std::io::BufReader;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use bfg_mesh::read::{read_off, read_ply};
+use bfg_mesh::read::{read_obj, read_off, read_ply};
 use bfg_mesh::TriMesh;
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 
@@ -41,6 +41,17 @@ fn off_text(mesh: &TriMesh) -> String {
     }
     for t in mesh.triangles() {
         writeln!(s, "3 {} {} {}", t[0], t[1], t[2]).unwrap();
+    }
+    s
+}
+
+fn obj_text(mesh: &TriMesh) -> String {
+    let mut s = String::from("# torus\n");
+    for p in mesh.positions() {
+        writeln!(s, "v {} {} {}", p[0], p[1], p[2]).unwrap();
+    }
+    for t in mesh.triangles() {
+        writeln!(s, "f {} {} {}", t[0] + 1, t[1] + 1, t[2] + 1).unwrap();
     }
     s
 }
@@ -79,11 +90,14 @@ fn bench_read(c: &mut Criterion) {
     let elements = (mesh.positions().len() + mesh.triangles().len()) as u64;
     let off = temp("torus.off");
     let ply = temp("torus.ply");
+    let obj = temp("torus.obj");
     std::fs::write(&off, off_text(&mesh)).unwrap();
+    std::fs::write(&obj, obj_text(&mesh)).unwrap();
     std::fs::write(&ply, ply_bytes(&mesh)).unwrap();
     // The files must read back to the generated mesh.
     assert!(read_off(open(&off)).unwrap() == mesh, "OFF round trip");
     assert!(read_ply(open(&ply)).unwrap() == mesh, "PLY round trip");
+    assert!(read_obj(open(&obj)).unwrap() == mesh, "OBJ round trip");
 
     let mut g = c.benchmark_group("read_1M_vertex_torus");
     g.sample_size(10)
@@ -92,6 +106,9 @@ fn bench_read(c: &mut Criterion) {
         .throughput(Throughput::Elements(elements));
     g.bench_function("off_ascii", |b| {
         b.iter(|| black_box(read_off(open(&off)).unwrap()))
+    });
+    g.bench_function("obj", |b| {
+        b.iter(|| black_box(read_obj(open(&obj)).unwrap()))
     });
     g.bench_function("ply_binary_le", |b| {
         b.iter(|| black_box(read_ply(open(&ply)).unwrap()))
@@ -104,6 +121,7 @@ fn bench_read(c: &mut Criterion) {
             "off_ascii",
             &(|| read_off(open(&off)).unwrap()) as &dyn Fn() -> TriMesh,
         ),
+        ("obj", &|| read_obj(open(&obj)).unwrap()),
         ("ply_binary_le", &|| read_ply(open(&ply)).unwrap()),
     ] {
         let runs = 5;
@@ -163,6 +181,7 @@ fn bench_read(c: &mut Criterion) {
     }
     std::fs::remove_file(&off).ok();
     std::fs::remove_file(&ply).ok();
+    std::fs::remove_file(&obj).ok();
 }
 
 /// CPU time of the current thread in nanoseconds (Linux schedstat).

@@ -9,7 +9,7 @@
 #![no_main]
 use bfg::{
     auto_bfg, segment, topo_bfg, Csr, RefineOptions, SeedOptions, SegmentMethod, Skeleton,
-    SkeletonOptions, TipRule,
+    SkeletonOptions, TipRule, WindowScale,
 };
 use bfg_fuzz::{invariants, Draw};
 use libfuzzer_sys::fuzz_target;
@@ -43,6 +43,13 @@ fuzz_target!(|data: &[u8]| {
         split_window: d.below(8),
         split_min_fronts: d.below(8),
         min_fraction: d.coord(),
+        // Any unit, with a drawn (possibly zero, negative or non-finite)
+        // reference.
+        scale: match d.below(3) {
+            0 => WindowScale::Fronts,
+            1 => WindowScale::Depth(d.coord()),
+            _ => WindowScale::FrontSize(d.coord()),
+        },
     };
     let methods = [
         SegmentMethod::Literal,

@@ -54,6 +54,66 @@ pub fn check_mesh(m: &TriMesh) {
     }
 }
 
+/// A reader that hands out at most `chunk` bytes per read, so the text
+/// readers' block lexer sees its buffer refilled, and partial lines carried
+/// over, at every position of the input.
+pub struct Trickle<'a> {
+    data: &'a [u8],
+    chunk: usize,
+}
+
+impl<'a> Trickle<'a> {
+    /// Reads of at most `chunk` (at least 1) bytes of `data`.
+    pub fn new(data: &'a [u8], chunk: usize) -> Self {
+        Trickle {
+            data,
+            chunk: chunk.max(1),
+        }
+    }
+}
+
+impl std::io::Read for Trickle<'_> {
+    fn read(&mut self, out: &mut [u8]) -> std::io::Result<usize> {
+        let n = self.data.len().min(self.chunk).min(out.len());
+        out[..n].copy_from_slice(&self.data[..n]);
+        self.data = &self.data[n..];
+        Ok(n)
+    }
+}
+
+impl std::io::BufRead for Trickle<'_> {
+    fn fill_buf(&mut self) -> std::io::Result<&[u8]> {
+        let n = self.data.len().min(self.chunk);
+        Ok(&self.data[..n])
+    }
+    fn consume(&mut self, n: usize) {
+        self.data = &self.data[n..];
+    }
+}
+
+/// Reads `data` with `read` whole and in chunks of 1 + `data.len() % 13`
+/// bytes; the two must agree (same mesh, or the same error message), and
+/// an accepted mesh must pass [`check_mesh`].
+pub fn same_in_chunks(
+    data: &[u8],
+    read: impl Fn(&mut dyn std::io::BufRead) -> Result<TriMesh, bfg_mesh::MeshError>,
+) {
+    let whole = read(&mut &data[..]);
+    let chunked = read(&mut Trickle::new(data, 1 + data.len() % 13));
+    match (&whole, &chunked) {
+        (Ok(a), Ok(b)) => assert!(a == b, "chunked read gave another mesh"),
+        (Err(a), Err(b)) => assert_eq!(a.to_string(), b.to_string()),
+        _ => panic!(
+            "whole and chunked reads disagree: {:?} / {:?}",
+            whole.as_ref().err().map(ToString::to_string),
+            chunked.as_ref().err().map(ToString::to_string)
+        ),
+    }
+    if let Ok(m) = whole {
+        check_mesh(&m);
+    }
+}
+
 /// Draws numbers from the fuzzer's bytes; zeros once they run out.
 pub struct Draw<'a> {
     data: &'a [u8],

@@ -18,7 +18,7 @@ use std::io::BufRead;
 
 use super::assemble::{fan, finish, read_error, too_many_vertices};
 use super::block::Block as Lines;
-use super::lex::{parse_position, show, tokens};
+use super::lex::{parse_int, parse_position, show, tokens, Int};
 use crate::{Location, MeshError, MeshErrorKind as Kind, TriMesh};
 
 /// Reads the vertices (`v`) and faces (`f`) of a Wavefront OBJ file.
@@ -95,10 +95,7 @@ pub fn read_obj(reader: impl BufRead) -> Result<TriMesh, MeshError> {
                             format!("face {face}: vertex index {} {what}", show(v)),
                         )
                     };
-                    let Some(k) = std::str::from_utf8(v)
-                        .ok()
-                        .and_then(|s| s.parse::<i64>().ok())
-                    else {
+                    let Some(k) = parse_i64(v) else {
                         return Err(err(
                             Kind::InvalidNumber,
                             ln,
@@ -168,6 +165,20 @@ pub fn read_obj(reader: impl BufRead) -> Result<TriMesh, MeshError> {
     finish(positions, triangles)
 }
 
+/// A decimal `i64` token (an optional sign, digits), as `str::parse::<i64>`
+/// but on bytes and through [`parse_int`]'s digit loop.
+#[inline]
+fn parse_i64(t: &[u8]) -> Option<i64> {
+    match parse_int(t) {
+        Int::Ok(n) => i64::try_from(n).ok(),
+        Int::Negative => match parse_int(&t[1..]) {
+            Int::Ok(n) => i64::try_from(-i128::from(n)).ok(),
+            _ => None,
+        },
+        Int::Bad => None,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -180,6 +191,31 @@ mod tests {
         let e = obj(text).expect_err("should fail");
         assert_eq!(e.path(), None);
         (e.location().expect("a line"), e.message().to_string())
+    }
+
+    #[test]
+    fn parse_i64_agrees_with_str_parse() {
+        for t in [
+            "1",
+            "+7",
+            "-3",
+            "-0",
+            "0",
+            "9223372036854775807",
+            "9223372036854775808",
+            "-9223372036854775808",
+            "-9223372036854775809",
+            "",
+            "-",
+            "+",
+            "+-1",
+            "1a",
+            "--1",
+            "007",
+            "99999999999999999999999",
+        ] {
+            assert_eq!(parse_i64(t.as_bytes()), t.parse::<i64>().ok(), "{t}");
+        }
     }
 
     #[test]
