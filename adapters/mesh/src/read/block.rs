@@ -234,9 +234,12 @@ impl<R: Read> Block<R> {
         self.line += 1;
     }
 
-    /// Skips blanks; whether the line has a further token.
+    /// Skips blanks; whether the line has a further token. The cursor must
+    /// be on a line (after [`Block::content_line`], before
+    /// [`Block::skip_line`]), so its line break is ahead of it.
     #[inline(always)]
     fn at_token(&mut self) -> bool {
+        debug_assert!(self.pos < self.lim, "the cursor is not on a line");
         while is_blank(self.buf[self.pos]) {
             self.pos += 1;
         }

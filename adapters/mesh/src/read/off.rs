@@ -454,6 +454,38 @@ mod tests {
     }
 
     #[test]
+    fn lines_across_blocks_and_longer_than_a_block() {
+        // 100,000 vertices (several 256 KiB blocks), a 1 MiB comment, a
+        // vertex line with 600 KiB of extra values, CRLF and tabs.
+        let n = 100_000;
+        let mut text = format!("OFF\r\n# {}\r\n{n}\t{} 0\r\n", "c".repeat(1 << 20), n - 2);
+        for i in 0..n {
+            text += &format!("{i}.5\t{} -{i}e-3", i % 7);
+            if i == 50_000 {
+                text += &" 1".repeat(300_000);
+            }
+            text += "\r\n";
+        }
+        for j in 0..n - 2 {
+            text += &format!("3 {j} {} {}\n", j + 1, j + 2);
+        }
+        let m = off(&text).unwrap();
+        assert_eq!(m.vertex_count(), n);
+        assert_eq!(m.face_count(), n - 2);
+        assert_eq!(m.positions()[77_778], [77_778.5, 1.0, -77.778]);
+        assert_eq!(
+            m.triangles()[n - 3],
+            [n as u32 - 3, n as u32 - 2, n as u32 - 1]
+        );
+        // An error after all that names its line: header 3 lines, vertex
+        // lines 4..n+3, the bad face on line n + 4 + 10.
+        let bad = text.replacen("3 10 11 12\n", "3 10 11 x\n", 1);
+        let (l, m) = off_err(&bad);
+        assert_eq!(l, Location::Line(n + 4 + 10));
+        assert_eq!(m, "face 10: expected a vertex index, found 'x'");
+    }
+
+    #[test]
     fn garbage_bytes() {
         let bytes: Vec<u8> = (0..=255u8).cycle().take(2000).collect();
         let e = read_off(&bytes[..]).unwrap_err();
