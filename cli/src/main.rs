@@ -119,6 +119,20 @@ struct PsbBenchArgs {
     /// (about 5× the analysis time).
     #[arg(long)]
     resolution: bool,
+    /// How --resolution makes the ¼-faces copy: `uniform` (our shortest-edge
+    /// collapses, near uniform triangles, topology kept) or `meshopt`
+    /// (meshoptimizer's adaptive simplifier, as before).
+    #[arg(long, value_enum, default_value = "uniform")]
+    coarse: Coarse,
+}
+
+/// The simplifier of `psb-bench --resolution --coarse`.
+#[derive(Clone, Copy, ValueEnum)]
+enum Coarse {
+    /// bfg_mesh::resample::simplify_uniform: near uniform, topology kept.
+    Uniform,
+    /// bfg_mesh::resample::simplify: meshoptimizer, adaptive.
+    Meshopt,
 }
 
 #[derive(Args)]
@@ -546,6 +560,10 @@ fn psb_bench(a: PsbBenchArgs) -> Result<ExitCode> {
         jobs: a.jobs,
         topo_seeds: a.topo_seeds,
         resolution: a.resolution,
+        coarse: match a.coarse {
+            Coarse::Uniform => bfg_mesh::resample::Simplifier::Uniform,
+            Coarse::Meshopt => bfg_mesh::resample::Simplifier::Meshopt,
+        },
         ..bfg_eval::psb::BenchOptions::new(data, a.output)
     };
     let bar = ProgressBar::new(0);

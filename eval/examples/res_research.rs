@@ -1,6 +1,7 @@
 //! Research harness for resolution-independent refinement (issue 13): runs
 //! AutoBFG once per PSB mesh on the original, its midpoint subdivision and
-//! a ¼-faces simplification, caches the graphs and BFGs, then scores each
+//! a ¼-faces simplification (env `COARSE`: `uniform`, the default, or
+//! `meshopt`; [`bfg_mesh::resample::coarsen`]), caches the graphs and BFGs, then scores each
 //! segmentation configuration given on the command line (1 − RI only, the
 //! benchmark's per-class-mean rule) on the original faces, with the
 //! between-resolution 1 − RI, on all classes and on the two class halves.
@@ -17,7 +18,9 @@ use bfg::{auto_bfg, segment, Bfg, Csr, RefineOptions, SeedOptions, SegmentMethod
 use bfg_eval::metrics::one_minus_rand_index;
 use bfg_eval::psb::dataset::Dataset;
 use bfg_mesh::read::{read_mesh, ReadOptions};
-use bfg_mesh::resample::{majority_to_parent, nearest_faces, simplify, subdivide_midpoint};
+use bfg_mesh::resample::{
+    coarsen, majority_to_parent, nearest_faces, subdivide_midpoint, Simplifier,
+};
 use bfg_mesh::write::face_labels_from_vertex_labels;
 use bfg_mesh::TriMesh;
 use rayon::prelude::*;
@@ -101,6 +104,12 @@ fn main() {
         data.limit_per_class(n.parse().unwrap());
     }
     let classes = data.classes();
+    let coarse = match std::env::var("COARSE").as_deref() {
+        Ok("meshopt") => Simplifier::Meshopt,
+        Ok("uniform") | Err(_) => Simplifier::Uniform,
+        Ok(other) => panic!("COARSE={other}: expected uniform or meshopt"),
+    };
+    eprintln!("¼ copy by {}", coarse.name());
     let t = std::time::Instant::now();
     let items: Vec<Item> = data
         .meshes
@@ -109,7 +118,7 @@ fn main() {
             let mesh = read_mesh(&data.mesh_path(e.id), &ReadOptions::default()).unwrap();
             let humans = data.read_humans(e.id, mesh.face_count()).unwrap();
             let sub = subdivide_midpoint(&mesh).unwrap();
-            let simp = simplify(&mesh, mesh.face_count() / 4);
+            let simp = coarsen(&mesh, mesh.face_count() / 4, coarse);
             let near = nearest_faces(&simp, &mesh);
             Item {
                 class: e.class.clone(),

@@ -62,6 +62,7 @@ use crate::psb::run::run_meshes;
 use crate::psb::segmentation::{method_table, write_charts};
 use crate::psb::skeleton_tables::SkeletonTables;
 use crate::psb::tables::MethodRow;
+use bfg_mesh::resample::Simplifier;
 
 /// Options of [`run()`].
 #[derive(Clone, Debug, PartialEq)]
@@ -81,6 +82,9 @@ pub struct BenchOptions {
     /// Also run every variant on a 4× subdivided and a ¼-faces simplified
     /// copy of each mesh ([`resolution`]; `resolution.{csv,md}`).
     pub resolution: bool,
+    /// The simplifier of the ¼-faces copy (default
+    /// [`Simplifier::Uniform`]; `--coarse`).
+    pub coarse: Simplifier,
 }
 
 impl BenchOptions {
@@ -101,6 +105,7 @@ impl BenchOptions {
             jobs: None,
             topo_seeds: 6,
             resolution: false,
+            coarse: Simplifier::Uniform,
         }
     }
 }
@@ -193,8 +198,15 @@ pub fn run(
     progress(Progress::Started {
         meshes: data.meshes.len(),
     });
-    let (results, failed) =
-        pool.install(|| run_meshes(&data, &variants, &opts.out, opts.resolution, progress));
+    let (results, failed) = pool.install(|| {
+        run_meshes(
+            &data,
+            &variants,
+            &opts.out,
+            opts.resolution.then_some(opts.coarse),
+            progress,
+        )
+    });
     if results.is_empty() {
         return Err(BenchError::new(format!(
             "every mesh failed; the first: {}",
@@ -265,7 +277,7 @@ pub fn run(
             &out.join("resolution.csv"),
             &resolution::resolution_csv(&rows),
         )?;
-        let md = resolution::resolution_md(&rows, results.len());
+        let md = resolution::resolution_md(&rows, results.len(), opts.coarse);
         write_file(&out.join("resolution.md"), &md)?;
         md
     } else {

@@ -1,7 +1,8 @@
 //! The resolution test of `psb-bench --resolution` (docs/benchmark.md#resolution):
 //! every variant also run on two resampled copies of each mesh — the midpoint
-//! subdivision (4× the faces, the same surface) and a meshoptimizer
-//! simplification to about ¼ of the faces — with the labels carried back to
+//! subdivision (4× the faces, the same surface) and a simplification to
+//! about ¼ of the faces ([`Simplifier::Uniform`] by default, meshoptimizer's
+//! [`Simplifier::Meshopt`] on request) — with the labels carried back to
 //! the original faces, scored there against the humans, and compared with
 //! the variant's own segmentation of the original (1 − RI).
 //!
@@ -11,7 +12,9 @@
 //! ([`nearest_faces`]).
 
 use bfg_mesh::analyse::{analyse, AnalyseOptions};
-use bfg_mesh::resample::{majority_to_parent, nearest_faces, simplify, subdivide_midpoint};
+use bfg_mesh::resample::{
+    coarsen, majority_to_parent, nearest_faces, subdivide_midpoint, Simplifier,
+};
 use bfg_mesh::TriMesh;
 
 use crate::aggregation::Aggregation;
@@ -44,7 +47,8 @@ fn carried(copy: &TriMesh, opts: &AnalyseOptions, carry: &dyn Fn(&[u32]) -> Vec<
 }
 
 /// Runs every variant on the two copies of `mesh` and scores them;
-/// `original[k]` are variant `k`'s face labels on `mesh`. Cost: the
+/// `original[k]` are variant `k`'s face labels on `mesh`; `coarse` makes
+/// the ¼-faces copy ([`coarsen`]). Cost: the
 /// subdivision and simplification (O(F log F)), one analysis per variant
 /// on each copy (the 4× copy about four times the original's), and one
 /// scoring per variant and copy on the original's evaluator.
@@ -57,9 +61,10 @@ pub fn measure(
     humans: &[Vec<u32>],
     variants: &[Variant],
     original: &[Vec<u32>],
+    coarse: Simplifier,
 ) -> Result<ResolutionRecord, BenchError> {
     let fine = subdivide_midpoint(mesh).map_err(|e| BenchError::new(e.to_string()))?;
-    let coarse = simplify(mesh, mesh.face_count() / 4);
+    let coarse = coarsen(mesh, mesh.face_count() / 4, coarse);
     let near = nearest_faces(&coarse, mesh);
     let n = mesh.face_count();
     let up = |l: &[u32]| majority_to_parent(l, &fine.parent, n);
@@ -171,14 +176,15 @@ pub fn resolution_csv(rows: &[ResolutionRow]) -> String {
 
 /// `resolution.md`: per variant, 1 − RI against the humans at each
 /// resolution and between each copy's segmentation and the original's.
-pub fn resolution_md(rows: &[ResolutionRow], meshes: usize) -> String {
+pub fn resolution_md(rows: &[ResolutionRow], meshes: usize, coarse: Simplifier) -> String {
     let mut out = format!(
         "# Resolution test ({meshes} meshes)\n\n\
          Each variant on the original, its midpoint subdivision (4×) and a ¼-faces \
-         simplification; labels carried to the original faces (majority of the children; \
+         simplification (`--coarse {}`); labels carried to the original faces (majority of the children; \
          nearest face centroid). 1 − RI against the humans, ALL (mean of class means), and \
          1 − RI between each copy's segmentation and the original's.\n\n\
-         | method | original | 4× | ¼ | 4× vs original | ¼ vs original |\n|---|---:|---:|---:|---:|---:|\n"
+         | method | original | 4× | ¼ | 4× vs original | ¼ vs original |\n|---|---:|---:|---:|---:|---:|\n",
+        coarse.name()
     );
     for r in rows {
         out.push_str(&format!(
@@ -210,7 +216,7 @@ mod tests {
             .iter()
             .map(|v| analyse(&mesh, &v.options).face_labels(&mesh, v.options.domain))
             .collect();
-        let r = measure(&mesh, &ev, &humans, &vs, &original).unwrap();
+        let r = measure(&mesh, &ev, &humans, &vs, &original, Simplifier::Uniform).unwrap();
         assert_eq!(r.faces[0], 4 * f);
         assert!(r.faces[1] <= f / 4 + 8, "{}", r.faces[1]);
         for c in 0..2 {

@@ -28,6 +28,7 @@ use crate::psb::error::BenchError;
 use crate::psb::methods::Variant;
 use crate::psb::resolution::{measure, ResolutionRecord};
 use crate::psb::skeleton_measures::{inside_count, BfgCounts, SkeletonRecord};
+use bfg_mesh::resample::Simplifier;
 
 /// What the run reports while it works, through its callback:
 /// [`Progress::Started`] once from [`run()`](crate::psb::run()), then
@@ -100,7 +101,7 @@ pub fn run_meshes(
     data: &Dataset,
     variants: &[Variant],
     out: &Path,
-    resolution: bool,
+    resolution: Option<Simplifier>,
     progress: &(dyn Fn(Progress<'_>) + Sync),
 ) -> (Vec<MeshResult>, Vec<(u32, String)>) {
     let outcomes: Vec<(u32, Result<MeshResult, String>)> = data
@@ -255,7 +256,7 @@ fn run_mesh(
     entry: &MeshEntry,
     variants: &[Variant],
     out: &Path,
-    resolution: bool,
+    resolution: Option<Simplifier>,
 ) -> Result<MeshResult, BenchError> {
     let mut cpu = PhaseTimes::default();
     let mut clock = CpuClock::start();
@@ -296,7 +297,7 @@ fn run_mesh(
         write_seg(w, &labels)
             .map_err(|e| BenchError::new(format!("{}: write error: {e}", seg_path.display())))?;
         cpu.write += clock.lap();
-        if resolution {
+        if resolution.is_some() {
             all_labels.push(labels);
         }
         if auto.is_none() && is_skeleton_run(&v.options, Method::Auto) {
@@ -327,10 +328,9 @@ fn run_mesh(
         None => BfgCounts::of(&analyse(&mesh, &AnalyseOptions::default())),
     };
     let mut clock = CpuClock::start();
-    let resolution = if resolution {
-        Some(measure(&mesh, &ev, &humans, variants, &all_labels)?)
-    } else {
-        None
+    let resolution = match resolution {
+        Some(coarse) => Some(measure(&mesh, &ev, &humans, variants, &all_labels, coarse)?),
+        None => None,
     };
     cpu.analyse += clock.lap();
     let genus = bfg_mesh::report::report(&mesh).genus_total();

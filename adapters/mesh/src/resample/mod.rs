@@ -7,8 +7,14 @@
 //!   midpoint of every edge (shared by the faces on that edge). The surface
 //!   is exactly the same; closedness, manifoldness and genus are kept.
 //!   Fine face `4 f + k` lies inside coarse face `f`.
+//! - [`simplify_uniform`]: our own edge collapses to a target face count,
+//!   shortest edge first at the midpoint, never changing the topology
+//!   (closed manifolds stay closed manifolds of the same genus) — near
+//!   uniform triangles, so BFS fronts keep their shape (decision D48).
 //! - [`simplify`]: edge collapses by meshoptimizer (the `meshopt` crate) to
-//!   a target face count, then the unused vertices dropped.
+//!   a target face count, then the unused vertices dropped: adaptive (flat
+//!   parts get big triangles) and not always manifold; kept for comparison.
+//! - [`coarsen`]: either of the two, by [`Simplifier`].
 //! - [`majority_to_parent`]: fine labels → coarse faces, by majority of the
 //!   children of each coarse face.
 //! - [`nearest_faces`]: for every face of one mesh, the face of another
@@ -19,6 +25,54 @@ use kiddo::SquaredEuclidean;
 
 use crate::TriMesh;
 use bfg::NONE;
+
+mod classify;
+mod uniform;
+#[cfg(test)]
+mod uniform_tests;
+
+pub use uniform::{simplify_uniform, Placement, Simplified, Stop, UniformOptions};
+
+/// The simplifier that makes a coarse copy ([`coarsen`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Simplifier {
+    /// [`simplify_uniform`] with its defaults: near uniform, topology kept.
+    #[default]
+    Uniform,
+    /// [`simplify`]: meshoptimizer's quadric simplifier (adaptive; may
+    /// break manifoldness).
+    Meshopt,
+}
+
+impl Simplifier {
+    /// The name used on command lines and in reports: `uniform` or `meshopt`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Simplifier::Uniform => "uniform",
+            Simplifier::Meshopt => "meshopt",
+        }
+    }
+}
+
+/// A copy of `mesh` with about `target_faces` faces made by `which`
+/// ([`simplify_uniform`] with default options, or [`simplify`]); the mesh
+/// itself when it has no more faces than the target. Cost and odd-input
+/// behaviour: those of the simplifier chosen.
+///
+/// ```
+/// use bfg_mesh::resample::{coarsen, Simplifier};
+/// let m = bfg_mesh::shapes::icosphere(3);
+/// let c = coarsen(&m, m.face_count() / 4, Simplifier::Uniform);
+/// assert!(c.face_count() <= m.face_count() / 4);
+/// ```
+pub fn coarsen(mesh: &TriMesh, target_faces: usize, which: Simplifier) -> TriMesh {
+    match which {
+        Simplifier::Uniform => {
+            simplify_uniform(mesh, target_faces, &UniformOptions::default()).mesh
+        }
+        Simplifier::Meshopt => simplify(mesh, target_faces),
+    }
+}
 
 /// A mesh subdivided by [`subdivide_midpoint`], with the coarse face each
 /// fine face lies in.
