@@ -65,6 +65,9 @@ pub struct Simplified {
     pub stop: Stop,
     /// Edge collapses made.
     pub collapses: usize,
+    /// Passes over the edge heap: the first, then one per retry of the
+    /// refused edges.
+    pub rounds: usize,
 }
 
 /// Simplifies `mesh` towards `target_faces` triangles by collapsing the
@@ -96,8 +99,9 @@ pub struct Simplified {
 /// broken by vertex ids, so the output is the same on every run (the
 /// function is sequential; run meshes in parallel for throughput).
 ///
-/// Cost: O(F log F) per round (a binary heap with lazily invalidated,
-/// version-stamped entries; flat arrays, no hashing); usually a few rounds.
+/// Cost: O(F log F) per round (a binary heap with lazily invalidated
+/// entries; flat arrays, no hashing); one round on all 380 PSB meshes.
+/// About 3× meshoptimizer's time (docs/segmentation.md#resampling).
 /// A `target_faces` at or above the face count returns the mesh unchanged
 /// ([`Stop::Unchanged`]); an empty mesh too.
 ///
@@ -116,6 +120,7 @@ pub fn simplify_uniform(mesh: &TriMesh, target_faces: usize, opts: &UniformOptio
             mesh: mesh.clone(),
             stop: Stop::Unchanged,
             collapses: 0,
+            rounds: 0,
         };
     }
     let mut s = State::new(mesh, opts);
@@ -124,11 +129,16 @@ pub fn simplify_uniform(mesh: &TriMesh, target_faces: usize, opts: &UniformOptio
         mesh: s.output(),
         stop,
         collapses: s.collapses,
+        rounds: s.rounds,
     }
 }
 
-/// A heap entry: squared length (bits), ends (min, max), their versions.
-type Entry = Reverse<(u64, u32, u32, u32, u32)>;
+/// A heap entry: squared length (bits of a non-negative `f64`, which order
+/// as the numbers do) and the ends (min, max). An entry is current while
+/// both ends are alive and the edge still has that length: a collapse
+/// moves the surviving vertex, which changes the lengths of its edges (and
+/// re-pushes them), so stale entries are skipped without version stamps.
+type Entry = Reverse<(u64, u32, u32)>;
 
 struct State {
     pos: Vec<[f64; 3]>,
@@ -138,7 +148,6 @@ struct State {
     head: Vec<u32>,
     next: Vec<u32>,
     kind: Vec<u8>,
-    version: Vec<u32>,
     /// Quadrics (only with [`Placement::Quadric`]).
     quadric: Vec<[f64; 10]>,
     mark: Vec<u32>,
@@ -147,6 +156,7 @@ struct State {
     buf: Vec<usize>,
     faces: usize,
     collapses: usize,
+    rounds: usize,
     heap: BinaryHeap<Entry>,
     min_cos: f64,
     placement: Placement,
@@ -177,46 +187,55 @@ impl State {
             head,
             next,
             kind,
-            version: vec![0; n],
             quadric,
             mark: vec![0; n],
             stamp: 0,
             buf: Vec::new(),
             collapses: 0,
-            heap: BinaryHeap::with_capacity(edges.len()),
+            rounds: 0,
+            heap: BinaryHeap::new(),
             min_cos: opts.max_normal_turn_degrees.to_radians().cos(),
             placement: opts.placement,
         };
-        for (a, b) in edges {
-            s.push(a, b);
-        }
+        // Heapify the first entries at once (O(E)), not one push each.
+        let first: Vec<Entry> = edges
+            .into_iter()
+            .filter_map(|(a, b)| s.entry(a, b))
+            .collect();
+        s.heap = BinaryHeap::from(first);
         s
     }
 
-    fn push(&mut self, a: u32, b: u32) {
+    /// The heap entry of edge `{a, b}`, unless no collapse of it can be legal.
+    fn entry(&self, a: u32, b: u32) -> Option<Entry> {
         let (a, b) = (a.min(b), a.max(b));
         let (ka, kb) = (self.kind[a as usize], self.kind[b as usize]);
         if ka == LOCKED || kb == LOCKED || (ka == BORDER && kb == BORDER) {
-            return;
+            return None;
         }
         let l = dist2(self.pos[a as usize], self.pos[b as usize]);
-        let (va, vb) = (self.version[a as usize], self.version[b as usize]);
-        self.heap.push(Reverse((l.to_bits(), a, b, va, vb)));
+        Some(Reverse((l.to_bits(), a, b)))
+    }
+
+    fn push(&mut self, a: u32, b: u32) {
+        if let Some(e) = self.entry(a, b) {
+            self.heap.push(e);
+        }
     }
 
     fn run(&mut self, target: usize) -> Stop {
         let mut refused: Vec<(u32, u32)> = Vec::new();
         loop {
+            self.rounds += 1;
             let mut progress = false;
-            while let Some(Reverse((_, a, b, va, vb))) = self.heap.pop() {
+            while let Some(Reverse((l, a, b))) = self.heap.pop() {
                 if self.faces <= target {
                     return Stop::Target;
                 }
                 let (ai, bi) = (a as usize, b as usize);
                 if self.kind[ai] == DEAD
                     || self.kind[bi] == DEAD
-                    || self.version[ai] != va
-                    || self.version[bi] != vb
+                    || dist2(self.pos[ai], self.pos[bi]).to_bits() != l
                 {
                     continue;
                 }
@@ -387,7 +406,6 @@ impl State {
                 *q += x;
             }
         }
-        self.version[u as usize] += 1;
         self.collapses += 1;
         self.compact(u);
         let (s, _) = self.stamps();
