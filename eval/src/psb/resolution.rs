@@ -216,9 +216,17 @@ mod tests {
             .iter()
             .map(|v| analyse(&mesh, &v.options).face_labels(&mesh, v.options.domain))
             .collect();
-        let r = measure(&mesh, &ev, &humans, &vs, &original, Simplifier::Uniform).unwrap();
-        assert_eq!(r.faces[0], 4 * f);
-        assert!(r.faces[1] <= f / 4 + 8, "{}", r.faces[1]);
+        for coarse in [Simplifier::Meshopt, Simplifier::Uniform] {
+            let r = measure(&mesh, &ev, &humans, &vs, &original, coarse).unwrap();
+            assert_eq!(r.faces[0], 4 * f);
+            assert!(r.faces[1] <= f / 4 + 8, "{}", r.faces[1]);
+            check(&r, &original);
+        }
+        let md = resolution_md(&[], 1, Simplifier::Uniform);
+        assert!(md.contains("(`--coarse uniform`)"), "{md}");
+    }
+
+    fn check(r: &ResolutionRecord, original: &[Vec<u32>]) {
         for c in 0..2 {
             assert_eq!(r.scores[c].len(), 2);
             for k in 0..2 {
