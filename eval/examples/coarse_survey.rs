@@ -12,7 +12,8 @@
 //! Names: `uniform` ([`simplify_uniform`] with its defaults; `uniform:turn=45,quadric`
 //! sets the normal-turn limit and the quadric placement), `meshopt`
 //! (the plain [`simplify`]), `meshopt:FLAG+FLAG` with flags `lockborder`,
-//! `regularize`, `regularizelight`, `prune`, `permissive`, `none`.
+//! `regularize`, `regularizelight`, `prune`, `permissive`, `none`, and an
+//! optional relative error bound after `@` (`meshopt:lockborder@0.01`).
 
 use bfg_eval::psb::dataset::Dataset;
 use bfg_mesh::read::{read_mesh, ReadOptions};
@@ -22,14 +23,14 @@ use bfg_mesh::TriMesh;
 use meshopt::SimplifyOptions as O;
 use rayon::prelude::*;
 
-fn meshopt_with(mesh: &TriMesh, target: usize, flags: O) -> TriMesh {
+fn meshopt_with(mesh: &TriMesh, target: usize, flags: O, error: f32) -> TriMesh {
     let points: Vec<[f32; 3]> = mesh
         .positions()
         .iter()
         .map(|p| p.map(|c| c as f32))
         .collect();
     let indices: Vec<u32> = mesh.triangles().iter().flatten().copied().collect();
-    let out = meshopt::simplify_decoder(&indices, &points, 3 * target, f32::MAX, flags, None);
+    let out = meshopt::simplify_decoder(&indices, &points, 3 * target, error, flags, None);
     let mut map = vec![u32::MAX; mesh.vertex_count()];
     let mut positions = Vec::new();
     for &v in &out {
@@ -155,7 +156,11 @@ fn main() {
                 } else if name == "meshopt" {
                     simplify(m, target)
                 } else if let Some(f) = name.strip_prefix("meshopt:") {
-                    meshopt_with(m, target, parse_flags(f))
+                    let (f, err) = match f.split_once('@') {
+                        Some((f, e)) => (f, e.parse().expect("error bound")),
+                        None => (f, f32::MAX),
+                    };
+                    meshopt_with(m, target, parse_flags(f), err)
                 } else {
                     panic!("unknown simplifier {name}")
                 };
