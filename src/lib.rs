@@ -39,6 +39,7 @@ mod components;
 mod distill;
 mod graph;
 mod grouping;
+mod junction_regions;
 mod rng;
 mod seeding;
 mod segment;
@@ -54,7 +55,7 @@ pub use graph::{Csr, Geometry, Graph, GraphError, NONE};
 pub use rng::SplitMix64;
 pub use seeding::{auto_bfg, topo_bfg, Analysis, ComponentRun, SeedOptions, TipRule};
 pub use segment::{segment, PartKind, RefineOptions, SegmentMethod, Segmentation, WindowScale};
-pub use skeleton::{NodePosition, Skeleton, SkeletonOptions};
+pub use skeleton::{Bridge, NodePosition, Skeleton, SkeletonOptions};
 pub use union_find::UnionFind;
 
 /// The README's examples, compiled and run as doctests.

@@ -44,6 +44,20 @@ impl Default for SkeletonOptions {
     }
 }
 
+/// An extra skeleton node on a loop the BFG misses ([`Skeleton::with_bridges`]):
+/// placed at `position` with radius `radius`, joined to nodes `a` and `b`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Bridge {
+    /// One end (a node of the skeleton).
+    pub a: u32,
+    /// The other end (may equal `a`).
+    pub b: u32,
+    /// Where the new node goes.
+    pub position: [f64; 3],
+    /// Its radius (as [`Skeleton::radii`]).
+    pub radius: f64,
+}
+
 /// A curve-skeleton: nodes (one per front) with positions, kinds and radii,
 /// and edges (one per front edge).
 ///
@@ -165,6 +179,70 @@ impl Skeleton {
                 next[i as usize] = self.positions[i as usize];
             }
         }
+    }
+
+    /// This skeleton with one extra node per [`Bridge`]: a pipe node at the
+    /// bridge's position with edges to its two ends, so each bridge adds one
+    /// loop (`E − V + C` grows by one; a bridge whose ends are the same node
+    /// adds a double edge, still one loop). Bridges carry loops the BFG
+    /// cannot show (docs/algorithms.md#loops-and-genus); `bfg_mesh` finds
+    /// them from the mesh's faces. The new nodes are numbered after the
+    /// fronts, in the order given; existing nodes keep their positions and
+    /// kinds (a front's kind is the BFG's, not its degree here). Edges stay
+    /// sorted. Cost O(F + E + bridges).
+    ///
+    /// # Panics
+    /// When a bridge names a node that does not exist.
+    ///
+    /// ```
+    /// use bfg::{Bfg, Bridge, Csr, Skeleton, SkeletonOptions};
+    /// let g = Csr::from_edges(3, [(0, 1), (1, 2)]).unwrap();
+    /// let pos = vec![[0.0; 3], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]];
+    /// let s = Skeleton::new(&Bfg::new(&g, &[0]).unwrap(), &pos, &SkeletonOptions::default());
+    /// let b = Bridge { a: 0, b: 1, position: [0.5, 1.0, 0.0], radius: 0.1 };
+    /// let t = s.with_bridges(&[b]);
+    /// assert_eq!((t.node_count(), t.loops()), (4, 1));
+    /// assert_eq!(t.edges(), &[[0, 1], [0, 3], [1, 2], [1, 3]]);
+    /// ```
+    pub fn with_bridges(mut self, bridges: &[Bridge]) -> Skeleton {
+        let n = self.node_count();
+        for (k, br) in bridges.iter().enumerate() {
+            assert!(
+                (br.a as usize) < n && (br.b as usize) < n,
+                "with_bridges: bridge {k} names a missing node"
+            );
+            let id = (n + k) as u32;
+            self.positions.push(br.position);
+            self.radii.push(br.radius);
+            self.kinds.push(FrontKind::Pipe);
+            self.edges.push([br.a, id]);
+            self.edges.push([br.b, id]);
+        }
+        self.edges.sort_unstable();
+        let m = self.node_count();
+        let mut deg = vec![0usize; m];
+        for &[a, b] in &self.edges {
+            deg[a as usize] += 1;
+            deg[b as usize] += 1;
+        }
+        self.adj_offsets = Vec::with_capacity(m + 1);
+        self.adj_offsets.push(0);
+        for d in &deg {
+            let last = *self.adj_offsets.last().unwrap_or(&0);
+            self.adj_offsets.push(last + d);
+        }
+        let mut fill = self.adj_offsets[..m].to_vec();
+        self.adj = vec![0; self.adj_offsets[m]];
+        for &[a, b] in &self.edges {
+            self.adj[fill[a as usize]] = b;
+            fill[a as usize] += 1;
+            self.adj[fill[b as usize]] = a;
+            fill[b as usize] += 1;
+        }
+        for i in 0..m {
+            self.adj[self.adj_offsets[i]..self.adj_offsets[i + 1]].sort_unstable();
+        }
+        self
     }
 
     /// Number of nodes (the BFG's fronts). O(1).

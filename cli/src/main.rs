@@ -211,6 +211,12 @@ struct AnalysisArgs {
     /// Laplacian smoothing iterations of the skeleton.
     #[arg(long, default_value_t = 10)]
     smooth: u32,
+    /// Leave out the skeleton nodes that carry the loops the BFG misses
+    /// (handles spanned twice by the same pair of fronts; on the mesh
+    /// vertices only): the skeleton is then exactly the BFG's graph, as in
+    /// the dissertation. The segmentation is the same either way.
+    #[arg(long)]
+    no_loop_bridges: bool,
     /// Merge vertices with identical positions after reading (STL always is).
     #[arg(long)]
     weld: bool,
@@ -293,6 +299,7 @@ impl AnalysisArgs {
                 iterations: self.smooth,
                 ..SkeletonOptions::default()
             },
+            loop_bridges: !self.no_loop_bridges,
         }
     }
 

@@ -53,6 +53,12 @@ pub struct AnalyseOptions {
     pub segment: SegmentMethod,
     /// Skeleton placement and smoothing.
     pub skeleton: SkeletonOptions,
+    /// On the vertex domain, add a skeleton node for every loop the BFG
+    /// misses as parallel half-level curves ([`crate::bands::loop_bridges`],
+    /// docs/algorithms.md#loops-and-genus); default `true`, `false` in
+    /// [`AnalyseOptions::literal`]. Never changes the BFG or the
+    /// segmentation; ignored on a dual graph.
+    pub loop_bridges: bool,
 }
 
 /// The defaults are the settings that measured best on the Princeton
@@ -70,16 +76,19 @@ impl Default for AnalyseOptions {
             seeding: SeedOptions::default(),
             segment: SegmentMethod::refined(),
             skeleton: SkeletonOptions::default(),
+            loop_bridges: true,
         }
     }
 }
 
 impl AnalyseOptions {
     /// The dissertation's algorithm, literally: AutoBFG, core tips, literal
-    /// segmentation (docs/segmentation.md#literal-segmentation), on the mesh vertices.
+    /// segmentation (docs/segmentation.md#literal-segmentation), on the mesh vertices,
+    /// and a skeleton without loop bridges.
     pub fn literal() -> AnalyseOptions {
         AnalyseOptions {
             segment: SegmentMethod::Literal,
+            loop_bridges: false,
             ..AnalyseOptions::default()
         }
     }
@@ -140,7 +149,10 @@ pub fn analyse(mesh: &TriMesh, opts: &AnalyseOptions) -> MeshAnalysis {
         Method::Topo(seed) => topo_bfg(&graph, seed, &opts.seeding),
     };
     let segmentation = segment(&graph, &analysis.bfg, &opts.segment);
-    let skeleton = Skeleton::new(&analysis.bfg, &*positions, &opts.skeleton);
+    let mut skeleton = Skeleton::new(&analysis.bfg, &*positions, &opts.skeleton);
+    if opts.loop_bridges && opts.domain == Domain::Vertices {
+        skeleton = skeleton.with_bridges(&crate::bands::loop_bridges(mesh, &analysis.bfg));
+    }
     MeshAnalysis {
         analysis,
         segmentation,

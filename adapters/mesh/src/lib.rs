@@ -9,6 +9,7 @@
 #[cfg(feature = "align")]
 pub mod align;
 pub mod analyse;
+pub mod bands;
 pub mod dual;
 mod error;
 mod mesh;

@@ -13,7 +13,7 @@ use pyo3::types::PyDict;
 use crate::errors::bad_option;
 
 /// The keyword arguments of the analysis, in the CLI's spelling.
-pub const ANALYSIS_KEYS: [&str; 8] = [
+pub const ANALYSIS_KEYS: [&str; 9] = [
     "dual",
     "method",
     "seed",
@@ -22,6 +22,7 @@ pub const ANALYSIS_KEYS: [&str; 8] = [
     "absorb_junctions",
     "centroid",
     "smooth",
+    "loop_bridges",
 ];
 
 /// The keyword arguments of the alignment, in the CLI's spelling.
@@ -131,6 +132,7 @@ pub fn analyse_options(
         _ => NodePosition::Core,
     };
     let smooth: u32 = get(kwargs, "smooth")?.unwrap_or(10);
+    let loop_bridges: bool = get(kwargs, "loop_bridges")?.unwrap_or(true);
     if smooth > 100_000 {
         return Err(bad_option(format!(
             "smooth={smooth}: at most 100000 smoothing iterations"
@@ -152,6 +154,7 @@ pub fn analyse_options(
             iterations: smooth,
             ..SkeletonOptions::default()
         },
+        loop_bridges,
     })
 }
 

@@ -142,6 +142,7 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
                             SegmentMethod::Literal
                         },
                         skeleton: SkeletonOptions::default(),
+                        loop_bridges: true,
                     },
                 });
             }
@@ -159,6 +160,7 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
                 seeding: SeedOptions::default(),
                 segment: SegmentMethod::refined(),
                 skeleton: SkeletonOptions::default(),
+                loop_bridges: true,
             },
         });
     }
@@ -179,6 +181,7 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
                     seeding: SeedOptions::default(),
                     segment: group.segment,
                     skeleton: SkeletonOptions::default(),
+                    loop_bridges: true,
                 },
             });
         }

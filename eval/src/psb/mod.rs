@@ -304,13 +304,14 @@ pub fn run(
 fn headline(best: &str, sk: &SkeletonTables, wall_seconds: f64, out: &Path) -> String {
     let inside_all = sk.inside.last().expect("inside_table has an ALL row");
     let auto_all = sk.auto.last().expect("part_table has an ALL row");
-    let (known, positive, agree_auto, _, _) = sk.loops;
+    let l = sk.loops;
     format!(
         "\nbest AutoBFG variant: {best}\n\
          skeletons (AutoBFG, primal): {:.2}% of samples inside (dissertation {:.2}%), \
          {:.0} samples a mesh;\n  \
-         J±1 {:.0}% (diss. {:.0}%), C±1 {:.0}% (diss. {:.0}%), distill rounds {:.2} (diss. {:.2});\n  \
-         loops = genus on {agree_auto} of {known} meshes ({positive} of genus > 0)\n\
+         J±1 {:.0}% (diss. {:.0}%), C±1 {:.0}% (diss. {:.0}%), junction regions R±1 {:.0}%, \
+         distill rounds {:.2} (diss. {:.2});\n  \
+         loops = genus on {} of {} meshes ({} of genus > 0; the BFG without loop bridges {})\n\
          wall time {:.1} s; outputs in {}: segmentation.{{csv,md}}, topo_spread.csv, timing.csv, \
          charts/*.svg, seg/<method>/<N>.seg, skeleton.md, table6_1..3.csv, table4_1.csv, loops.csv\n",
         inside_all.pct_inside,
@@ -320,8 +321,13 @@ fn headline(best: &str, sk: &SkeletonTables, wall_seconds: f64, out: &Path) -> S
         dissertation_mean(|d| d.auto_j),
         auto_all.c_pm1,
         dissertation_mean(|d| d.auto_c),
+        auto_all.r_pm1,
         auto_all.rounds,
         dissertation_mean(|d| d.rounds),
+        l.agree_auto,
+        l.known,
+        l.positive,
+        l.agree_bfg,
         wall_seconds,
         out.display()
     )

@@ -248,6 +248,7 @@ fn is_skeleton_run(o: &AnalyseOptions, method: Method) -> bool {
         && o.domain == Domain::Vertices
         && o.seeding == d.seeding
         && o.skeleton == d.skeleton
+        && o.loop_bridges == d.loop_bridges
 }
 
 fn run_mesh(

@@ -14,7 +14,8 @@ use crate::psb::clock::CpuClock;
 /// The shape of one final distilled BFG and its skeleton.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct BfgCounts {
-    /// Fronts of the final BFG.
+    /// Fronts of the final BFG (junction fronts, caps and the rest below
+    /// count fronts, not regions).
     pub fronts: usize,
     /// Junction fronts.
     pub junctions: usize,
@@ -22,9 +23,21 @@ pub struct BfgCounts {
     pub caps: usize,
     /// `distill_rounds` of the final BFG.
     pub distill_rounds: u32,
-    /// Skeleton loops `E − V + C`.
+    /// Skeleton loops `E − V + C` (with the analysis's loop bridges,
+    /// docs/algorithms.md#loops-and-genus).
     pub loops: usize,
+    /// The BFG's own loops (`Bfg::loops`, no bridges: the literal figure).
+    pub bfg_loops: usize,
+    /// Junction regions of the skeleton at [`REGION_FACTOR`]
+    /// (`Skeleton::junction_regions`, docs/skeleton.md#junction-regions).
+    pub junction_regions: usize,
 }
+
+/// The factor of `Skeleton::junction_regions` the tables use: 1, "the
+/// other junction's node lies inside this junction's tube radius" (decision
+/// D52; fixed by that reading, not tuned: docs/skeleton.md#junction-regions
+/// has the figures for other factors on both halves of the benchmark).
+pub const REGION_FACTOR: f64 = 1.0;
 
 impl BfgCounts {
     /// The counts of an analysis: fronts, `kind_counts()` (lone, cap, pipe,
@@ -45,6 +58,8 @@ impl BfgCounts {
             caps: k[1],
             distill_rounds: a.analysis.distill_rounds,
             loops: a.skeleton.loops(),
+            bfg_loops: a.analysis.bfg.loops(),
+            junction_regions: a.skeleton.junction_regions(REGION_FACTOR).0,
         }
     }
 }

@@ -44,6 +44,11 @@ pub struct PartRow {
     pub j_pm1: f64,
     /// Percentage of meshes whose cap count is within 1 of `avg_c`.
     pub c_pm1: f64,
+    /// Mean junction regions (docs/skeleton.md#junction-regions).
+    pub avg_r: f64,
+    /// Percentage of meshes whose junction-region count is within 1 of
+    /// `avg_r`.
+    pub r_pm1: f64,
     /// Mean `distill_rounds` (Table 4.1).
     pub rounds: f64,
 }
@@ -97,14 +102,15 @@ pub fn inside_table(per_mesh: &[(&str, (usize, usize))]) -> Vec<InsideRow> {
 /// Tables 6.2 / 6.3 / 4.1 from per-mesh `(class, counts)`: a row per class
 /// (sorted by name) and an `ALL` row, the mean of the class rows (the
 /// benchmark's rule, [`Aggregation::BENCHMARK`]). `J±1` counts a mesh when
-/// `|junctions − avg_j| ≤ 1` with the unrounded class mean; `C±1` likewise.
+/// `|junctions − avg_j| ≤ 1` with the unrounded class mean; `C±1` and
+/// `R±1` (junction regions) likewise.
 /// Cost O(m log m) for `m` meshes.
 ///
 /// [`Aggregation::BENCHMARK`]: crate::aggregation::Aggregation::BENCHMARK
 ///
 /// ```
 /// use bfg_eval::psb::{skeleton_measures::BfgCounts, skeleton_tables::part_table};
-/// let c = |junctions, caps| BfgCounts { fronts: 10, junctions, caps, distill_rounds: 2, loops: 0 };
+/// let c = |junctions, caps| BfgCounts { fronts: 10, junctions, caps, distill_rounds: 2, loops: 0, ..Default::default() };
 /// // Junctions 0, 1, 5: mean 2, only the 1 is within 1 of it.
 /// let t = part_table(&[("A", c(0, 2)), ("A", c(1, 2)), ("A", c(5, 2))]);
 /// assert_eq!(t[0].avg_j, 2.0);
@@ -117,6 +123,7 @@ pub fn part_table(per_mesh: &[(&str, BfgCounts)]) -> Vec<PartRow> {
         .map(|(class, v)| {
             let avg_j = mean(v.iter().map(|c| c.junctions as f64));
             let avg_c = mean(v.iter().map(|c| c.caps as f64));
+            let avg_r = mean(v.iter().map(|c| c.junction_regions as f64));
             let within = |avg: f64, f: fn(&BfgCounts) -> usize| {
                 100.0
                     * v.iter()
@@ -132,6 +139,8 @@ pub fn part_table(per_mesh: &[(&str, BfgCounts)]) -> Vec<PartRow> {
                 avg_c,
                 j_pm1: within(avg_j, |c| c.junctions),
                 c_pm1: within(avg_c, |c| c.caps),
+                avg_r,
+                r_pm1: within(avg_r, |c| c.junction_regions),
                 rounds: mean(v.iter().map(|c| c.distill_rounds as f64)),
             }
         })
@@ -145,6 +154,8 @@ pub fn part_table(per_mesh: &[(&str, BfgCounts)]) -> Vec<PartRow> {
         avg_c: all(|r| r.avg_c),
         j_pm1: all(|r| r.j_pm1),
         c_pm1: all(|r| r.c_pm1),
+        avg_r: all(|r| r.avg_r),
+        r_pm1: all(|r| r.r_pm1),
         rounds: all(|r| r.rounds),
     };
     rows.push(total);
@@ -202,7 +213,20 @@ impl SkeletonTables {
                 .filter_map(|r| r.skeleton.topo.map(|t| (r.skeleton.genus, t.loops)))
                 .collect::<Vec<_>>(),
         );
-        let loops = (known, positive, agree_auto, agree_topo, topo_n);
+        let (_, _, agree_bfg) = loops_agreement(
+            &results
+                .iter()
+                .map(|r| (r.skeleton.genus, r.skeleton.auto.bfg_loops))
+                .collect::<Vec<_>>(),
+        );
+        let loops = LoopsSummary {
+            known,
+            positive,
+            agree_auto,
+            agree_bfg,
+            agree_topo,
+            topo_n,
+        };
         SkeletonTables {
             inside,
             auto,
@@ -259,9 +283,23 @@ pub fn pearson(a: &[f64], b: &[f64]) -> f64 {
     sab / (saa * sbb).sqrt()
 }
 
-/// The loops-vs-genus figures: `(meshes with known genus, of which genus > 0,
-/// AutoBFG agreements, TopoBFG agreements, TopoBFG meshes)`.
-pub type LoopsSummary = (usize, usize, usize, usize, usize);
+/// The loops-vs-genus figures of a run.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct LoopsSummary {
+    /// Meshes with a known genus.
+    pub known: usize,
+    /// Of which genus > 0.
+    pub positive: usize,
+    /// AutoBFG skeletons (with loop bridges) whose loops equal the genus.
+    pub agree_auto: usize,
+    /// AutoBFG BFGs (no bridges, the literal figure) whose loops equal the
+    /// genus.
+    pub agree_bfg: usize,
+    /// TopoBFG seed-0 skeletons whose loops equal the genus.
+    pub agree_topo: usize,
+    /// Meshes with a known genus and a TopoBFG run.
+    pub topo_n: usize,
+}
 
 #[cfg(test)]
 mod tests {
@@ -275,6 +313,8 @@ mod tests {
             caps,
             distill_rounds: r,
             loops: 0,
+            bfg_loops: 0,
+            junction_regions: junctions.min(1),
         };
         let t = part_table(&[("B", c(2, 3, 1)), ("A", c(0, 0, 3)), ("A", c(4, 0, 1))]);
         assert_eq!(t.len(), 3);

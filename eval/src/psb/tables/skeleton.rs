@@ -47,24 +47,25 @@ fn reference(class: &str, f: fn(&Dissertation) -> f64) -> Option<f64> {
 }
 
 /// `table6_2.csv` (`topo = false`) or `table6_3.csv` (`topo = true`):
-/// `class,meshes,Avg_F,Avg_J,Avg_C,J_pm1,C_pm1,dissertation_J_pm1,dissertation_C_pm1`
-/// (percentages).
+/// `class,meshes,Avg_F,Avg_J,Avg_C,J_pm1,C_pm1,dissertation_J_pm1,dissertation_C_pm1,Avg_R,R_pm1`
+/// (percentages; `R` = junction regions, docs/skeleton.md#junction-regions,
+/// last so that the dissertation's columns keep their places).
 ///
 /// ```
 /// use bfg_eval::psb::{skeleton_measures::BfgCounts, skeleton_tables::part_table};
-/// let c = BfgCounts { fronts: 7, junctions: 1, caps: 2, distill_rounds: 1, loops: 0 };
+/// let c = BfgCounts { fronts: 7, junctions: 1, caps: 2, distill_rounds: 1, loops: 0, ..Default::default() };
 /// let csv = bfg_eval::psb::tables::parts_csv(&part_table(&[("Cup", c)]), false);
-/// assert_eq!(csv.lines().nth(1), Some("Cup,1,7.000,1.000,2.000,100.0,100.0,90,100"));
+/// assert_eq!(csv.lines().nth(1), Some("Cup,1,7.000,1.000,2.000,100.0,100.0,90,100,0.000,100.0"));
 /// ```
 pub fn parts_csv(rows: &[PartRow], topo: bool) -> String {
     let mut s = String::from(
-        "class,meshes,Avg_F,Avg_J,Avg_C,J_pm1,C_pm1,dissertation_J_pm1,dissertation_C_pm1\n",
+        "class,meshes,Avg_F,Avg_J,Avg_C,J_pm1,C_pm1,dissertation_J_pm1,dissertation_C_pm1,Avg_R,R_pm1\n",
     );
     for r in rows {
         let (dj, dc) = dissertation_parts(&r.class, topo);
         let _ = writeln!(
             s,
-            "{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{}",
             r.class,
             r.meshes,
             num(r.avg_f, 3),
@@ -73,7 +74,9 @@ pub fn parts_csv(rows: &[PartRow], topo: bool) -> String {
             num(r.j_pm1, 1),
             num(r.c_pm1, 1),
             opt(dj, 0, ""),
-            opt(dc, 0, "")
+            opt(dc, 0, ""),
+            num(r.avg_r, 3),
+            num(r.r_pm1, 1)
         );
     }
     s
@@ -112,23 +115,24 @@ pub fn table4_1_csv(rows: &[PartRow]) -> String {
     s
 }
 
-/// `loops.csv`: per mesh `id,class,genus,auto_loops,topo_loops,agree`
-/// (`agree` compares the AutoBFG loops with the genus; empty genus when
-/// unknown).
+/// `loops.csv`: per mesh `id,class,genus,auto_loops,topo_loops,agree,bfg_loops`
+/// (`agree` compares the AutoBFG skeleton's loops with the genus; empty
+/// genus when unknown; `bfg_loops` the AutoBFG BFG's own, without bridges).
 pub fn loops_csv(results: &[MeshResult]) -> String {
-    let mut s = String::from("id,class,genus,auto_loops,topo_loops,agree\n");
+    let mut s = String::from("id,class,genus,auto_loops,topo_loops,agree,bfg_loops\n");
     for r in results {
         let k = &r.skeleton;
         let _ = writeln!(
             s,
-            "{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{}",
             r.id,
             r.class,
             k.genus.map_or(String::new(), |g| g.to_string()),
             k.auto.loops,
             k.topo.map_or(String::new(), |t| t.loops.to_string()),
             k.genus
-                .map_or(String::new(), |g| (g as usize == k.auto.loops).to_string())
+                .map_or(String::new(), |g| (g as usize == k.auto.loops).to_string()),
+            k.auto.bfg_loops
         );
     }
     s
@@ -203,8 +207,10 @@ pub fn skeleton_md(
     ] {
         let _ = writeln!(
             s,
-            "## {title}\n\nJ±1 (C±1): % of the class's meshes whose junction (cap) count is \
-             within 1 of the class mean (unrounded).\n"
+            "## {title}\n\nJ±1 (C±1): % of the class's meshes whose junction-front (cap) count is \
+             within 1 of the class mean (unrounded), the dissertation's measure. R±1: the same \
+             for junction regions (junction fronts within one another's tube radius counted \
+             once; docs/skeleton.md#junction-regions).\n"
         );
         let body: Vec<Vec<String>> = rows
             .iter()
@@ -220,12 +226,15 @@ pub fn skeleton_md(
                     opt(dj, 0, ""),
                     num(r.c_pm1, 0),
                     opt(dc, 0, ""),
+                    num(r.avg_r, 2),
+                    num(r.r_pm1, 0),
                 ]
             })
             .collect();
         s.push_str(&markdown_table(
             &[
                 "class", "meshes", "Avg_F", "Avg_J", "Avg_C", "J±1 %", "diss.", "C±1 %", "diss.",
+                "Avg_R", "R±1 %",
             ],
             &body,
         ));
@@ -249,14 +258,23 @@ pub fn skeleton_md(
         correlation_line(auto.iter().map(|r| (r.class.as_str(), r.rounds)), |d| d
             .rounds)
     );
-    let (known, positive, agree_auto, agree_topo, topo_n) = loops;
+    let LoopsSummary {
+        known,
+        positive,
+        agree_auto,
+        agree_bfg,
+        agree_topo,
+        topo_n,
+    } = loops;
     let _ = writeln!(
         s,
         "## Skeleton loops vs surface genus\n\n\
          {known} meshes with a known genus, {positive} of genus > 0. Loops = genus: \
-         AutoBFG {agree_auto} of {known} ({}%), TopoBFG seed 0 {agree_topo} of {topo_n} ({}%). \
-         Per mesh in loops.csv.",
+         AutoBFG skeleton (with loop bridges) {agree_auto} of {known} ({}%), the BFG itself \
+         (no bridges, literal) {agree_bfg} of {known} ({}%), TopoBFG seed 0 skeleton \
+         {agree_topo} of {topo_n} ({}%). Per mesh in loops.csv.",
         num(pct(agree_auto, known), 1),
+        num(pct(agree_bfg, known), 1),
         num(pct(agree_topo, topo_n), 1),
     );
     s
@@ -298,16 +316,27 @@ mod tests {
             caps: 2,
             distill_rounds: 2,
             loops: 1,
+            bfg_loops: 1,
+            junction_regions: 0,
         };
         let p = part_table(&[("Teddy", c)]);
         assert_eq!(table4_1_csv(&p).lines().nth(1), Some("Teddy,1,2.000,1.90"));
         assert_eq!(
             parts_csv(&p, true).lines().nth(1),
-            Some("Teddy,1,3.000,0.000,2.000,100.0,100.0,55,40")
+            Some("Teddy,1,3.000,0.000,2.000,100.0,100.0,55,40,0.000,100.0")
         );
-        let md = skeleton_md(&t, &p, &p, (1, 1, 0, 1, 1));
+        let summary = LoopsSummary {
+            known: 1,
+            positive: 1,
+            agree_auto: 0,
+            agree_bfg: 0,
+            agree_topo: 1,
+            topo_n: 1,
+        };
+        let md = skeleton_md(&t, &p, &p, summary);
         assert!(md.contains("| Cup | 1 | 100.0 | 40.00 | 39.58 |"));
-        assert!(md.contains("AutoBFG 0 of 1 (0.0%), TopoBFG seed 0 1 of 1 (100.0%)"));
+        assert!(md.contains("(with loop bridges) 0 of 1 (0.0%)"));
+        assert!(md.contains("TopoBFG seed 0 skeleton 1 of 1 (100.0%)"));
         assert_eq!(pct(59, 380), 100.0 * 59.0 / 380.0);
         assert!(pct(1, 0).is_nan());
     }
