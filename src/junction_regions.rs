@@ -23,8 +23,8 @@ impl Skeleton {
     /// several fronts because the branches leave at slightly different
     /// distances. Lengths and radii are both in the mesh's units, so the
     /// grouping does not depend on how finely the surface is meshed (unlike a
-    /// rule counting fronts). `factor ≤ 0` (or NaN) groups only junctions at
-    /// distance 0. A chain that returns to the junction it left (a loop) is
+    /// rule counting fronts). `factor ≤ 0` groups only junctions at distance
+    /// 0, NaN none, and `f64::INFINITY` every pair joined by such a chain. A chain that returns to the junction it left (a loop) is
     /// not a join.
     ///
     /// Cost: O(F + E): every chain is walked once from each end.
@@ -60,7 +60,12 @@ impl Skeleton {
                         break;
                     }
                 }
-                if cur != j && is_j(cur) && len <= factor * radii[j].max(radii[cur]) {
+                let limit = if factor == f64::INFINITY {
+                    f64::INFINITY
+                } else {
+                    factor * radii[j].max(radii[cur])
+                };
+                if cur != j && is_j(cur) && len <= limit {
                     uf.union(j, cur);
                 }
             }

@@ -219,3 +219,30 @@ fn psb_one_mesh_of_every_class() {
     // docs/algorithms.md#loops-and-genus: loops = genus on 374 of the 380 benchmark meshes.
     assert!(agree >= 17, "skeleton loops = genus on only {agree} of 19");
 }
+
+/// The six benchmark meshes whose AutoBFG loses a genus-1 handle
+/// (docs/algorithms.md#loops-and-genus): the faces account for every lost
+/// loop, and the four with parallel curves get it back as a loop bridge.
+#[test]
+fn psb_lost_handles_are_found_through_the_faces() {
+    let Some(dir) = bfg_eval::data::psb_or_skip("psb_lost_handles_are_found_through_the_faces")
+    else {
+        return;
+    };
+    use bfg_mesh::analyse::{analyse, AnalyseOptions};
+    for (id, parallel) in [(5, 0), (49, 1), (93, 1), (121, 1), (133, 0), (163, 1)] {
+        let mesh =
+            bfg_mesh::read_mesh(&dir.join(format!("off/{id}.off")), &Default::default()).unwrap();
+        assert_eq!(bfg_mesh::report(&mesh).genus_total(), Some(1), "mesh {id}");
+        let a = analyse(&mesh, &AnalyseOptions::default());
+        let b = &a.analysis.bfg;
+        let k = bfg_mesh::bands::bands(&mesh, b.levels());
+        assert_eq!(b.loops(), 0, "mesh {id}");
+        assert_eq!(
+            (k.parallel, k.band_genus),
+            (parallel, 1 - parallel),
+            "mesh {id}"
+        );
+        assert_eq!(a.skeleton.loops(), parallel, "mesh {id}");
+    }
+}

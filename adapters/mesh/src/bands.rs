@@ -325,6 +325,63 @@ mod tests {
     use super::*;
     use crate::shapes;
 
+    /// On every coarse torus (3–13 rings of 3–8 vertices), from two seeds,
+    /// the BFG's loops plus the lost ones are the genus, 1: the theorem of
+    /// the module doc, on meshes where the BFG loses the loop either way.
+    #[test]
+    fn lost_loops_complete_the_genus_on_coarse_tori() {
+        let (mut parallel, mut band) = (0, 0);
+        for major in 3..14 {
+            for minor in 3..9 {
+                let t = shapes::torus(major, minor, 2.0, 0.3);
+                for seed in [0usize, 1] {
+                    let b = bfg::Bfg::new(&t.graph(), &[seed]).unwrap();
+                    let k = bands(&t, b.levels());
+                    assert_eq!(b.loops() + k.lost_loops(), 1, "torus {major}×{minor}");
+                    assert_eq!(k.pairs, b.edges().len());
+                    assert_eq!(k.fronts, b.front_count());
+                    parallel += k.parallel;
+                    band += k.band_genus;
+                }
+            }
+        }
+        // Both kinds of loss occur among them.
+        assert!(parallel > 0 && band > 0);
+        let d = shapes::double_torus(3000);
+        let b = bfg::Bfg::new(&d.graph(), &[0]).unwrap();
+        assert_eq!(b.loops() + bands(&d, b.levels()).lost_loops(), 2);
+    }
+
+    /// A torus of 4 rings of 6 vertices: going round the ring takes 4 BFS
+    /// steps, thinner than the waves from vertex 0 need to split and meet
+    /// again, so one pair of fronts is joined by two curves, one on each
+    /// side of the hole (4 fronts, 3 pairs, 4 curves). The BFG has no loop;
+    /// one bridge gives it back.
+    #[test]
+    fn a_thin_torus_gets_its_loop_back_by_a_bridge() {
+        let t = shapes::torus(4, 6, 2.0, 0.3);
+        let b = bfg::Bfg::new(&t.graph(), &[0]).unwrap();
+        let k = bands(&t, b.levels());
+        assert_eq!((k.fronts, k.pairs, k.curves), (4, 3, 4));
+        assert_eq!((k.parallel, k.band_genus, b.loops()), (1, 0, 0));
+        let br = loop_bridges(&t, &b);
+        assert_eq!(br.len(), 1);
+        assert!(br[0].a != br[0].b && br[0].radius > 0.0);
+        let s = bfg::Skeleton::new(&b, t.positions(), &Default::default());
+        let s = s.with_bridges(&br);
+        assert_eq!((s.node_count(), s.loops()), (5, 1));
+        // The analysis adds it by default and not in the literal options.
+        use crate::analyse::{analyse, AnalyseOptions};
+        let a = analyse(&t, &AnalyseOptions::default());
+        let l = analyse(&t, &AnalyseOptions::literal());
+        assert_eq!(a.analysis.bfg, l.analysis.bfg);
+        assert_eq!(
+            a.skeleton.loops(),
+            a.analysis.bfg.loops() + loop_bridges(&t, &a.analysis.bfg).len()
+        );
+        assert_eq!(l.skeleton.loops(), l.analysis.bfg.loops());
+    }
+
     #[test]
     fn genus_zero_shapes_lose_nothing() {
         let s = shapes::icosphere(2);

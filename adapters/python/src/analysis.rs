@@ -207,7 +207,8 @@ impl Analysis {
 }
 
 /// A BFG curve-skeleton: one node per front of the final BFG, placed at the
-/// front's centroid and smoothed, with edges between adjacent fronts.
+/// front's centroid and smoothed, with edges between adjacent fronts, plus
+/// one node per loop bridge (`loop_bridges`, docs/skeleton.md#loop-bridges).
 #[pyclass(frozen, module = "bfg")]
 pub struct Skeleton {
     result: Arc<MeshAnalysis>,

@@ -57,6 +57,7 @@ class _AnalysisOptions(TypedDict, total=False):
     absorb_junctions: bool
     centroid: _Centroid
     smooth: int
+    loop_bridges: bool
 
 class _AlignOptions(TypedDict, total=False):
     """The flags of ``bfg align`` as keywords (besides ``refine``)."""
