@@ -2,6 +2,7 @@
 //! ripgrep does).
 
 mod invariants;
+mod junction_regions;
 mod mesh;
 mod props;
 mod reference;
