@@ -95,10 +95,13 @@ impl Csr {
     /// pairs are dropped.
     ///
     /// # Errors
-    /// [`GraphError::VertexOutOfRange`] for an endpoint `>= n`, and
-    /// [`GraphError::TooManyVertices`] when `n >= u32::MAX`.
+    /// [`GraphError::VertexOutOfRange`] for an endpoint `>= n` (the first
+    /// such edge), and [`GraphError::TooManyVertices`] when `n >= u32::MAX`.
     ///
-    /// Cost: O(n + m) time (two counting passes), O(n + m) memory.
+    /// Cost: O(n + m) time (two passes over `edges`, counting sorts, no
+    /// comparison sort); memory at peak `16 (n + 1) + 8 m` bytes for `m`
+    /// edges given with `u32`-sized counts (fewer than `u32::MAX` edges),
+    /// the result `8 (n + 1) + 4 · 2E` bytes (docs/robustness.md#memory).
     ///
     /// ```
     /// let g = bfg::Csr::from_edges(3, [(0, 1), (1, 2), (2, 1), (2, 2)]).unwrap();
@@ -112,27 +115,20 @@ impl Csr {
         if n >= NONE as usize {
             return Err(GraphError::TooManyVertices(n));
         }
-        let mut degree = vec![0usize; n + 1];
-        for (u, v) in edges.clone() {
-            if u >= n || v >= n {
-                return Err(GraphError::VertexOutOfRange {
-                    vertex: u.max(v),
-                    vertex_count: n,
-                });
-            }
-            if u != v {
-                degree[u] += 1;
-                degree[v] += 1;
-            }
-        }
-        Ok(Self::fill(n, degree, |emit| {
-            for (u, v) in edges {
+        Self::from_pairs(n, |emit| {
+            for (u, v) in edges.clone() {
+                if u >= n || v >= n {
+                    return Err(GraphError::VertexOutOfRange {
+                        vertex: u.max(v),
+                        vertex_count: n,
+                    });
+                }
                 if u != v {
                     emit(u, v);
-                    emit(v, u);
                 }
             }
-        }))
+            Ok(())
+        })
     }
 
     /// Converts any [`Graph`] to CSR, symmetrising its adjacency (an arc
@@ -141,7 +137,8 @@ impl Csr {
     ///
     /// A graph that already is a [`Csr`] ([`Graph::as_csr`]) is cloned.
     ///
-    /// Cost: O(V + E) time, calling `neighbors` twice per vertex.
+    /// Cost: O(V + E) time, calling `neighbors` twice per vertex; memory as
+    /// [`Csr::from_edges`] with `m` the number of arcs.
     ///
     /// # Panics
     /// When `vertex_count() >= u32::MAX`.
@@ -166,77 +163,142 @@ impl Csr {
         }
         let n = g.vertex_count();
         assert!(n < NONE as usize, "bfg: at most u32::MAX - 1 vertices");
-        let mut degree = vec![0usize; n + 1];
-        for u in 0..n {
-            for v in g.neighbors(u) {
-                if v < n && v != u {
-                    degree[u] += 1;
-                    degree[v] += 1;
-                }
-            }
-        }
-        Self::fill(n, degree, |emit| {
+        let built = Self::from_pairs(n, |emit| {
             for u in 0..n {
                 for v in g.neighbors(u) {
                     if v < n && v != u {
                         emit(u, v);
-                        emit(v, u);
                     }
                 }
             }
-        })
+            Ok(())
+        });
+        built.expect("the pairs are filtered, so none is out of range")
     }
 
-    /// Counting-sort fill from per-vertex upper-bound degrees. `arcs` emits
-    /// every arc in both directions, so the lists filled by source are also
-    /// the transpose; scattering them once more, source by source in
-    /// increasing order, writes every list sorted, and duplicates (now
-    /// adjacent) are dropped on the way. Two linear passes, no comparison
-    /// sort: O(V + E).
-    fn fill(n: usize, degree: Vec<usize>, arcs: impl FnOnce(&mut dyn FnMut(usize, usize))) -> Csr {
-        let mut offsets = degree;
-        let mut sum = 0;
-        for d in offsets.iter_mut() {
-            let x = *d;
-            *d = sum;
-            sum += x;
+    /// The CSR of the undirected pairs `pairs` emits (each call must emit
+    /// the same pairs, `u != v`, both `< n`; it may fail, on the first call
+    /// only, with the error returned). Counts are `u32` when there are
+    /// fewer than `u32::MAX` pairs (always, below ~700M mesh vertices),
+    /// else `usize`, counted again.
+    fn from_pairs(
+        n: usize,
+        pairs: impl Fn(&mut dyn FnMut(usize, usize)) -> Result<(), GraphError>,
+    ) -> Result<Csr, GraphError> {
+        let mut up = vec![0u32; n + 1];
+        let mut down = vec![0u32; n + 1];
+        let mut total = 0usize;
+        pairs(&mut |a, b| {
+            let (lo, hi) = if a < b { (a, b) } else { (b, a) };
+            up[lo] = up[lo].wrapping_add(1);
+            down[hi] = down[hi].wrapping_add(1);
+            total += 1;
+        })?;
+        if total < u32::MAX as usize {
+            return Ok(Self::fill(n, up, down, &pairs));
         }
-        let mut cursor = offsets.clone();
-        let mut raw = vec![0u32; sum];
-        arcs(&mut |u, v| {
-            raw[cursor[u]] = v as u32;
-            cursor[u] += 1;
-        });
-        // raw[v] lists the u of every arc u → v (symmetry): scatter v into
-        // row u in increasing v, skipping a repeat of the row's last entry.
-        cursor[..n].copy_from_slice(&offsets[..n]);
-        let mut sorted = vec![0u32; sum];
-        for v in 0..n {
-            for &u in &raw[offsets[v]..offsets[v + 1]] {
-                let u = u as usize;
-                let c = cursor[u];
-                if c == offsets[u] || sorted[c - 1] != v as u32 {
-                    sorted[c] = v as u32;
-                    cursor[u] = c + 1;
+        drop((up, down));
+        let mut up = vec![0usize; n + 1];
+        let mut down = vec![0usize; n + 1];
+        pairs(&mut |a, b| {
+            up[a.min(b)] += 1;
+            down[a.max(b)] += 1;
+        })?;
+        Ok(Self::fill(n, up, down, &pairs))
+    }
+
+    /// Counting-sort fill from the number of pairs at each vertex as the
+    /// smaller end (`up`) and as the larger (`down`), `n + 1` entries, the
+    /// last 0. Rows of higher ends are filled by the smaller end, in the
+    /// pairs' order; scattering them, smaller end by smaller end in
+    /// increasing order, writes every vertex's *lower* neighbours sorted,
+    /// repeats adjacent and dropped on the way. The full rows, lower
+    /// neighbours then higher ones, are then written back to front from
+    /// those lower lists. Linear passes only, no comparison sort:
+    /// O(V + E). Memory: each pair is stored twice at most at once, as
+    /// `u32` (`4 m` bytes each), plus three `I` arrays of `n + 1`.
+    fn fill<I: Idx>(
+        n: usize,
+        up: Vec<I>,
+        down: Vec<I>,
+        pairs: &impl Fn(&mut dyn FnMut(usize, usize)) -> Result<(), GraphError>,
+    ) -> Csr {
+        // Higher ends by smaller end; afterwards `up_end[lo]` is the end of
+        // row `lo` (and the start of row `lo + 1`).
+        let mut up_end = up;
+        let total = exclusive_prefix_sum(&mut up_end);
+        let mut higher = vec![0u32; total];
+        pairs(&mut |a, b| {
+            let (lo, hi) = if a < b { (a, b) } else { (b, a) };
+            let c = up_end[lo].get();
+            higher[c] = hi as u32;
+            up_end[lo] = I::of(c + 1);
+        })
+        .expect("the pairs were checked when counted");
+        // Lower ends by larger end, sorted, without repeats.
+        let mut low_start = down;
+        exclusive_prefix_sum(&mut low_start);
+        let mut low_end = low_start.clone();
+        let mut lower = vec![0u32; total];
+        let mut from = 0;
+        for lo in 0..n {
+            let to = up_end[lo].get();
+            for &hi in &higher[from..to] {
+                let hi = hi as usize;
+                let c = low_end[hi].get();
+                if c == low_start[hi].get() || lower[c - 1] != lo as u32 {
+                    lower[c] = lo as u32;
+                    low_end[hi] = I::of(c + 1);
                 }
             }
+            from = to;
         }
-        drop(raw);
-        // Compact the rows (duplicates left gaps).
+        drop(higher);
+        drop(up_end);
+        // Compact the lower lists (repeats left gaps).
         let mut write = 0;
-        for u in 0..n {
-            let (start, end) = (offsets[u], cursor[u]);
-            offsets[u] = write;
-            sorted.copy_within(start..end, write);
+        for v in 0..n {
+            let (start, end) = (low_start[v].get(), low_end[v].get());
+            low_start[v] = I::of(write);
+            lower.copy_within(start..end, write);
             write += end - start;
         }
-        offsets[n] = write;
-        sorted.truncate(write);
-        sorted.shrink_to_fit();
-        Csr {
-            offsets,
-            targets: sorted,
+        low_start[n] = I::of(write);
+        drop(low_end);
+        lower.truncate(write);
+        lower.shrink_to_fit();
+        let low = |v: usize| &lower[low_start[v].get()..low_start[v + 1].get()];
+        // Row v: its lower list, then the w > v whose lower list holds v.
+        // `offsets[v]` starts at the end of row v and is decremented as the
+        // row is written back to front, ending at its start.
+        let mut offsets = vec![0usize; n + 1];
+        for v in 0..n {
+            offsets[v] += low(v).len();
+            for &u in low(v) {
+                offsets[u as usize] += 1;
+            }
         }
+        let mut sum = 0;
+        for d in offsets[..n].iter_mut() {
+            sum += *d;
+            *d = sum;
+        }
+        offsets[n] = sum;
+        let mut targets = vec![0u32; sum];
+        for w in (0..n).rev() {
+            for &u in low(w) {
+                let u = u as usize;
+                offsets[u] -= 1;
+                targets[offsets[u]] = w as u32;
+            }
+        }
+        for v in 0..n {
+            for &u in low(v).iter().rev() {
+                offsets[v] -= 1;
+                targets[offsets[v]] = u;
+            }
+        }
+        Csr { offsets, targets }
     }
 
     /// Number of vertices. O(1).
@@ -299,6 +361,46 @@ impl Csr {
     pub fn heap_bytes(&self) -> usize {
         self.offsets.capacity() * std::mem::size_of::<usize>() + self.targets.capacity() * 4
     }
+}
+
+/// The index type of [`Csr::fill`]'s working arrays: `u32` while the counts
+/// fit (half the memory), `usize` beyond.
+trait Idx: Copy {
+    fn get(self) -> usize;
+    fn of(x: usize) -> Self;
+}
+
+impl Idx for u32 {
+    #[inline]
+    fn get(self) -> usize {
+        self as usize
+    }
+    #[inline]
+    fn of(x: usize) -> Self {
+        x as u32
+    }
+}
+
+impl Idx for usize {
+    #[inline]
+    fn get(self) -> usize {
+        self
+    }
+    #[inline]
+    fn of(x: usize) -> Self {
+        x
+    }
+}
+
+/// Replaces counts by the sum of the counts before them; returns the total.
+fn exclusive_prefix_sum<I: Idx>(counts: &mut [I]) -> usize {
+    let mut sum = 0;
+    for d in counts.iter_mut() {
+        let x = d.get();
+        *d = I::of(sum);
+        sum += x;
+    }
+    sum
 }
 
 impl Graph for Csr {

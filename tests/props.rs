@@ -108,8 +108,40 @@ fn check_isomorphism(
     Ok(())
 }
 
+/// A `Graph` that is not a `Csr` (so `Csr::from_graph` converts it), with
+/// arcs in one direction only, a self-loop per vertex and an id out of range.
+struct OneWay(usize, Vec<Vec<usize>>);
+
+impl bfg::Graph for OneWay {
+    fn vertex_count(&self) -> usize {
+        self.0
+    }
+    fn neighbors(&self, v: usize) -> impl Iterator<Item = usize> + '_ {
+        self.1[v].iter().copied().chain([v, self.0 + 3])
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(300))]
+
+    /// `Csr::from_edges` and `Csr::from_graph` give every vertex its
+    /// distinct neighbours, sorted, as the naive `BTreeSet` adjacency does.
+    #[test]
+    fn csr_matches_the_naive_adjacency((n, e, _s) in graph_and_seeds()) {
+        let adj = adjacency(n, &e);
+        let g = Csr::from_edges(n, e.iter().copied()).unwrap();
+        let mut arcs = vec![Vec::new(); n];
+        for &(u, v) in &e {
+            arcs[u].push(v);
+        }
+        let h = Csr::from_graph(&OneWay(n, arcs));
+        for (v, set) in adj.iter().enumerate() {
+            let expected: Vec<u32> = set.iter().map(|&w| w as u32).collect();
+            prop_assert_eq!(g.neighbors_slice(v), &expected[..]);
+            prop_assert_eq!(h.neighbors_slice(v), &expected[..]);
+        }
+        prop_assert_eq!(g.edge_count(), adj.iter().map(BTreeSet::len).sum::<usize>() / 2);
+    }
 
     #[test]
     fn bfg_matches_reference_on_random_graphs((n, e, s) in graph_and_seeds()) {

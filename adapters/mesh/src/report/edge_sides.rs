@@ -3,31 +3,45 @@
 
 use crate::TriMesh;
 
-/// One side of a face, as stored in [`EdgeSides`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// One side of a face, as stored in [`EdgeSides`]: the larger endpoint of
+/// its edge, and the face with the direction packed in one `u32`. The
+/// derived order is `(hi, face, forward)`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub(super) struct Side {
-    /// The face.
-    pub(super) face: u32,
-    /// Whether the face traverses the edge from its smaller endpoint to its
-    /// larger one.
-    pub(super) forward: bool,
+    /// The larger endpoint of the edge.
+    hi: u32,
+    /// `face << 1 | forward`.
+    packed: u32,
 }
 
-/// The sides of all faces grouped by edge: edges sorted by `(lo, hi)`, and
-/// within an edge its sides sorted by face. Sides `(a, a)` of faces with a
-/// repeated index are left out.
+impl Side {
+    /// The face.
+    pub(super) fn face(self) -> u32 {
+        self.packed >> 1
+    }
+
+    /// Whether the face traverses the edge from its smaller endpoint to its
+    /// larger one.
+    pub(super) fn forward(self) -> bool {
+        self.packed & 1 == 1
+    }
+}
+
+/// The sides of all faces grouped by edge: sides by smaller endpoint
+/// `lo`, and within a vertex sorted by `(hi, face, forward)`, so an edge's
+/// sides are a run of equal `hi`. Sides `(a, a)` of faces with a repeated
+/// index are left out.
 ///
-/// Built in O(V + F) plus the sort of each vertex's list of higher
-/// neighbours (counting sort on the smaller endpoint). Memory: 8 bytes per
-/// side, 12 per edge and 4 per vertex — `u32` offsets suffice because a
-/// mesh has at most `u32::MAX / 3` faces, so at most `u32::MAX` sides, and
-/// a face id shifted left by one, with the direction in the low bit, fits
-/// in a `u32` (docs/robustness.md#memory).
+/// Built in O(V + F) plus the sort of each vertex's list of sides
+/// (counting sort on the smaller endpoint). Memory: 8 bytes per side and 4
+/// per vertex, nothing per edge — `u32` offsets suffice because a mesh has
+/// at most `u32::MAX / 3` faces, so at most `u32::MAX` sides, and a face id
+/// shifted left by one, with the direction in the low bit, fits in a `u32`
+/// (docs/robustness.md#memory).
 pub(super) struct EdgeSides {
-    /// `starts[e]..starts[e + 1]` are the sides of edge `e`.
-    starts: Vec<u32>,
-    /// Endpoints `(lo, hi)` of each edge.
-    ends: Vec<(u32, u32)>,
+    /// `offsets[lo]..offsets[lo + 1]` are the sides whose smaller endpoint
+    /// is `lo`.
+    offsets: Vec<u32>,
     sides: Vec<Side>,
 }
 
@@ -49,61 +63,33 @@ impl EdgeSides {
         }
         let total = offsets[n] as usize;
         let mut cursor = offsets.clone();
-        // (hi, face << 1 | forward) per side: sorting these pairs sorts by
-        // (hi, face, forward).
-        let mut raw = vec![(0u32, 0u32); total];
+        let mut sides = vec![Side { hi: 0, packed: 0 }; total];
         for (f, t) in mesh.triangles().iter().enumerate() {
             for k in 0..3 {
                 let (a, b) = (t[k], t[(k + 1) % 3]);
                 if a != b {
                     let lo = a.min(b) as usize;
-                    raw[cursor[lo] as usize] = (a.max(b), (f as u32) << 1 | u32::from(a < b));
+                    sides[cursor[lo] as usize] = Side {
+                        hi: a.max(b),
+                        packed: (f as u32) << 1 | u32::from(a < b),
+                    };
                     cursor[lo] += 1;
                 }
             }
         }
         drop(cursor);
-        let mut starts = Vec::with_capacity(total / 2 + 1);
-        let mut ends = Vec::with_capacity(total / 2);
         for lo in 0..n {
-            let (from, to) = (offsets[lo] as usize, offsets[lo + 1] as usize);
-            let list = &mut raw[from..to];
-            list.sort_unstable();
-            for (i, s) in list.iter().enumerate() {
-                if i == 0 || list[i - 1].0 != s.0 {
-                    starts.push((from + i) as u32);
-                    ends.push((lo as u32, s.0));
-                }
-            }
+            sides[offsets[lo] as usize..offsets[lo + 1] as usize].sort_unstable();
         }
-        drop(offsets);
-        starts.push(total as u32);
-        starts.shrink_to_fit();
-        ends.shrink_to_fit();
-        // In place: (u32, u32) and Side have the same size and alignment.
-        let sides = raw
-            .into_iter()
-            .map(|(_, packed)| Side {
-                face: packed >> 1,
-                forward: packed & 1 == 1,
-            })
-            .collect();
-        EdgeSides {
-            starts,
-            ends,
-            sides,
-        }
+        EdgeSides { offsets, sides }
     }
 
-    pub(super) fn edge_count(&self) -> usize {
-        self.ends.len()
-    }
-
-    pub(super) fn endpoints(&self, e: usize) -> (u32, u32) {
-        self.ends[e]
-    }
-
-    pub(super) fn sides(&self, e: usize) -> &[Side] {
-        &self.sides[self.starts[e] as usize..self.starts[e + 1] as usize]
+    /// Every edge once, as `(lo, hi, its sides)`, sorted by `(lo, hi)`.
+    pub(super) fn edges(&self) -> impl Iterator<Item = (u32, u32, &[Side])> + '_ {
+        (0..self.offsets.len().saturating_sub(1)).flat_map(move |lo| {
+            let row = &self.sides[self.offsets[lo] as usize..self.offsets[lo + 1] as usize];
+            row.chunk_by(|a, b| a.hi == b.hi)
+                .map(move |group| (lo as u32, group[0].hi, group))
+        })
     }
 }

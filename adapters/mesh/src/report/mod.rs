@@ -19,7 +19,7 @@ use bfg::vec3::{cross, sub};
 use bfg::UnionFind;
 
 use crate::TriMesh;
-use edge_sides::EdgeSides;
+use edge_sides::{EdgeSides, Side};
 use orientations::Orientations;
 
 /// What a triangle mesh is: counts, defects and the genus of its components.
@@ -260,16 +260,23 @@ pub fn report(mesh: &TriMesh) -> MeshReport {
         }
     }
 
-    // Edges, with corner and orientation unions across manifold edges.
+    // Edges, with orientation unions across manifold edges; then, in a
+    // second pass, corner unions (one union–find alive at a time: the peak
+    // is the sides and the larger of the two; docs/robustness.md#memory).
     let sides = EdgeSides::new(mesh);
-    let mut corners = UnionFind::new(3 * nf);
+    // The two distinct proper faces of a manifold edge, if it is one.
+    let manifold_pair = |group: &[Side]| match group {
+        &[s, t] => {
+            let (f, g) = (s.face() as usize, t.face() as usize);
+            (f != g && proper[f] && proper[g]).then_some((s, t, f, g))
+        }
+        _ => None,
+    };
     let mut orient = Orientations::new(nf);
     let mut boundary_edges = 0;
     let mut non_manifold_edges = 0;
     let mut misoriented_edges = 0;
-    for e in 0..sides.edge_count() {
-        let (lo, hi) = sides.endpoints(e);
-        let group = sides.sides(e);
+    for (lo, _, group) in sides.edges() {
         let c = &mut per[comp[lo as usize] as usize];
         c.edges += 1;
         match group.len() {
@@ -279,18 +286,11 @@ pub fn report(mesh: &TriMesh) -> MeshReport {
             }
             2 => {
                 let (s, t) = (group[0], group[1]);
-                if s.forward == t.forward {
+                if s.forward() == t.forward() {
                     misoriented_edges += 1;
                 }
-                let (f, g) = (s.face as usize, t.face as usize);
-                if f != g && proper[f] && proper[g] {
-                    let corner = |face: usize, v: u32| {
-                        let tri = mesh.triangles()[face];
-                        3 * face + tri.iter().position(|&x| x == v).unwrap_or(0)
-                    };
-                    corners.union(corner(f, lo), corner(g, lo));
-                    corners.union(corner(f, hi), corner(g, hi));
-                    if !orient.relate(f, g, s.forward == t.forward) {
+                if let Some((s, t, f, g)) = manifold_pair(group) {
+                    if !orient.relate(f, g, s.forward() == t.forward()) {
                         c.broken = true;
                     }
                 }
@@ -299,6 +299,18 @@ pub fn report(mesh: &TriMesh) -> MeshReport {
                 non_manifold_edges += 1;
                 c.broken = true;
             }
+        }
+    }
+    drop(orient);
+    let mut corners = UnionFind::new(3 * nf);
+    for (lo, hi, group) in sides.edges() {
+        if let Some((_, _, f, g)) = manifold_pair(group) {
+            let corner = |face: usize, v: u32| {
+                let tri = mesh.triangles()[face];
+                3 * face + tri.iter().position(|&x| x == v).unwrap_or(0)
+            };
+            corners.union(corner(f, lo), corner(g, lo));
+            corners.union(corner(f, hi), corner(g, hi));
         }
     }
     drop(sides);
@@ -320,6 +332,7 @@ pub fn report(mesh: &TriMesh) -> MeshReport {
             }
         }
     }
+    drop(corners);
     let mut non_manifold_vertices = 0;
     for v in 0..n {
         if bad_vertex[v] {
