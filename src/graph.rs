@@ -98,10 +98,12 @@ impl Csr {
     /// [`GraphError::VertexOutOfRange`] for an endpoint `>= n` (the first
     /// such edge), and [`GraphError::TooManyVertices`] when `n >= u32::MAX`.
     ///
-    /// Cost: O(n + m) time (two passes over `edges`, counting sorts, no
-    /// comparison sort); memory at peak `16 (n + 1) + 8 m` bytes for `m`
-    /// edges given with `u32`-sized counts (fewer than `u32::MAX` edges),
-    /// the result `8 (n + 1) + 4 · 2E` bytes (docs/robustness.md#memory).
+    /// Cost: O(n + m) time for `m` edges given (two passes over `edges`,
+    /// counting sorts, no comparison sort). Memory at peak, for fewer than
+    /// `u32::MAX` edges given: `12 (n + 1) + 4 max(2m, 3E)` bytes for `E`
+    /// distinct edges — 60 bytes a vertex for a closed triangle mesh, whose
+    /// edges come twice — the result keeping `8 (n + 1) + 8E`
+    /// (docs/robustness.md#memory).
     ///
     /// ```
     /// let g = bfg::Csr::from_edges(3, [(0, 1), (1, 2), (2, 1), (2, 2)]).unwrap();

@@ -24,8 +24,8 @@ impl Bfg {
     /// deduplicated with a bitmap per pair of levels, falling back to a sort
     /// when two adjacent levels hold more than 65,536 front pairs. Memory:
     /// the result keeps about `12 V` bytes (levels, owners, core lists);
-    /// AutoBFG's measured peak, two of these plus distillation, is 24 bytes a
-    /// vertex beyond the CSR (`tests/memory.rs`).
+    /// AutoBFG's measured peak, two of these plus distillation, is about 28
+    /// bytes a vertex beyond the CSR (`tests/memory.rs`).
     ///
     /// ```
     /// // A path 0 – 1 – 2 – 3 – 4 seeded at its middle. Level 1 is {1, 3}, but

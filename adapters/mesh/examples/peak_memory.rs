@@ -19,7 +19,13 @@ fn status_bytes(field: &str) -> usize {
     let s = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
     s.lines()
         .find_map(|l| l.strip_prefix(field))
-        .and_then(|rest| rest.trim().trim_end_matches("kB").trim().parse::<usize>().ok())
+        .and_then(|rest| {
+            rest.trim()
+                .trim_end_matches("kB")
+                .trim()
+                .parse::<usize>()
+                .ok()
+        })
         .map_or(0, |kb| kb * 1024)
 }
 
@@ -46,7 +52,9 @@ impl Step {
         let hwm = status_bytes("VmHWM:");
         self.max_rss.set(self.max_rss.get().max(hwm));
         let rss = hwm.saturating_sub(self.mesh_bytes);
-        let kept = CURRENT.load(Ordering::SeqCst).saturating_sub(self.mesh_bytes);
+        let kept = CURRENT
+            .load(Ordering::SeqCst)
+            .saturating_sub(self.mesh_bytes);
         println!(
             "| {name} | {:.1} | {:.1} | {:.1} |",
             heap as f64 / self.n,
@@ -61,8 +69,7 @@ fn main() {
     let path = std::env::args().nth(1).expect("usage: peak_memory MESH");
     let path = std::path::Path::new(&path);
     reset_hwm();
-    let (mesh, read_peak) =
-        peak_extra(|| bfg_mesh::read_mesh(path, &Default::default()).unwrap());
+    let (mesh, read_peak) = peak_extra(|| bfg_mesh::read_mesh(path, &Default::default()).unwrap());
     let read_rss = status_bytes("VmHWM:");
     let n = mesh.vertex_count();
     let mesh_bytes = 24 * n + 12 * mesh.face_count();

@@ -184,7 +184,7 @@ impl fmt::Display for MeshReport {
 /// Cost: O(V log V) for the duplicate positions (a sort of the vertex ids
 /// by position) plus O(V + F) for the rest (edges are grouped by a counting
 /// sort on their smaller endpoint, then each vertex's short list is sorted),
-/// and O(V + F) memory (about 100 bytes per face at peak). No hashing.
+/// and O(V + F) memory (about 42 bytes per face at peak: 8 per side, the orientation and corner union–finds one at a time; docs/robustness.md#memory). No hashing.
 ///
 /// ```
 /// use bfg_mesh::{report::report, shapes};
