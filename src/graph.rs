@@ -187,6 +187,16 @@ impl Csr {
         n: usize,
         pairs: impl Fn(&mut dyn FnMut(usize, usize)) -> Result<(), GraphError>,
     ) -> Result<Csr, GraphError> {
+        Self::from_pairs_below(n, pairs, u32::MAX as usize)
+    }
+
+    /// [`Csr::from_pairs`] with `u32` counts only below `limit` pairs (the
+    /// tests lower it to reach the `usize` path).
+    fn from_pairs_below(
+        n: usize,
+        pairs: impl Fn(&mut dyn FnMut(usize, usize)) -> Result<(), GraphError>,
+        limit: usize,
+    ) -> Result<Csr, GraphError> {
         let mut up = vec![0u32; n + 1];
         let mut down = vec![0u32; n + 1];
         let mut total = 0usize;
@@ -196,7 +206,7 @@ impl Csr {
             down[hi] = down[hi].wrapping_add(1);
             total += 1;
         })?;
-        if total < u32::MAX as usize {
+        if total < limit {
             return Ok(Self::fill(n, up, down, &pairs));
         }
         drop((up, down));
@@ -469,6 +479,25 @@ mod tests {
         assert_eq!(g.neighbors_slice(3), &[] as &[u32]);
         assert_eq!(g.edge_count(), 2);
         assert_eq!(g.edges().collect::<Vec<_>>(), vec![(0, 1), (1, 2)]);
+    }
+
+    #[test]
+    fn usize_counts_give_the_same_csr_as_u32_counts() {
+        // A wheel: hub 0, rim 1..=6, each edge given twice and reversed once.
+        let mut e: Vec<(usize, usize)> = (1..=6).flat_map(|i| [(0, i), (i, 0)]).collect();
+        e.extend((1..=6).map(|i| (i, i % 6 + 1)));
+        e.extend((1..=6).map(|i| (i % 6 + 1, i)));
+        let pairs = |emit: &mut dyn FnMut(usize, usize)| {
+            e.iter().for_each(|&(u, v)| emit(u, v));
+            Ok(())
+        };
+        let narrow = Csr::from_pairs_below(7, pairs, usize::MAX).unwrap();
+        let wide = Csr::from_pairs_below(7, pairs, 0).unwrap();
+        assert_eq!(narrow, wide);
+        assert_eq!(wide.neighbors_slice(0), &[1, 2, 3, 4, 5, 6]);
+        assert_eq!(wide.neighbors_slice(3), &[0, 2, 4]);
+        assert_eq!(wide.neighbors_slice(6), &[0, 1, 5]);
+        assert_eq!(wide.edge_count(), 12);
     }
 
     #[test]
