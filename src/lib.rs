@@ -53,7 +53,10 @@ pub use distill::{Distilled, RoundTrace};
 pub use graph::{Csr, Geometry, Graph, GraphError, NONE};
 pub use rng::SplitMix64;
 pub use seeding::{auto_bfg, topo_bfg, Analysis, ComponentRun, SeedOptions, TipRule};
-pub use segment::{segment, PartKind, RefineOptions, SegmentMethod, Segmentation, WindowScale};
+pub use segment::{
+    segment, segment_with_geometry, FrontMeasure, PartKind, RefineOptions, SegmentMethod,
+    Segmentation, WindowScale,
+};
 pub use skeleton::{NodePosition, Skeleton, SkeletonOptions};
 pub use union_find::UnionFind;
 

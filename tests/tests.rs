@@ -5,3 +5,4 @@ mod invariants;
 mod mesh;
 mod props;
 mod reference;
+mod refine_resolution;

@@ -156,6 +156,14 @@ enum DualArg {
 }
 
 #[derive(Clone, Copy, ValueEnum)]
+enum FrontMeasureArg {
+    /// The number of core vertices (reads no positions).
+    Core,
+    /// The length of the front's core edges, in mean edge lengths.
+    Perimeter,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
 enum TipsArg {
     /// The cap's own level-set vertices.
     Core,
@@ -205,6 +213,19 @@ struct AnalysisArgs {
     /// resolution). Kept for comparisons.
     #[arg(long, conflicts_with_all = ["literal", "absorb_junctions"])]
     counted_refine: bool,
+    /// The default refinement before decision D44 (RefineOptions::front_size:
+    /// split ratio 1.4). Kept for comparisons.
+    #[arg(long, conflicts_with_all = ["literal", "absorb_junctions", "counted_refine"])]
+    front_size_refine: bool,
+    /// Refinement: what a front's size is, its core vertex count or its
+    /// perimeter read from vertex positions (docs/segmentation.md#front-measure).
+    #[arg(long, value_enum, default_value = "core", conflicts_with_all = ["literal", "absorb_junctions"])]
+    front_measure: FrontMeasureArg,
+    /// Refinement: cut a junction-free chain once at its strongest size
+    /// change when no change reaches the split ratio but this one does
+    /// (off by default; docs/segmentation.md#free-chain-fallback).
+    #[arg(long, value_name = "RATIO", conflicts_with_all = ["literal", "absorb_junctions"])]
+    free_split_ratio: Option<f64>,
     /// Skeleton node placement.
     #[arg(long, value_enum, default_value = "core")]
     centroid: CentroidArg,
@@ -280,10 +301,22 @@ impl AnalysisArgs {
                 SegmentMethod::AbsorbJunctions
             } else if self.literal {
                 SegmentMethod::Literal
-            } else if self.counted_refine {
-                SegmentMethod::Refined(bfg::RefineOptions::counted())
             } else {
-                SegmentMethod::refined()
+                let base = if self.counted_refine {
+                    bfg::RefineOptions::counted()
+                } else if self.front_size_refine {
+                    bfg::RefineOptions::front_size()
+                } else {
+                    bfg::RefineOptions::default()
+                };
+                SegmentMethod::Refined(bfg::RefineOptions {
+                    measure: match self.front_measure {
+                        FrontMeasureArg::Core => bfg::FrontMeasure::Core,
+                        FrontMeasureArg::Perimeter => bfg::FrontMeasure::Perimeter,
+                    },
+                    free_split_ratio: self.free_split_ratio.unwrap_or(base.free_split_ratio),
+                    ..base
+                })
             },
             skeleton: SkeletonOptions {
                 position: match self.centroid {

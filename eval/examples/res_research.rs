@@ -10,8 +10,18 @@
 //! ```
 //! Keys: `depth` (WindowScale::Depth reference; absent = Fronts), `tip_jump`,
 //! `tip_min`, `behind`, `ahead`, `thick`, `split_ratio`, `split_window`,
-//! `split_min`, `min_fraction`. `literal` is the literal segmentation,
-//! `counted` RefineOptions::counted(). Env `LIMIT` = meshes per class.
+//! `split_min`, `min_fraction`, `free_split` (free_split_ratio), `perimeter`
+//! (1: FrontMeasure::Perimeter). `literal` is the literal segmentation,
+//! `counted` RefineOptions::counted(), `front_size` RefineOptions::front_size()
+//! (the default of D34), `default` RefineOptions::default(); inside a list,
+//! `default`, `counted` or `front_size` first sets the base the keys change
+//! (otherwise the base is counted()). Env `LIMIT` = meshes per class;
+//! `PERCLASS` prints every class; `PERMESH=N` the N meshes whose 4×
+//! segmentation differs most, with their literal part counts; `STRUCT` splits
+//! the 4×-vs-original difference by whether the literal structure (tip and
+//! junction counts) is the same at both resolutions; `TIPS` picks AutoBFG's
+//! tip rule; `CENTRE=1` seeds one vertex per primer cap (nearest the cap's
+//! centroid) and `CENTRE=deepest` only the deepest cap's (experiments).
 
 use bfg::{auto_bfg, segment, Bfg, Csr, RefineOptions, SeedOptions, SegmentMethod, WindowScale};
 use bfg_eval::metrics::one_minus_rand_index;
@@ -29,6 +39,7 @@ struct Res {
 }
 
 struct Item {
+    id: u32,
     class: String,
     humans: Vec<Vec<u32>>,
     orig: Res,
@@ -41,8 +52,50 @@ struct Item {
 
 fn res(mesh: TriMesh) -> Res {
     let graph = mesh.graph();
-    let bfg = auto_bfg(&graph, mesh.positions(), &SeedOptions::default()).bfg;
+    // Env TIPS (core, vert, deepest) picks AutoBFG's tip rule.
+    let tips = std::env::var("TIPS").map_or(Default::default(), |t| t.parse().unwrap());
+    let mut bfg = auto_bfg(&graph, mesh.positions(), &SeedOptions { tips }).bfg;
+    if std::env::var("CENTRE").is_ok() {
+        bfg = centre_seeds(&graph, mesh.positions()).unwrap_or(bfg);
+    }
     Res { mesh, graph, bfg }
+}
+
+/// Experiment: AutoBFG with one final seed per primer cap, the cap core's
+/// vertex nearest the core's centroid. None when the graph is not connected.
+fn centre_seeds(g: &Csr, p: &[[f64; 3]]) -> Option<Bfg> {
+    let nearest = |vs: &mut dyn Iterator<Item = usize>| {
+        let vs: Vec<usize> = vs.collect();
+        let mut c = [0.0; 3];
+        for &v in &vs {
+            for k in 0..3 {
+                c[k] += p[v][k] / vs.len() as f64;
+            }
+        }
+        let d = |v: usize| (0..3).map(|k| (p[v][k] - c[k]).powi(2)).sum::<f64>();
+        vs.iter()
+            .copied()
+            .min_by(|&a, &b| d(a).total_cmp(&d(b)).then(a.cmp(&b)))
+            .unwrap()
+    };
+    let s = nearest(&mut (0..p.len()));
+    let primer = Bfg::new(g, &[s]).ok()?.distill().bfg;
+    if !primer.unreached().is_empty() {
+        return None;
+    }
+    let one = std::env::var("CENTRE").unwrap() == "deepest";
+    let deepest = (0..primer.front_count())
+        .filter(|&f| primer.kind(f) == bfg::FrontKind::Cap)
+        .max_by_key(|&f| (primer.front_level(f), std::cmp::Reverse(f)));
+    let seeds: Vec<usize> = (0..primer.front_count())
+        .filter(|&f| primer.kind(f) == bfg::FrontKind::Cap && (!one || Some(f) == deepest))
+        .map(|f| nearest(&mut primer.core(f).iter().map(|&v| v as usize)))
+        .filter(|&v| v != s)
+        .collect();
+    if seeds.is_empty() {
+        return None;
+    }
+    Some(Bfg::new(g, &seeds).ok()?.distill().bfg)
 }
 
 fn parse(spec: &str) -> SegmentMethod {
@@ -50,10 +103,26 @@ fn parse(spec: &str) -> SegmentMethod {
         "literal" => return SegmentMethod::Literal,
         "counted" => return SegmentMethod::Refined(RefineOptions::counted()),
         "default" => return SegmentMethod::refined(),
+        "front_size" => return SegmentMethod::Refined(RefineOptions::front_size()),
         _ => {}
     }
     let mut o = RefineOptions::counted();
     for kv in spec.split(',') {
+        match kv {
+            "default" => {
+                o = RefineOptions::default();
+                continue;
+            }
+            "counted" => {
+                o = RefineOptions::counted();
+                continue;
+            }
+            "front_size" => {
+                o = RefineOptions::front_size();
+                continue;
+            }
+            _ => {}
+        }
         let (k, v) = kv.split_once('=').expect("key=value");
         let f: f64 = v.parse().expect("number");
         match k {
@@ -65,6 +134,14 @@ fn parse(spec: &str) -> SegmentMethod {
             "ahead" => o.ahead = f as usize,
             "thick" => o.thick_tip = f,
             "split_ratio" => o.split_ratio = f,
+            "perimeter" => {
+                o.measure = if f > 0.0 {
+                    bfg::FrontMeasure::Perimeter
+                } else {
+                    bfg::FrontMeasure::Core
+                }
+            }
+            "free_split" => o.free_split_ratio = f,
             "split_window" => o.split_window = f as usize,
             "split_min" => o.split_min_fronts = f as usize,
             "min_fraction" => o.min_fraction = f,
@@ -75,7 +152,7 @@ fn parse(spec: &str) -> SegmentMethod {
 }
 
 fn labels(r: &Res, m: &SegmentMethod) -> Vec<u32> {
-    let s = segment(&r.graph, &r.bfg, m);
+    let s = bfg::segment_with_geometry(&r.graph, &r.bfg, r.mesh.positions(), m);
     face_labels_from_vertex_labels(&r.mesh, &s.labels)
 }
 
@@ -112,6 +189,7 @@ fn main() {
             let simp = simplify(&mesh, mesh.face_count() / 4);
             let near = nearest_faces(&simp, &mesh);
             Item {
+                id: e.id,
                 class: e.class.clone(),
                 humans,
                 parent: sub.parent,
@@ -197,6 +275,84 @@ fn main() {
             }
             sum.map(|s| s / nc)
         };
+        if let Ok(n) = std::env::var("PERMESH") {
+            // The meshes whose 4× segmentation differs most, with the
+            // literal part counts [tip, junction, body] at both resolutions
+            // and the segment counts of this configuration.
+            let mut order: Vec<usize> = (0..items.len()).collect();
+            order.sort_by(|&x, &y| per[y][3].total_cmp(&per[x][3]));
+            for &x in order.iter().take(n.parse().unwrap()) {
+                let it = &items[x];
+                let lit =
+                    |r: &Res| segment(&r.graph, &r.bfg, &SegmentMethod::Literal).kind_counts();
+                let cnt = |r: &Res| segment(&r.graph, &r.bfg, &m).segment_count();
+                println!(
+                    "  mesh {} {}: res_f {:.3} ri_o {:.3} ri_f {:.3} literal {:?} -> {:?} segments {} -> {}",
+                    it.id,
+                    it.class,
+                    per[x][3],
+                    per[x][0],
+                    per[x][1],
+                    lit(&it.orig),
+                    lit(&it.fine),
+                    cnt(&it.orig),
+                    cnt(&it.fine)
+                );
+            }
+        }
+        if std::env::var("STRUCT").is_ok() {
+            // res_f split by whether the literal structure (tip and junction
+            // counts) is the same at both resolutions.
+            let same: Vec<bool> = items
+                .par_iter()
+                .map(|it| {
+                    let k = |r: &Res| {
+                        let c = segment(&r.graph, &r.bfg, &SegmentMethod::Literal).kind_counts();
+                        [c[0], c[1]]
+                    };
+                    k(&it.orig) == k(&it.fine)
+                })
+                .collect();
+            let part = |want: bool| {
+                let v: Vec<f64> = per
+                    .iter()
+                    .zip(&same)
+                    .filter(|(_, &s)| s == want)
+                    .map(|(p, _)| p[3])
+                    .collect();
+                (
+                    v.len(),
+                    v.iter().sum::<f64>() / v.len().max(1) as f64,
+                    v.iter().sum::<f64>() / per.len() as f64,
+                )
+            };
+            let jf: Vec<bool> = items
+                .par_iter()
+                .map(|it| {
+                    let j = |r: &Res| {
+                        segment(&r.graph, &r.bfg, &SegmentMethod::Literal).kind_counts()[1] == 0
+                    };
+                    j(&it.orig) != j(&it.fine)
+                })
+                .collect();
+            let jsum: f64 = per
+                .iter()
+                .zip(&jf)
+                .filter(|(_, &x)| x)
+                .map(|(p, _)| p[3])
+                .sum();
+            println!(
+                "  junction-free at one resolution only: {} meshes, share of mesh mean res_f {:.3}; mesh mean {:.3}",
+                jf.iter().filter(|&&x| x).count(),
+                jsum / per.len() as f64,
+                per.iter().map(|p| p[3]).sum::<f64>() / per.len() as f64
+            );
+            let (ns, ms, cs) = part(true);
+            let (nd, md, cd) = part(false);
+            println!(
+                "  same literal tips+junctions: {ns} meshes, mean res_f {ms:.3} (share of mesh mean {cs:.3}); different: {nd}, {md:.3} ({cd:.3})"
+            );
+        }
         let a = agg(&|_| true);
         let e = agg(&|c| half(c) == 0);
         let o = agg(&|c| half(c) == 1);

@@ -16,16 +16,19 @@
 //! the one result type.
 
 mod absorb;
+mod front_measure;
 mod literal;
 mod refine;
+mod refine_free;
 mod refine_options;
 mod types;
 
+pub use front_measure::FrontMeasure;
 pub use refine_options::{RefineOptions, WindowScale};
 pub use types::{PartKind, Segmentation};
 
 use crate::bfg::Bfg;
-use crate::graph::Graph;
+use crate::graph::{Geometry, Graph};
 
 /// Which segmentation [`segment`] computes. The default is
 /// [`SegmentMethod::Literal`], the dissertation's algorithm.
@@ -127,6 +130,54 @@ impl SegmentMethod {
 /// assert_eq!(s.kinds, vec![PartKind::Body]);
 /// ```
 pub fn segment<G: Graph + ?Sized>(graph: &G, bfg: &Bfg, method: &SegmentMethod) -> Segmentation {
+    segment_impl(graph, bfg, None, method)
+}
+
+/// [`segment`] with vertex positions, which refinement reads when its
+/// [`RefineOptions::measure`] is [`FrontMeasure::Perimeter`]
+/// (docs/segmentation.md#front-measure); every other method and measure
+/// gives exactly what [`segment`] gives. `geometry` must hold a position for
+/// every graph vertex.
+///
+/// Cost: [`segment`]'s, plus O(V + E) for the perimeters.
+///
+/// # Panics
+/// When `graph` and `bfg` have different vertex counts, or (perimeter
+/// only) `geometry` has fewer positions than the graph has vertices.
+///
+/// ```
+/// use bfg::{segment, segment_with_geometry, Bfg, Csr, FrontMeasure, RefineOptions, SegmentMethod};
+/// let g = Csr::from_edges(12, (0..11).map(|i| (i, i + 1))).unwrap();
+/// let pos: Vec<[f64; 3]> = (0..12).map(|i| [i as f64, 0.0, 0.0]).collect();
+/// let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
+/// let m = SegmentMethod::Refined(RefineOptions { measure: FrontMeasure::Perimeter, ..RefineOptions::default() });
+/// assert_eq!(segment_with_geometry(&g, &b, &pos, &m).segment_count(), 1);
+/// assert_eq!(segment_with_geometry(&g, &b, &pos, &m), segment(&g, &b, &SegmentMethod::refined()));
+/// ```
+pub fn segment_with_geometry<G: Graph + ?Sized, P: Geometry + ?Sized>(
+    graph: &G,
+    bfg: &Bfg,
+    geometry: &P,
+    method: &SegmentMethod,
+) -> Segmentation {
+    segment_impl(graph, bfg, Some(&GeometryRef(geometry)), method)
+}
+
+/// `&P` as a `dyn Geometry` (P may be unsized, e.g. a slice).
+struct GeometryRef<'a, P: ?Sized>(&'a P);
+
+impl<P: Geometry + ?Sized> Geometry for GeometryRef<'_, P> {
+    fn position(&self, v: usize) -> [f64; 3] {
+        self.0.position(v)
+    }
+}
+
+fn segment_impl<G: Graph + ?Sized>(
+    graph: &G,
+    bfg: &Bfg,
+    geometry: Option<&dyn Geometry>,
+    method: &SegmentMethod,
+) -> Segmentation {
     assert_eq!(
         graph.vertex_count(),
         bfg.vertex_count(),
@@ -136,7 +187,7 @@ pub fn segment<G: Graph + ?Sized>(graph: &G, bfg: &Bfg, method: &SegmentMethod) 
     match method {
         SegmentMethod::Literal => parts,
         SegmentMethod::AbsorbJunctions => absorb::absorb_junctions(graph, parts),
-        SegmentMethod::Refined(opts) => refine::refine(graph, bfg, &parts, opts),
+        SegmentMethod::Refined(opts) => refine::refine(graph, bfg, &parts, geometry, opts),
     }
 }
 

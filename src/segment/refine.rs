@@ -34,7 +34,7 @@ use std::collections::BinaryHeap;
 
 use super::types::{PartKind, Segmentation};
 use crate::bfg::{Bfg, FrontKind};
-use crate::graph::{Graph, NONE};
+use crate::graph::{Geometry, Graph, NONE};
 use crate::union_find::UnionFind;
 
 use super::refine_options::RefineOptions;
@@ -110,7 +110,7 @@ fn chains(b: &Bfg) -> Vec<Chain> {
 }
 
 /// Upper median of `v` (at least 1), sorting a copy in `scratch`.
-fn median(v: &[usize], scratch: &mut Vec<usize>) -> f64 {
+pub(super) fn median(v: &[usize], scratch: &mut Vec<usize>) -> f64 {
     scratch.clear();
     scratch.extend_from_slice(v);
     scratch.sort_unstable();
@@ -126,23 +126,25 @@ fn tip_cut(s: &[usize], o: &RefineOptions, scratch: &mut Vec<usize>) -> Option<u
     })
 }
 
-/// Split positions of a size profile, ascending: boundaries `i` (between
-/// fronts `i − 1` and `i`) with `m ≤ i ≤ n − m` whose log ratio of the
-/// window medians is at least `ln r`, taken strongest first while no
-/// accepted cut is closer than `m`. Ties (a window median does not move for
-/// a shift of one front) go to the larger log ratio of the window *means*,
-/// which peaks at the step itself, then to the smaller `i`.
-/// O(n (w + m) + n log n).
-fn chain_splits(s: &[usize], w: usize, r: f64, m: usize, scratch: &mut Vec<usize>) -> Vec<usize> {
+/// The qualifying split boundaries of `chain_splits`, strongest first (by
+/// score, then the means' log ratio, then the smaller index). Empty when the
+/// chain is shorter than `2m` or `r` is NaN or at most 1.
+pub(super) fn split_candidates(
+    s: &[usize],
+    w: usize,
+    r: f64,
+    m: usize,
+    scratch: &mut Vec<usize>,
+) -> Vec<(f64, f64, usize)> {
     let n = s.len();
     let m = m.max(1);
     let w = w.max(1);
+    let mut cand: Vec<(f64, f64, usize)> = Vec::new();
     if n < 2 * m || r.is_nan() || r <= 1.0 {
-        return Vec::new();
+        return cand;
     }
     let threshold = r.ln();
     let mean = |v: &[usize]| v.iter().sum::<usize>().max(1) as f64 / v.len() as f64;
-    let mut cand: Vec<(f64, f64, usize)> = Vec::new();
     for i in m..=n - m {
         let (l, r) = (&s[i.saturating_sub(w)..i], &s[i..(i + w).min(n)]);
         let score = (median(r, scratch) / median(l, scratch)).ln().abs();
@@ -155,6 +157,26 @@ fn chain_splits(s: &[usize], w: usize, r: f64, m: usize, scratch: &mut Vec<usize
             .then(b.1.total_cmp(&a.1))
             .then(a.2.cmp(&b.2))
     });
+    cand
+}
+
+/// Split positions of a size profile, ascending: boundaries `i` (between
+/// fronts `i − 1` and `i`) with `m ≤ i ≤ n − m` whose log ratio of the
+/// window medians is at least `ln r`, taken strongest first while no
+/// accepted cut is closer than `m`. Ties (a window median does not move for
+/// a shift of one front) go to the larger log ratio of the window *means*,
+/// which peaks at the step itself, then to the smaller `i`.
+/// O(n (w + m) + n log n).
+pub(super) fn chain_splits(
+    s: &[usize],
+    w: usize,
+    r: f64,
+    m: usize,
+    scratch: &mut Vec<usize>,
+) -> Vec<usize> {
+    let n = s.len();
+    let m = m.max(1);
+    let cand = split_candidates(s, w, r, m, scratch);
     let mut blocked = vec![false; n + 1];
     let mut cuts = Vec::new();
     for (_, _, i) in cand {
@@ -195,6 +217,7 @@ pub(super) fn refine<G: Graph + ?Sized>(
     graph: &G,
     bfg: &Bfg,
     initial: &Segmentation,
+    geometry: Option<&dyn Geometry>,
     opts: &RefineOptions,
 ) -> Segmentation {
     let n = graph.vertex_count();
@@ -251,13 +274,15 @@ pub(super) fn refine<G: Graph + ?Sized>(
     // 2 and 3. Tip cuts and chain splits, by core sizes.
     let mut scratch = Vec::new();
     let base = *opts;
+    let measured = super::front_measure::front_sizes(graph, bfg, geometry, opts.measure);
     for c in chains(bfg) {
-        let sizes: Vec<usize> = c
+        let counts: Vec<usize> = c
             .fronts
             .iter()
             .map(|&x| bfg.core(x as usize).len())
             .collect();
-        let opts = &base.for_chain(median(&sizes, &mut scratch));
+        let opts = &base.for_chain(median(&counts, &mut scratch));
+        let sizes: Vec<usize> = c.fronts.iter().map(|&x| measured[x as usize]).collect();
         let tip_chain = c.from_cap && c.ends[1] != NONE && is_tip(c.fronts[0] as usize);
         if tip_chain {
             let cut = tip_cut(&sizes, opts, &mut scratch).unwrap_or(sizes.len());
@@ -273,13 +298,16 @@ pub(super) fn refine<G: Graph + ?Sized>(
                 seg[x as usize] = body;
             }
         } else {
-            let cuts = chain_splits(
+            let mut cuts = chain_splits(
                 &sizes,
                 opts.split_window,
                 opts.split_ratio,
                 opts.split_min_fronts,
                 &mut scratch,
             );
+            if cuts.is_empty() && c.ends == [NONE, NONE] {
+                cuts = super::refine_free::fallback_cut(&sizes, opts, &mut scratch);
+            }
             let mut bounds = cuts;
             bounds.push(c.fronts.len());
             for p in 0..bounds.len() - 1 {

@@ -2,15 +2,18 @@
 //! unit its front counts are read in ([`WindowScale`]); the algorithm is in
 //! `refine.rs`.
 
+use super::front_measure::FrontMeasure;
+
 /// Parameters of [`SegmentMethod::Refined`](crate::SegmentMethod::Refined)
 /// (the four steps are in the module documentation of `segment/refine.rs`,
-/// summarised at [`crate::segment`]). The defaults (decision D34) count
-/// the windows in units of each chain's median front size
+/// summarised at [`crate::segment`]). The defaults (decisions D34, D44)
+/// count the windows in units of each chain's median front size
 /// ([`WindowScale::FrontSize`]`(14)`), so that the same surface meshed
 /// finer or coarser is cut in (nearly) the same places, with `tip_jump`
-/// 1.7 and the thick-tip rule off; these were chosen on half the Princeton
-/// benchmark's classes and reported on the other half, both halves choosing
-/// the same setting (docs/segmentation.md#window-scale).
+/// 1.7, the thick-tip rule off and `split_ratio` 1.3; these were chosen on
+/// half the Princeton benchmark's classes and reported on the other half
+/// (docs/segmentation.md#window-scale). [`RefineOptions::front_size`] is
+/// the default of D34 (`split_ratio` 1.4).
 /// [`RefineOptions::counted`] is the refinement of decision D13 as it was
 /// tuned before (windows counted in fronts, on the whole benchmark). A NaN
 /// ratio or fraction turns its step off (no tip cut, no thick-tip join, no
@@ -45,9 +48,15 @@ pub struct RefineOptions {
     /// joins that body whole (default `f64::INFINITY`: off; 0.5 in
     /// [`RefineOptions::counted`]).
     pub thick_tip: f64,
-    /// Size ratio that splits a non-tip chain (default 1.4).
+    /// Size ratio that splits a non-tip chain (default 1.3; 1.4 in
+    /// [`RefineOptions::front_size`] and [`RefineOptions::counted`]).
     /// `f64::INFINITY` turns chain splitting off.
     pub split_ratio: f64,
+    /// Fallback cut of a *junction-free* chain (a cap-to-cap path or a
+    /// cycle, decision D43): when no boundary of it reaches `split_ratio`,
+    /// it is cut once at its strongest boundary if that reaches this ratio
+    /// (default `f64::INFINITY`: off; NaN or ≤ 1 is off too).
+    pub free_split_ratio: f64,
     /// Window on each side of a candidate split (default 4).
     pub split_window: usize,
     /// Shortest piece a split leaves, in fronts (default 4).
@@ -59,6 +68,11 @@ pub struct RefineOptions {
     /// `ahead`, `split_window`, `split_min_fronts`): fronts, or a share of
     /// the BFG's depth ([`WindowScale`]).
     pub scale: WindowScale,
+    /// What the size of a front is: its core count, or its perimeter read
+    /// from positions ([`FrontMeasure`]; default `Core`). Only the size
+    /// profile along a chain uses it; the windows of `scale` are always
+    /// converted with core counts.
+    pub measure: FrontMeasure,
 }
 
 /// The unit in which [`RefineOptions`] counts fronts along a chain
@@ -90,7 +104,23 @@ pub enum WindowScale {
 }
 
 impl Default for RefineOptions {
+    /// Decision D44: [`RefineOptions::front_size`] with `split_ratio` 1.3,
+    /// the value both halves of the benchmark's classes chose
+    /// (docs/segmentation.md#how-the-default-was-chosen).
     fn default() -> Self {
+        RefineOptions {
+            split_ratio: 1.3,
+            ..RefineOptions::front_size()
+        }
+    }
+}
+
+impl RefineOptions {
+    /// The default of decision D34 (before D44): windows in units of the
+    /// chain's front size ([`WindowScale::FrontSize`]`(14)`), `tip_jump`
+    /// 1.7, thick tips off, `split_ratio` 1.4. Kept so that comparisons
+    /// with it stay reproducible (`--front-size-refine`).
+    pub fn front_size() -> RefineOptions {
         RefineOptions {
             tip_jump: 1.7,
             tip_min_fronts: 12,
@@ -98,15 +128,15 @@ impl Default for RefineOptions {
             behind: 6,
             ahead: 3,
             split_ratio: 1.4,
+            free_split_ratio: f64::INFINITY,
             split_window: 4,
             split_min_fronts: 4,
             min_fraction: 0.015,
             scale: WindowScale::FrontSize(14.0),
+            measure: FrontMeasure::Core,
         }
     }
-}
 
-impl RefineOptions {
     /// The refinement of decision D13 as it was tuned (on the whole
     /// benchmark): every window counted in fronts
     /// ([`WindowScale::Fronts`]). Kept so that comparisons with it stay
@@ -119,10 +149,12 @@ impl RefineOptions {
             behind: 6,
             ahead: 3,
             split_ratio: 1.4,
+            free_split_ratio: f64::INFINITY,
             split_window: 4,
             split_min_fronts: 4,
             min_fraction: 0.015,
             scale: WindowScale::Fronts,
+            measure: FrontMeasure::Core,
         }
     }
 

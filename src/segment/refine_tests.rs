@@ -141,7 +141,7 @@ fn front_size_scale_cuts_the_broom_at_both_resolutions() {
             min_fraction: 0.0,
             ..RefineOptions::counted()
         };
-        let r = refine(&g, &b, &s, &o);
+        let r = refine(&g, &b, &s, None, &o);
         assert_eq!(r.segment_count(), 2, "w = {w}");
         // The handle is one segment, the head the other.
         assert!(r.labels[..len * w].iter().all(|&l| l == 0), "w = {w}");
@@ -176,10 +176,10 @@ fn thin_arms_stay_tips_and_thick_ones_join_the_body() {
         ..RefineOptions::counted()
     };
     assert_eq!(
-        refine(&g, &b, &s, &RefineOptions::default()),
-        refine(&g, &b, &s, &o)
+        refine(&g, &b, &s, None, &RefineOptions::default()),
+        refine(&g, &b, &s, None, &o)
     );
-    let r = refine(&g, &b, &s, &o);
+    let r = refine(&g, &b, &s, None, &o);
     assert_eq!(r.labels, vec![0, 1, 1, 2, 2, 3, 3]);
     assert_eq!(
         r.kinds,
@@ -188,7 +188,7 @@ fn thin_arms_stay_tips_and_thick_ones_join_the_body() {
     assert_eq!(r.front_segment, vec![0, 1, 2, 3, 1, 2, 3]);
     // Default (0.5): each arm's median size 1 is ≥ 0.5 × the centre's
     // core size 1, so every arm is as thick as the body: one segment.
-    let r = refine(&g, &b, &s, &RefineOptions::counted());
+    let r = refine(&g, &b, &s, None, &RefineOptions::counted());
     assert_eq!(r.labels, vec![0; 7]);
     assert_eq!(r.kinds, vec![PartKind::Body]);
 }
@@ -226,7 +226,7 @@ fn junction_free_chain_splits_where_the_size_jumps() {
         min_fraction: 0.0,
         ..RefineOptions::counted()
     };
-    let r = refine(&g, &b, &s, &o);
+    let r = refine(&g, &b, &s, None, &o);
     // Sizes 1 ×12, 5 ×5; with w = 4, m = 4, boundaries 10..=13 all have
     // upper medians 1 | 5, and the window means pick i = 12 (1 | 5).
     assert_eq!(r.segment_count(), 2);
@@ -239,6 +239,96 @@ fn junction_free_chain_splits_where_the_size_jumps() {
         min_fraction: 0.5,
         ..RefineOptions::counted()
     };
-    let r = refine(&g, &b, &s, &o);
+    let r = refine(&g, &b, &s, None, &o);
     assert_eq!(r.segment_count(), 1);
+}
+
+#[test]
+fn free_chain_fallback_cuts_once_at_the_strongest_change() {
+    let mut sc = Vec::new();
+    // 4,4,4,4 | 5,5,5,5 | 6,6,6,6 with w = 2, m = 2: ratios 5/4 = 1.25 at
+    // i = 4 (upper medians of (4,4) | (5,5)) and 6/5 = 1.2 at i = 8; at
+    // i = 3 and i = 5 the upper medians are 4 | 5 and 5 | 5 (means 4 | 4.5
+    // at 3): the means' tie-break picks i = 4. Below split_ratio 1.3 there
+    // is no split, the fallback at 1.1 takes i = 4 only.
+    let s = [4, 4, 4, 4, 5, 5, 5, 5, 6, 6, 6, 6];
+    let o = RefineOptions {
+        split_window: 2,
+        split_min_fronts: 2,
+        free_split_ratio: 1.1,
+        ..RefineOptions::default()
+    };
+    assert!(chain_splits(&s, 2, o.split_ratio, 2, &mut sc).is_empty());
+    assert_eq!(
+        super::super::refine_free::fallback_cut(&s, &o, &mut sc),
+        vec![4]
+    );
+    // Off (∞, ≤ 1, NaN), or a ratio no boundary reaches: nothing.
+    for r in [f64::INFINITY, 1.0, f64::NAN, 1.3] {
+        let o = RefineOptions {
+            free_split_ratio: r,
+            ..o
+        };
+        assert!(super::super::refine_free::fallback_cut(&s, &o, &mut sc).is_empty());
+    }
+}
+
+#[test]
+fn free_chain_fallback_splits_a_junction_free_path() {
+    // A path of 40 vertices seeded at one end: one junction-free chain whose
+    // fronts all have size 1, so not even the fallback finds a change.
+    let g = Csr::from_edges(40, (0..39).map(|i| (i, i + 1))).unwrap();
+    let b = crate::Bfg::new(&g, &[0]).unwrap().distill().bfg;
+    let s = literal(&b);
+    let o = RefineOptions {
+        free_split_ratio: 1.01,
+        ..RefineOptions::default()
+    };
+    assert_eq!(refine(&g, &b, &s, None, &o).segment_count(), 1);
+    // A ladder of 20 rungs seeded at the first rung, the rungs (the fronts)
+    // 2 vertices wide, then 3 from rung 10: sizes 2 ×10, 3 ×10, one
+    // junction-free chain with one step of ratio 1.5 (min_fraction 0 keeps
+    // both pieces).
+    let mut edges = Vec::new();
+    let width = |r: usize| if r < 10 { 2 } else { 3 };
+    let mut first = Vec::new();
+    let mut n = 0;
+    for r in 0..20 {
+        first.push(n);
+        for k in 0..width(r) {
+            if k > 0 {
+                edges.push((n + k - 1, n + k));
+            }
+        }
+        n += width(r);
+    }
+    for r in 0..19 {
+        for k in 0..width(r).min(width(r + 1)) {
+            edges.push((first[r] + k, first[r + 1] + k));
+        }
+        if width(r + 1) > width(r) {
+            edges.push((first[r] + width(r) - 1, first[r + 1] + width(r + 1) - 1));
+        }
+    }
+    let g = Csr::from_edges(n, edges).unwrap();
+    let b = crate::Bfg::new(&g, &[0, 1]).unwrap().distill().bfg;
+    let s = literal(&b);
+    let keep = RefineOptions {
+        min_fraction: 0.0,
+        scale: WindowScale::Fronts,
+        ..RefineOptions::default()
+    };
+    // Ratio 1.5 ≥ 1.3: the ordinary split cuts it.
+    assert_eq!(refine(&g, &b, &s, None, &keep).segment_count(), 2);
+    // With split_ratio 2 there is no split, and the fallback at 1.2 cuts once.
+    let strict = RefineOptions {
+        split_ratio: 2.0,
+        ..keep
+    };
+    assert_eq!(refine(&g, &b, &s, None, &strict).segment_count(), 1);
+    let fallback = RefineOptions {
+        free_split_ratio: 1.2,
+        ..strict
+    };
+    assert_eq!(refine(&g, &b, &s, None, &fallback).segment_count(), 2);
 }

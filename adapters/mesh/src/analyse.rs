@@ -5,8 +5,8 @@ use std::borrow::Cow;
 use std::time::Instant;
 
 use bfg::{
-    auto_bfg, segment, topo_bfg, Analysis, Csr, SeedOptions, SegmentMethod, Segmentation, Skeleton,
-    SkeletonOptions,
+    auto_bfg, segment_with_geometry, topo_bfg, Analysis, Csr, SeedOptions, SegmentMethod,
+    Segmentation, Skeleton, SkeletonOptions,
 };
 
 use crate::dual::{dual_graph, DualKind};
@@ -139,7 +139,7 @@ pub fn analyse(mesh: &TriMesh, opts: &AnalyseOptions) -> MeshAnalysis {
         Method::Auto => auto_bfg(&graph, &*positions, &opts.seeding),
         Method::Topo(seed) => topo_bfg(&graph, seed, &opts.seeding),
     };
-    let segmentation = segment(&graph, &analysis.bfg, &opts.segment);
+    let segmentation = segment_with_geometry(&graph, &analysis.bfg, &*positions, &opts.segment);
     let skeleton = Skeleton::new(&analysis.bfg, &*positions, &opts.skeleton);
     MeshAnalysis {
         analysis,

@@ -4,6 +4,7 @@
 //! |---|---|
 //! | `auto-<domain>[-<tips>][-absorb]` | AutoBFG on `primal` (vertex labels → faces by majority), `edge`, `fan` or `vertex` dual; tips `core` (default, no suffix), `vert`, `deepest`; `-absorb` = junction absorption |
 //! | `auto-<domain>-refine` | AutoBFG, the literal parts re-cut by front sizes (`bfg::SegmentMethod::Refined`, the default options) |
+//! | `auto-primal-refine-front-size` | the same with `bfg::RefineOptions::front_size()`: the default of decision D34, before D44 (split ratio 1.4) |
 //! | `auto-primal-refine-counted` | the same with `bfg::RefineOptions::counted()`: the refinement as tuned before issue 13, windows counted in fronts |
 //! | `topo-<group>-s<k>` | TopoBFG with SplitMix64 seed `k` ([`topo_groups`]: `topo-fan`, `topo-primal` literal, `topo-vertex-refine`) |
 //! | `topo-<group>` | the mean over the seeds (an aggregate row, not run) |
@@ -108,6 +109,8 @@ pub fn topo_groups() -> [TopoGroup; 3] {
 ///   negative control, with core tips only): 20;
 /// - the refined segmentation ([`bfg::SegmentMethod::Refined`]), AutoBFG on the primal graph,
 ///   fan and vertex duals (`auto-<domain>-refine`): 3;
+/// - `auto-primal-refine-front-size`: the default before decision D44
+///   ([`RefineOptions::front_size`]), for comparison;
 /// - `auto-primal-refine-counted`: the refinement as tuned before issue 13
 ///   ([`RefineOptions::counted`], windows counted in fronts), for comparison;
 /// - the [`topo_groups`] with seeds `0..topo_seeds`.
@@ -116,7 +119,7 @@ pub fn topo_groups() -> [TopoGroup; 3] {
 ///
 /// ```
 /// let v = bfg_eval::psb::methods::variants(6);
-/// assert_eq!(v.len(), 20 + 3 + 1 + 18);
+/// assert_eq!(v.len(), 20 + 3 + 2 + 18);
 /// assert_eq!(v[0].name, "auto-primal");
 /// assert!(v.iter().any(|x| x.name == "topo-fan-s5"));
 /// assert!(v.iter().any(|x| x.name == "auto-vertex-refine"));
@@ -162,6 +165,13 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
             },
         });
     }
+    out.push(Variant {
+        name: "auto-primal-refine-front-size".into(),
+        options: AnalyseOptions {
+            segment: SegmentMethod::Refined(RefineOptions::front_size()),
+            ..AnalyseOptions::default()
+        },
+    });
     out.push(Variant {
         name: "auto-primal-refine-counted".into(),
         options: AnalyseOptions {

@@ -1,0 +1,174 @@
+//! How refinement measures the size of a front ([`FrontMeasure`], decision
+//! D42; docs/segmentation.md#front-measure): its number of core vertices, or
+//! the geometric length of its core (read from vertex positions).
+//!
+//! The literal distillation never reads positions; only this optional
+//! measure of the refinement does.
+
+use crate::bfg::Bfg;
+use crate::graph::{Geometry, Graph, NONE};
+
+/// What [`RefineOptions`](crate::RefineOptions) calls the *size* of a front,
+/// the quantity whose changes along a chain cut it
+/// (docs/segmentation.md#front-measure).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum FrontMeasure {
+    /// The number of core vertices (decisions D13, D34). Reads only the BFG.
+    #[default]
+    Core,
+    /// The *perimeter* of the front: the summed Euclidean length of the
+    /// graph edges joining two core vertices of the front, in units of the
+    /// mean length of all graph edges, rounded, at least 1. On a mesh meshed
+    /// `k` times as finely it grows `k`-fold like the core count, but it does
+    /// not count vertices, so a front through a densely meshed region is not
+    /// "larger" than one through a coarse region of the same girth. Reads
+    /// positions; without them (plain [`segment`](crate::segment)) it is
+    /// [`FrontMeasure::Core`].
+    Perimeter,
+}
+
+impl FrontMeasure {
+    /// `core` or `perimeter`.
+    pub fn name(self) -> &'static str {
+        match self {
+            FrontMeasure::Core => "core",
+            FrontMeasure::Perimeter => "perimeter",
+        }
+    }
+}
+
+impl std::str::FromStr for FrontMeasure {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "core" => Ok(FrontMeasure::Core),
+            "perimeter" => Ok(FrontMeasure::Perimeter),
+            _ => Err(format!(
+                "unknown front measure {s:?} (expected core or perimeter)"
+            )),
+        }
+    }
+}
+
+/// The size of every front of `bfg` under `measure` (see [`FrontMeasure`]).
+/// `Perimeter` needs `geometry` (one position per graph vertex); with `None`,
+/// or on a graph whose edges all have length 0 (or non-finite lengths), it
+/// falls back to core counts. Only edges of finite length count. O(V + E).
+pub(super) fn front_sizes<G: Graph + ?Sized>(
+    graph: &G,
+    bfg: &Bfg,
+    geometry: Option<&dyn Geometry>,
+    measure: FrontMeasure,
+) -> Vec<usize> {
+    let f = bfg.front_count();
+    let counts = || (0..f).map(|x| bfg.core(x).len()).collect();
+    let (FrontMeasure::Perimeter, Some(p)) = (measure, geometry) else {
+        return counts();
+    };
+    let mut core_of = vec![NONE; graph.vertex_count()];
+    for x in 0..f {
+        for &v in bfg.core(x) {
+            core_of[v as usize] = x as u32;
+        }
+    }
+    let mut length = vec![0.0f64; f];
+    let (mut total, mut edges) = (0.0f64, 0usize);
+    for v in 0..graph.vertex_count() {
+        let pv = p.position(v);
+        for w in graph.neighbors(v) {
+            if w <= v {
+                continue;
+            }
+            let pw = p.position(w);
+            let d = ((pv[0] - pw[0]).powi(2) + (pv[1] - pw[1]).powi(2) + (pv[2] - pw[2]).powi(2))
+                .sqrt();
+            if !d.is_finite() {
+                continue;
+            }
+            total += d;
+            edges += 1;
+            let x = core_of[v];
+            if x != NONE && x == core_of[w] {
+                length[x as usize] += d;
+            }
+        }
+    }
+    let unit = total / edges.max(1) as f64;
+    if !(unit > 0.0 && unit.is_finite()) {
+        return counts();
+    }
+    length
+        .iter()
+        .map(|&l| ((l / unit).round() as usize).max(1))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::graph::Csr;
+
+    #[test]
+    fn perimeter_of_a_ladder_by_hand() {
+        // A ladder: rungs (0,1), (2,3), (4,5) at x = 0, 1, 2; rails along x.
+        // Seeded at 0 and 1 the levels are the rungs, each one front of two
+        // core vertices joined by a rung of length 3. Edges: 3 rungs of 3 and
+        // 4 rails of 1, mean 13/7; each front's perimeter 3 / (13/7) = 1.6 → 2.
+        let g =
+            Csr::from_edges(6, [(0, 1), (2, 3), (4, 5), (0, 2), (2, 4), (1, 3), (3, 5)]).unwrap();
+        let pos: Vec<[f64; 3]> = (0..6)
+            .map(|v| [(v / 2) as f64, 3.0 * (v % 2) as f64, 0.0])
+            .collect();
+        let b = Bfg::new(&g, &[0, 1]).unwrap();
+        assert_eq!(b.front_count(), 3);
+        let s = front_sizes(&g, &b, Some(&pos), FrontMeasure::Perimeter);
+        assert_eq!(s, vec![2, 2, 2]);
+        // Rungs of length 10: mean (30 + 4) / 7, 10 / (34/7) = 2.06 → 2;
+        // the middle rung alone 20 long: mean (40 + 4)/7, 20·7/44 = 3.2 → 3,
+        // the others 10·7/44 = 1.6 → 2.
+        let mut wide = pos.clone();
+        for v in [1, 5] {
+            wide[v][1] = 10.0;
+        }
+        wide[3][1] = 20.0;
+        let s = front_sizes(&g, &b, Some(&wide), FrontMeasure::Perimeter);
+        // rail lengths change too: |(1,20)-(0,10)| = √101 and |(2,10)-(1,20)|
+        // = √101; mean (10+20+10+1+1+2√101)/7 = 8.87; 10/8.87 → 1, 20/8.87 → 2.
+        assert_eq!(s, vec![1, 2, 1]);
+        // Core counts, and the fallback without positions.
+        assert_eq!(
+            front_sizes(&g, &b, None, FrontMeasure::Perimeter),
+            vec![2, 2, 2]
+        );
+        assert_eq!(
+            front_sizes(&g, &b, Some(&pos), FrontMeasure::Core),
+            vec![2, 2, 2]
+        );
+    }
+
+    #[test]
+    fn perimeter_does_not_change_with_scale() {
+        let g =
+            Csr::from_edges(6, [(0, 1), (2, 3), (4, 5), (0, 2), (2, 4), (1, 3), (3, 5)]).unwrap();
+        let pos: Vec<[f64; 3]> = (0..6)
+            .map(|v| [(v / 2) as f64 * 1.3, (v % 2) as f64 * (2.0 + v as f64), 0.0])
+            .collect();
+        let b = Bfg::new(&g, &[0, 1]).unwrap();
+        let s = front_sizes(&g, &b, Some(&pos), FrontMeasure::Perimeter);
+        for k in [1e-3, 7.0, 1e6] {
+            let scaled: Vec<[f64; 3]> = pos.iter().map(|q| q.map(|c| c * k)).collect();
+            assert_eq!(
+                front_sizes(&g, &b, Some(&scaled), FrontMeasure::Perimeter),
+                s
+            );
+        }
+    }
+
+    #[test]
+    fn names_round_trip() {
+        for m in [FrontMeasure::Core, FrontMeasure::Perimeter] {
+            assert_eq!(m.name().parse::<FrontMeasure>(), Ok(m));
+        }
+        assert!("area".parse::<FrontMeasure>().is_err());
+    }
+}
