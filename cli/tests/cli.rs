@@ -157,3 +157,37 @@ fn info_and_skeleton() {
     assert_eq!(out.status.code(), Some(2));
     assert!(!dir.join("skel.xyz").exists());
 }
+
+/// The refinement flags of decisions D42–D44: accepted together, the
+/// perimeter measure gives a segmentation of every vertex, and they
+/// conflict with the literal segmentation.
+#[test]
+fn refine_flags_front_measure_and_fallback() {
+    let dir = scratch("refine-flags");
+    let mesh = dir.join("figure.off");
+    write_off(&mesh, &bfg_mesh::shapes::figure(3_000));
+    for extra in [
+        vec!["--front-measure", "perimeter", "--free-split-ratio", "1.2"],
+        vec!["--front-size-refine"],
+    ] {
+        let out = dir.join(extra[0].trim_start_matches('-'));
+        let s = bfg()
+            .arg("segment")
+            .arg(&mesh)
+            .arg("-o")
+            .arg(&out)
+            .args(&extra)
+            .output()
+            .unwrap();
+        assert!(s.status.success(), "{}", String::from_utf8_lossy(&s.stderr));
+        let json = std::fs::read_to_string(out.join("figure.json")).unwrap();
+        assert!(json.contains("\"segments\""), "{json}");
+    }
+    let s = bfg()
+        .arg("segment")
+        .arg(&mesh)
+        .args(["-o", "x", "--literal", "--front-measure", "perimeter"])
+        .output()
+        .unwrap();
+    assert!(!s.status.success());
+}
