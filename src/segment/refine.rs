@@ -26,8 +26,10 @@
 //!    into the neighbouring segment they share most graph edges with,
 //!    smallest first.
 //!
-//! The size of a front is its number of *core* vertices. Only the graph and
-//! the BFG are read — no positions.
+//! The size of a front is its number of *core* vertices, or with
+//! [`FrontMeasure::Perimeter`](super::FrontMeasure) its core edges' length
+//! (`front_measure.rs`), the only rule that reads positions. A junction-free
+//! chain that no split reached may be cut once (`refine_free.rs`).
 
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;

@@ -206,7 +206,7 @@ mod tests {
         let mut names: Vec<&str> = v.iter().map(|x| x.name.as_str()).collect();
         names.sort();
         names.dedup();
-        assert_eq!(names.len(), 42);
+        assert_eq!(names.len(), 43);
         let plain = v.iter().find(|x| x.name == "auto-primal").unwrap();
         assert_eq!(plain.options.segment, SegmentMethod::Literal);
         let best = v.iter().find(|x| x.name == "auto-primal-refine").unwrap();
