@@ -6,3 +6,4 @@ mod junction_regions;
 mod mesh;
 mod props;
 mod reference;
+mod refine_resolution;
