@@ -227,10 +227,10 @@ struct AnalysisArgs {
     /// resolution). Kept for comparisons.
     #[arg(long, conflicts_with_all = ["literal", "absorb_junctions"])]
     counted_refine: bool,
-    /// The default refinement before decision D44 (RefineOptions::front_size:
-    /// split ratio 1.4). Kept for comparisons.
-    #[arg(long, conflicts_with_all = ["literal", "absorb_junctions", "counted_refine"])]
-    front_size_refine: bool,
+    /// Refinement: the size ratio that splits a chain without junctions or
+    /// between two (default 1.4; docs/segmentation.md#chain-split).
+    #[arg(long, value_name = "RATIO", conflicts_with_all = ["literal", "absorb_junctions"])]
+    split_ratio: Option<f64>,
     /// Refinement: what a front's size is, its core vertex count or its
     /// perimeter read from vertex positions (docs/segmentation.md#front-measure).
     #[arg(long, value_enum, default_value = "core", conflicts_with_all = ["literal", "absorb_junctions"])]
@@ -324,8 +324,6 @@ impl AnalysisArgs {
             } else {
                 let base = if self.counted_refine {
                     bfg::RefineOptions::counted()
-                } else if self.front_size_refine {
-                    bfg::RefineOptions::front_size()
                 } else {
                     bfg::RefineOptions::default()
                 };
@@ -335,6 +333,7 @@ impl AnalysisArgs {
                         FrontMeasureArg::Perimeter => bfg::FrontMeasure::Perimeter,
                     },
                     free_split_ratio: self.free_split_ratio.unwrap_or(base.free_split_ratio),
+                    split_ratio: self.split_ratio.unwrap_or(base.split_ratio),
                     ..base
                 })
             },

@@ -168,7 +168,7 @@ fn refine_flags_front_measure_and_fallback() {
     write_off(&mesh, &bfg_mesh::shapes::figure(3_000));
     for extra in [
         vec!["--front-measure", "perimeter", "--free-split-ratio", "1.2"],
-        vec!["--front-size-refine"],
+        vec!["--split-ratio", "1.3"],
     ] {
         let out = dir.join(extra[0].trim_start_matches('-'));
         let s = bfg()

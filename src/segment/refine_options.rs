@@ -6,14 +6,14 @@ use super::front_measure::FrontMeasure;
 
 /// Parameters of [`SegmentMethod::Refined`](crate::SegmentMethod::Refined)
 /// (the four steps are in the module documentation of `segment/refine.rs`,
-/// summarised at [`crate::segment`]). The defaults (decisions D34, D44)
-/// count the windows in units of each chain's median front size
-/// ([`WindowScale::FrontSize`]`(14)`), so that the same surface meshed
-/// finer or coarser is cut in (nearly) the same places, with `tip_jump`
-/// 1.7, the thick-tip rule off and `split_ratio` 1.3; these were chosen on
-/// half the Princeton benchmark's classes and reported on the other half
-/// (docs/segmentation.md#window-scale). [`RefineOptions::front_size`] is
-/// the default of D34 (`split_ratio` 1.4).
+/// summarised at [`crate::segment`]). The defaults (decision D34,
+/// [`RefineOptions::front_size`]) count the windows in units of each
+/// chain's median front size ([`WindowScale::FrontSize`]`(14)`), so that the
+/// same surface meshed finer or coarser is cut in (nearly) the same places,
+/// with `tip_jump` 1.7, the thick-tip rule off and `split_ratio` 1.4; these
+/// were chosen on half the Princeton benchmark's classes and reported on
+/// the other half (docs/segmentation.md#window-scale). `split_ratio` 1.3
+/// (grid 3, decision D44) was measured and not adopted.
 /// [`RefineOptions::counted`] is the refinement of decision D13 as it was
 /// tuned before (windows counted in fronts, on the whole benchmark). A NaN
 /// ratio or fraction turns its step off (no tip cut, no thick-tip join, no
@@ -104,22 +104,18 @@ pub enum WindowScale {
 }
 
 impl Default for RefineOptions {
-    /// Decision D44: [`RefineOptions::front_size`] with `split_ratio` 1.3,
-    /// the value both halves of the benchmark's classes chose
-    /// (docs/segmentation.md#how-the-default-was-chosen).
+    /// [`RefineOptions::front_size`] (decision D34; D44 says why
+    /// `split_ratio` stays 1.4, docs/segmentation.md#how-the-default-was-chosen).
     fn default() -> Self {
-        RefineOptions {
-            split_ratio: 1.3,
-            ..RefineOptions::front_size()
-        }
+        RefineOptions::front_size()
     }
 }
 
 impl RefineOptions {
-    /// The default of decision D34 (before D44): windows in units of the
+    /// The default, decision D34, under its own name (so that it stays
+    /// reproducible if the default changes): windows in units of the
     /// chain's front size ([`WindowScale::FrontSize`]`(14)`), `tip_jump`
-    /// 1.7, thick tips off, `split_ratio` 1.4. Kept so that comparisons
-    /// with it stay reproducible (`--front-size-refine`).
+    /// 1.7, thick tips off, `split_ratio` 1.4.
     pub fn front_size() -> RefineOptions {
         RefineOptions {
             tip_jump: 1.7,

@@ -130,6 +130,28 @@ pub fn domain_graph(mesh: &TriMesh, domain: Domain) -> (Csr, Cow<'_, [[f64; 3]]>
     }
 }
 
+/// Whether the BFG can have lost a loop, so that the face bands
+/// (`bands::loop_bridges`, O(F log F): most of the analysis' time on a
+/// genus-0 mesh) are worth reading. On a closed mesh (every edge in two
+/// faces: `2E = 3F`) with `C` components and Euler characteristic
+/// `χ = V − E + F`, the total genus is `(2C − χ) / 2`, and the BFG's loops
+/// plus the lost ones add up to it (docs/algorithms.md#loops-and-genus); when
+/// the skeleton already has that many loops nothing is lost and the bands
+/// would find no bridge. Any other mesh (open, non-manifold) is always read.
+/// O(1).
+fn may_have_lost_loops(mesh: &TriMesh, graph: &Csr, skeleton: &Skeleton) -> bool {
+    let (v, e, f) = (
+        mesh.vertex_count() as i128,
+        graph.edge_count() as i128,
+        mesh.face_count() as i128,
+    );
+    if 2 * e != 3 * f {
+        return true;
+    }
+    let twice_genus = 2 * skeleton.component_count() as i128 - (v - e + f);
+    (2 * skeleton.loops() as i128) < twice_genus
+}
+
 /// Runs the pipeline on `mesh`.
 ///
 /// Cost: O(V + F) plus the two traversals (docs/algorithms.md#automatic-seeding).
@@ -150,7 +172,10 @@ pub fn analyse(mesh: &TriMesh, opts: &AnalyseOptions) -> MeshAnalysis {
     };
     let segmentation = segment_with_geometry(&graph, &analysis.bfg, &*positions, &opts.segment);
     let mut skeleton = Skeleton::new(&analysis.bfg, &*positions, &opts.skeleton);
-    if opts.loop_bridges && opts.domain == Domain::Vertices {
+    if opts.loop_bridges
+        && opts.domain == Domain::Vertices
+        && may_have_lost_loops(mesh, &graph, &skeleton)
+    {
         skeleton = skeleton.with_bridges(&crate::bands::loop_bridges(mesh, &analysis.bfg));
     }
     MeshAnalysis {
@@ -158,5 +183,35 @@ pub fn analyse(mesh: &TriMesh, opts: &AnalyseOptions) -> MeshAnalysis {
         segmentation,
         skeleton,
         seconds: start.elapsed().as_secs_f64(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shapes;
+
+    fn lost_possible(mesh: &TriMesh) -> bool {
+        let graph = mesh.graph();
+        let bfg = bfg::Bfg::new(&graph, &[0]).unwrap();
+        let skeleton = Skeleton::new(&bfg, mesh.positions(), &SkeletonOptions::default());
+        may_have_lost_loops(mesh, &graph, &skeleton)
+    }
+
+    /// Genus-0 closed meshes skip the bands; a torus whose BFG has no loop
+    /// (genus 1 > 0 loops) and an open mesh (2E ≠ 3F) read them.
+    #[test]
+    fn the_band_scan_is_skipped_only_when_nothing_can_be_lost() {
+        assert!(!lost_possible(&shapes::tetrahedron()));
+        assert!(!lost_possible(&shapes::icosphere(2)));
+        assert!(lost_possible(&shapes::torus(4, 6, 2.0, 0.3)));
+        // A torus whose BFG keeps its loop: nothing to find.
+        assert!(!lost_possible(&shapes::torus(32, 12, 2.0, 0.5)));
+        let one = TriMesh::new(
+            vec![[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+            vec![[0, 1, 2]],
+        )
+        .unwrap();
+        assert!(lost_possible(&one));
     }
 }

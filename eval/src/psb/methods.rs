@@ -4,7 +4,7 @@
 //! |---|---|
 //! | `auto-<domain>[-<tips>][-absorb]` | AutoBFG on `primal` (vertex labels → faces by majority), `edge`, `fan` or `vertex` dual; tips `core` (default, no suffix), `vert`, `deepest`; `-absorb` = junction absorption |
 //! | `auto-<domain>-refine` | AutoBFG, the literal parts re-cut by front sizes (`bfg::SegmentMethod::Refined`, the default options) |
-//! | `auto-primal-refine-front-size` | the same with `bfg::RefineOptions::front_size()`: the default of decision D34, before D44 (split ratio 1.4) |
+//! | `auto-primal-refine-split13` | the same with `split_ratio` 1.3 (decision D44, measured and not adopted) |
 //! | `auto-primal-refine-counted` | the same with `bfg::RefineOptions::counted()`: the refinement as tuned before issue 13, windows counted in fronts |
 //! | `topo-<group>-s<k>` | TopoBFG with SplitMix64 seed `k` ([`topo_groups`]: `topo-fan`, `topo-primal` literal, `topo-vertex-refine`) |
 //! | `topo-<group>` | the mean over the seeds (an aggregate row, not run) |
@@ -109,8 +109,8 @@ pub fn topo_groups() -> [TopoGroup; 3] {
 ///   negative control, with core tips only): 20;
 /// - the refined segmentation ([`bfg::SegmentMethod::Refined`]), AutoBFG on the primal graph,
 ///   fan and vertex duals (`auto-<domain>-refine`): 3;
-/// - `auto-primal-refine-front-size`: the default before decision D44
-///   ([`RefineOptions::front_size`]), for comparison;
+/// - `auto-primal-refine-split13`: the default with `split_ratio` 1.3
+///   (decision D44, measured and not adopted), for comparison;
 /// - `auto-primal-refine-counted`: the refinement as tuned before issue 13
 ///   ([`RefineOptions::counted`], windows counted in fronts), for comparison;
 /// - the [`topo_groups`] with seeds `0..topo_seeds`.
@@ -168,9 +168,12 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
         });
     }
     out.push(Variant {
-        name: "auto-primal-refine-front-size".into(),
+        name: "auto-primal-refine-split13".into(),
         options: AnalyseOptions {
-            segment: SegmentMethod::Refined(RefineOptions::front_size()),
+            segment: SegmentMethod::Refined(RefineOptions {
+                split_ratio: 1.3,
+                ..RefineOptions::default()
+            }),
             ..AnalyseOptions::default()
         },
     });
