@@ -8,8 +8,8 @@
 //! run on any bit patterns (NaN, ±inf, 1e308) and must only not panic.
 #![no_main]
 use bfg::{
-    auto_bfg, segment, topo_bfg, Csr, RefineOptions, SeedOptions, SegmentMethod, Skeleton,
-    SkeletonOptions, TipRule, WindowScale,
+    auto_bfg, segment_with_geometry, topo_bfg, Csr, FrontMeasure, RefineOptions, SeedOptions,
+    SegmentMethod, Skeleton, SkeletonOptions, TipRule, WindowScale,
 };
 use bfg_fuzz::{invariants, Draw};
 use libfuzzer_sys::fuzz_target;
@@ -40,6 +40,7 @@ fuzz_target!(|data: &[u8]| {
         ahead: d.below(8),
         thick_tip: d.coord(),
         split_ratio: d.coord(),
+        free_split_ratio: d.coord(),
         split_window: d.below(8),
         split_min_fronts: d.below(8),
         min_fraction: d.coord(),
@@ -49,6 +50,12 @@ fuzz_target!(|data: &[u8]| {
             0 => WindowScale::Fronts,
             1 => WindowScale::Depth(d.coord()),
             _ => WindowScale::FrontSize(d.coord()),
+        },
+        // Vertex counts, or perimeters read from the drawn positions.
+        measure: if d.below(2) == 0 {
+            FrontMeasure::Core
+        } else {
+            FrontMeasure::Perimeter
         },
     };
     let methods = [
@@ -69,7 +76,7 @@ fuzz_target!(|data: &[u8]| {
         for a in &runs {
             invariants::check_analysis(&g, a);
             for method in &methods {
-                let s = segment(&g, &a.bfg, method);
+                let s = segment_with_geometry(&g, &a.bfg, &pos, method);
                 invariants::check_segmentation(&a.bfg, &s);
             }
             let sk = Skeleton::new(&a.bfg, &pos, &sk_opts);
