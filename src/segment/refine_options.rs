@@ -138,19 +138,13 @@ impl RefineOptions {
     /// ([`WindowScale::Fronts`]). Kept so that comparisons with it stay
     /// reproducible; its segmentation changes with the mesh resolution.
     pub fn counted() -> RefineOptions {
+        // The same counts as the default; another growth factor, the
+        // thick-tip rule on, and the counts read in fronts.
         RefineOptions {
             tip_jump: 1.5,
-            tip_min_fronts: 12,
             thick_tip: 0.5,
-            behind: 6,
-            ahead: 3,
-            split_ratio: 1.4,
-            free_split_ratio: f64::INFINITY,
-            split_window: 4,
-            split_min_fronts: 4,
-            min_fraction: 0.015,
             scale: WindowScale::Fronts,
-            measure: FrontMeasure::Core,
+            ..RefineOptions::front_size()
         }
     }
 
