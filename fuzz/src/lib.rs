@@ -188,6 +188,19 @@ pub fn ply_file(which: usize, fmt: &str, nv: u64, nf: u64, body: &[u8]) -> Vec<u
     v
 }
 
+/// The whole PLY file a PLY target reads: with the first byte odd and above
+/// 200 the rest of the input as it is, otherwise one of the header templates
+/// in the format `fmt(first byte)` with drawn counts, followed by the rest.
+pub fn ply_input(data: &[u8], fmt: impl Fn(u8) -> &'static str) -> Vec<u8> {
+    let mut d = Draw::new(data);
+    let sel = d.u8();
+    if sel > 200 && sel % 2 == 1 {
+        return d.rest().to_vec();
+    }
+    let (nv, nf) = (header_count(&mut d), header_count(&mut d));
+    ply_file(usize::from(sel), fmt(sel), nv, nf, d.rest())
+}
+
 /// A count for a PLY header: small most of the time, sometimes enormous
 /// (up to 10^12), to exercise the refusal of header counts.
 pub fn header_count(d: &mut Draw) -> u64 {

@@ -150,13 +150,9 @@ impl<R: Read> Block<R> {
     /// The next line (without its line break and a carriage return before
     /// it) with its number, or `None` at the end of the file.
     pub(crate) fn next_line(&mut self) -> io::Result<Option<(usize, &[u8])>> {
-        if self.pos == self.lim && !self.refill()? {
+        let Some((start, nl)) = self.take_line()? else {
             return Ok(None);
-        }
-        let start = self.pos;
-        let nl = start + self.newline_at(start);
-        self.pos = nl + 1;
-        self.line += 1;
+        };
         let mut s = &self.buf[start..nl];
         if let [rest @ .., b'\r'] = s {
             s = rest;
@@ -169,13 +165,9 @@ impl<R: Read> Block<R> {
     /// `None` at the end of the file.
     pub(crate) fn next_content(&mut self, comment: u8) -> io::Result<Option<(usize, &[u8])>> {
         loop {
-            if self.pos == self.lim && !self.refill()? {
+            let Some((start, nl)) = self.take_line()? else {
                 return Ok(None);
-            }
-            let start = self.pos;
-            let nl = start + self.newline_at(start);
-            self.pos = nl + 1;
-            self.line += 1;
+            };
             let line = &self.buf[start..nl];
             let end = line
                 .iter()
@@ -189,6 +181,21 @@ impl<R: Read> Block<R> {
                 return Ok(Some((self.line, &self.buf[start..start + end])));
             }
         }
+    }
+
+    /// Moves past the next line and returns its start and the offset of its
+    /// line break, refilling first when the readable part is used up;
+    /// `None` at the end of the file.
+    #[inline]
+    fn take_line(&mut self) -> io::Result<Option<(usize, usize)>> {
+        if self.pos == self.lim && !self.refill()? {
+            return Ok(None);
+        }
+        let start = self.pos;
+        let nl = start + self.newline_at(start);
+        self.pos = nl + 1;
+        self.line += 1;
+        Ok(Some((start, nl)))
     }
 
     /// Offset from `from` of the next line break (there is one before `lim`).

@@ -315,23 +315,7 @@ pub fn report(mesh: &TriMesh) -> MeshReport {
     }
     drop(sides);
 
-    // A used vertex is manifold when all its proper corners share one class.
-    let mut class = vec![u32::MAX; n];
-    let mut bad_vertex = vec![false; n];
-    for (f, t) in mesh.triangles().iter().enumerate() {
-        if !proper[f] {
-            continue;
-        }
-        for (k, &v) in t.iter().enumerate() {
-            let r = corners.find(3 * f + k) as u32;
-            let slot = &mut class[v as usize];
-            if *slot == u32::MAX {
-                *slot = r;
-            } else if *slot != r {
-                bad_vertex[v as usize] = true;
-            }
-        }
-    }
+    let bad_vertex = several_fans(n, mesh.triangles(), |f| proper[f], &mut corners);
     drop(corners);
     let mut non_manifold_vertices = 0;
     for v in 0..n {
@@ -370,6 +354,37 @@ pub fn report(mesh: &TriMesh) -> MeshReport {
         genus,
         repeated_index_faces,
     }
+}
+
+/// The vertices whose proper corners are not all in one class of
+/// `corners` (a union–find over the `3 · F` corners, corner `3f + k` being
+/// corner `k` of face `f`, joined across manifold edges): the vertices
+/// whose faces form more than one fan. Faces for which `proper` is false
+/// are left out. Cost O(V + F α). Shared by the report and the
+/// simplifier's vertex classes ([`crate::resample`]).
+pub(crate) fn several_fans(
+    n: usize,
+    tris: &[[u32; 3]],
+    proper: impl Fn(usize) -> bool,
+    corners: &mut UnionFind,
+) -> Vec<bool> {
+    let mut class = vec![u32::MAX; n];
+    let mut bad = vec![false; n];
+    for (f, t) in tris.iter().enumerate() {
+        if !proper(f) {
+            continue;
+        }
+        for (k, &v) in t.iter().enumerate() {
+            let r = corners.find(3 * f + k) as u32;
+            let slot = &mut class[v as usize];
+            if *slot == u32::MAX {
+                *slot = r;
+            } else if *slot != r {
+                bad[v as usize] = true;
+            }
+        }
+    }
+    bad
 }
 
 /// Per-component tallies; `broken` when the component is not a closed,

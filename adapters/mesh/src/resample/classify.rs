@@ -69,23 +69,11 @@ pub(super) fn classify(n: usize, tris: &[[u32; 3]]) -> (Vec<u8>, Vec<(u32, u32)>
         i = j;
     }
     // A vertex is manifold when all its corners are one fan.
-    let mut class = vec![u32::MAX; n];
-    for (f, t) in tris.iter().enumerate() {
-        if !proper(t) {
-            continue;
-        }
-        for (k, &v) in t.iter().enumerate() {
-            let r = corners.find(3 * f + k) as u32;
-            let slot = &mut class[v as usize];
-            if *slot == u32::MAX {
-                *slot = r;
-            } else if *slot != r {
-                kind[v as usize] = LOCKED;
-            }
-        }
-    }
+    let fans = crate::report::several_fans(n, tris, |f| proper(&tris[f]), &mut corners);
     for v in 0..n {
-        if kind[v] == FREE && border[v] {
+        if fans[v] {
+            kind[v] = LOCKED;
+        } else if kind[v] == FREE && border[v] {
             kind[v] = BORDER;
         }
     }
