@@ -40,6 +40,7 @@ mod distill;
 mod graph;
 mod grouping;
 mod junction_regions;
+mod persistence;
 mod rng;
 mod seeding;
 mod segment;
@@ -53,7 +54,7 @@ pub use components::Components;
 pub use distill::{Distilled, RoundTrace};
 pub use graph::{Csr, Geometry, Graph, GraphError, NONE};
 pub use rng::SplitMix64;
-pub use seeding::{auto_bfg, topo_bfg, Analysis, ComponentRun, SeedOptions, TipRule};
+pub use seeding::{auto_bfg, topo_bfg, Analysis, CapRule, ComponentRun, SeedOptions, TipRule};
 pub use segment::{
     segment, segment_with_geometry, FrontMeasure, PartKind, RefineOptions, SegmentMethod,
     Segmentation, WindowScale,

@@ -9,6 +9,7 @@ use crate::bfg::{Bfg, FrontKind};
 use crate::components::Components;
 use crate::distill::RoundTrace;
 use crate::graph::{Csr, Geometry, Graph};
+use crate::persistence::{dijkstra, maxima_persistence};
 use crate::rng::SplitMix64;
 
 /// Which vertices of each primer cap seed the final BFG (docs/algorithms.md#tip-rules).
@@ -48,11 +49,89 @@ impl std::str::FromStr for TipRule {
     }
 }
 
-/// Options of [`auto_bfg`] and [`topo_bfg`].
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+/// Which caps of the primer BFG seed the final BFG
+/// (docs/segmentation.md#resolution-stable-seeding).
+///
+/// [`CapRule::Sigma`] is AutoBFG as SPEC §4 has it; the others are beyond
+/// the dissertation and aim at seeds that stay the same when the same
+/// surface is meshed finer or coarser. `τ` is a share of the component's
+/// depth (deepest primer level) or of its largest geodesic distance, so the
+/// rules are scale-free. `τ ≤ 0` keeps every cap (every maximum); `τ > 1`
+/// or NaN keeps only the oldest of each component.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum CapRule {
+    /// The caps of the σ-distilled primer (SPEC §4, the default).
+    #[default]
+    Sigma,
+    /// The caps of the *undistilled* primer whose branch rises at least
+    /// `τ × depth` levels above the level where it merges into an older
+    /// branch (0-dimensional persistence of the level on the primer's front
+    /// graph; elder rule: the higher cap is older, ties the smaller front
+    /// id, i.e. the smaller vertex id). The deepest cap of each component
+    /// always survives. Cost: O(F log F) on top of the primer.
+    Persistence(f64),
+    /// [`CapRule::Persistence`] applied to the σ-distilled primer's caps.
+    SigmaPersistence(f64),
+    /// No primer caps: the final seeds are the maxima of the geodesic
+    /// distance from the primer seed (Dijkstra with Euclidean edge lengths;
+    /// [`topo_bfg`] has no geometry and uses unit lengths) whose persistence
+    /// is at least `τ ×` the component's largest distance, one vertex each
+    /// ([`TipRule`] does not apply). The farthest vertex of each component
+    /// always survives. Cost: O(E log V).
+    Geodesic(f64),
+}
+
+impl CapRule {
+    /// `sigma`, `persist:τ`, `sigma-persist:τ` or `geodesic:τ`.
+    pub fn name(self) -> String {
+        match self {
+            CapRule::Sigma => "sigma".into(),
+            CapRule::Persistence(t) => format!("persist:{t}"),
+            CapRule::SigmaPersistence(t) => format!("sigma-persist:{t}"),
+            CapRule::Geodesic(t) => format!("geodesic:{t}"),
+        }
+    }
+}
+
+impl std::str::FromStr for CapRule {
+    type Err = String;
+    /// Parses [`CapRule::name`]'s forms; `τ` must be a finite number ≥ 0.
+    ///
+    /// ```
+    /// use bfg::CapRule;
+    /// assert_eq!("persist:0.1".parse::<CapRule>(), Ok(CapRule::Persistence(0.1)));
+    /// assert!("geodesic:-1".parse::<CapRule>().is_err());
+    /// ```
+    fn from_str(s: &str) -> Result<Self, String> {
+        if s == "sigma" {
+            return Ok(CapRule::Sigma);
+        }
+        let bad = || {
+            format!(
+                "unknown cap rule {s:?} (expected sigma, persist:T, sigma-persist:T or geodesic:T with T a number >= 0)"
+            )
+        };
+        let (k, t) = s.split_once(':').ok_or_else(bad)?;
+        let t: f64 = t.parse().map_err(|_| bad())?;
+        if !(t.is_finite() && t >= 0.0) {
+            return Err(bad());
+        }
+        match k {
+            "persist" => Ok(CapRule::Persistence(t)),
+            "sigma-persist" => Ok(CapRule::SigmaPersistence(t)),
+            "geodesic" => Ok(CapRule::Geodesic(t)),
+            _ => Err(bad()),
+        }
+    }
+}
+
+/// Options of [`auto_bfg`] and [`topo_bfg`]. The default is SPEC §4.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct SeedOptions {
     /// How primer caps become final seeds.
     pub tips: TipRule,
+    /// Which primer caps seed the final BFG.
+    pub caps: CapRule,
 }
 
 /// What happened in one connected component.
@@ -69,7 +148,8 @@ pub struct ComponentRun {
     /// True when the primer had no tips (it distilled to a single cap holding
     /// the seed, or to a lone front) and the final BFG is the primer's.
     pub final_is_primer: bool,
-    /// Distillation rounds of the primer.
+    /// Distillation rounds of the primer (0 when the [`CapRule`] does not
+    /// distil it).
     pub primer_rounds: u32,
     /// Distillation rounds of the final BFG (equal to `primer_rounds` when
     /// `final_is_primer`).
@@ -121,7 +201,8 @@ where
     P: Geometry + ?Sized,
 {
     let csr = as_csr(graph);
-    run(&csr, opts, |comps| {
+    let pos = |v: usize| geometry.position(v);
+    run(&csr, opts, Some(&pos), |comps| {
         (0..comps.count())
             .map(|c| nearest_to_mean(comps.vertices_of(c), geometry))
             .collect()
@@ -145,7 +226,7 @@ where
 /// ```
 pub fn topo_bfg<G: Graph + ?Sized>(graph: &G, seed: u64, opts: &SeedOptions) -> Analysis {
     let csr = as_csr(graph);
-    run(&csr, opts, |comps| {
+    run(&csr, opts, None, |comps| {
         let mut rng = SplitMix64::new(seed);
         (0..comps.count())
             .map(|c| {
@@ -187,7 +268,14 @@ fn nearest_to_mean<P: Geometry + ?Sized>(vs: &[u32], geometry: &P) -> u32 {
     best
 }
 
-fn run(g: &Csr, opts: &SeedOptions, primer_seeds: impl Fn(&Components) -> Vec<u32>) -> Analysis {
+type Positions<'a> = Option<&'a dyn Fn(usize) -> [f64; 3]>;
+
+fn run(
+    g: &Csr,
+    opts: &SeedOptions,
+    positions: Positions<'_>,
+    primer_seeds: impl Fn(&Components) -> Vec<u32>,
+) -> Analysis {
     let n = g.vertex_count();
     if n == 0 {
         return Analysis {
@@ -213,34 +301,51 @@ fn run(g: &Csr, opts: &SeedOptions, primer_seeds: impl Fn(&Components) -> Vec<u3
         (comps, seeds, primer)
     };
     let grouped = comps.count() > 1;
-    let primer = primer.into_distilled();
 
     // Tips per component.
-    let pb = &primer.bfg;
     let mut tips: Vec<u32> = Vec::new();
     let mut tip_count = vec![0usize; comps.count()];
-    let mut scratch: Vec<u32> = Vec::new();
-    for f in 0..pb.front_count() {
-        if pb.kind(f) != FrontKind::Cap {
-            continue;
-        }
-        let c = pb.front_group(f) as usize;
-        let seed = seeds[c];
-        scratch.clear();
-        match opts.tips {
-            TipRule::Core => scratch.extend_from_slice(pb.core(f)),
-            TipRule::Vert => scratch.extend(pb.vert(f)),
-            TipRule::Deepest => {
-                let levels = pb.levels();
-                let deepest = pb.vert(f).map(|v| levels[v as usize]).max().unwrap_or(0);
-                scratch.extend(pb.vert(f).filter(|&v| levels[v as usize] == deepest));
+    let mut primer_rounds = vec![0u32; comps.count()];
+    match opts.caps {
+        CapRule::Geodesic(tau) => {
+            drop(primer);
+            let dist = match positions {
+                Some(p) => dijkstra(g, &seeds, |u, v| distance(p(u), p(v))),
+                None => dijkstra(g, &seeds, |_, _| 1.0),
+            };
+            let mut far = vec![0.0f64; comps.count()];
+            for (v, &d) in dist.iter().enumerate() {
+                let c = comps.of[v] as usize;
+                far[c] = far[c].max(d);
+            }
+            let pers =
+                maxima_persistence(&dist, |v, out| out.extend_from_slice(g.neighbors_slice(v)));
+            for (v, &p) in pers.iter().enumerate() {
+                let c = comps.of[v] as usize;
+                if survives(p, tau, far[c]) && v as u32 != seeds[c] {
+                    tips.push(v as u32);
+                    tip_count[c] += 1;
+                }
             }
         }
-        for &v in &scratch {
-            if v != seed {
-                tips.push(v);
-                tip_count[c] += 1;
-            }
+        rule => {
+            let primer = match rule {
+                CapRule::Persistence(_) => primer,
+                _ => {
+                    let d = primer.into_distilled();
+                    primer_rounds = d.group_rounds;
+                    d.bfg
+                }
+            };
+            let keep = match rule {
+                CapRule::Persistence(t) | CapRule::SigmaPersistence(t) => {
+                    persistent_caps(&primer, comps.count(), t)
+                }
+                _ => (0..primer.front_count())
+                    .map(|f| primer.kind(f) == FrontKind::Cap)
+                    .collect(),
+            };
+            collect_tips(&primer, &keep, &seeds, opts.tips, &mut tips, &mut tip_count);
         }
     }
     let mut final_seeds = tips;
@@ -254,8 +359,6 @@ fn run(g: &Csr, opts: &SeedOptions, primer_seeds: impl Fn(&Components) -> Vec<u3
     }
     final_seeds.sort_unstable();
     final_seeds.dedup();
-    let primer_rounds = primer.group_rounds.clone();
-    drop(primer);
 
     let fin = build(g, &final_seeds, grouped.then_some(&comps)).into_distilled();
     let components = (0..comps.count())
@@ -276,6 +379,72 @@ fn run(g: &Csr, opts: &SeedOptions, primer_seeds: impl Fn(&Components) -> Vec<u3
         final_seeds,
         trace: fin.trace,
     }
+}
+
+/// The primer's vertices of the kept caps that seed the final BFG.
+fn collect_tips(
+    pb: &Bfg,
+    keep: &[bool],
+    seeds: &[u32],
+    rule: TipRule,
+    tips: &mut Vec<u32>,
+    tip_count: &mut [usize],
+) {
+    let mut scratch: Vec<u32> = Vec::new();
+    for f in 0..pb.front_count() {
+        if !keep[f] {
+            continue;
+        }
+        let c = pb.front_group(f) as usize;
+        let seed = seeds[c];
+        scratch.clear();
+        match rule {
+            TipRule::Core => scratch.extend_from_slice(pb.core(f)),
+            TipRule::Vert => scratch.extend(pb.vert(f)),
+            TipRule::Deepest => {
+                let levels = pb.levels();
+                let deepest = pb.vert(f).map(|v| levels[v as usize]).max().unwrap_or(0);
+                scratch.extend(pb.vert(f).filter(|&v| levels[v as usize] == deepest));
+            }
+        }
+        for &v in &scratch {
+            if v != seed {
+                tips.push(v);
+                tip_count[c] += 1;
+            }
+        }
+    }
+}
+
+/// A maximum of persistence `p` survives a threshold `τ × scale`: always
+/// when it is the oldest (`+∞`), never when NaN `τ`.
+fn survives(p: f64, tau: f64, scale: f64) -> bool {
+    p == f64::INFINITY || (p > f64::NEG_INFINITY && p >= tau * scale)
+}
+
+/// Per front: a cap whose level persistence is at least `τ × depth` of its
+/// group (component).
+fn persistent_caps(b: &Bfg, groups: usize, tau: f64) -> Vec<bool> {
+    let levels: Vec<f64> = (0..b.front_count())
+        .map(|f| b.front_level(f) as f64)
+        .collect();
+    let mut depth = vec![0.0f64; groups];
+    for f in 0..b.front_count() {
+        let c = b.front_group(f) as usize;
+        depth[c] = depth[c].max(levels[f]);
+    }
+    let pers = maxima_persistence(&levels, |f, out| {
+        out.extend_from_slice(b.front_neighbors(f))
+    });
+    (0..b.front_count())
+        .map(|f| {
+            b.kind(f) == FrontKind::Cap && survives(pers[f], tau, depth[b.front_group(f) as usize])
+        })
+        .collect()
+}
+
+fn distance(a: [f64; 3], b: [f64; 3]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
 }
 
 fn build(g: &Csr, seeds: &[u32], comps: Option<&Components>) -> Bfg {
@@ -320,3 +489,7 @@ mod tests {
         assert_eq!(a.bfg.component_count(), 3);
     }
 }
+
+#[cfg(test)]
+#[path = "seeding_cap_tests.rs"]
+mod cap_tests;

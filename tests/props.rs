@@ -170,7 +170,7 @@ proptest! {
         let g = Csr::from_edges(n, e.iter().copied()).unwrap();
         let comps = bfg::Components::new(&g);
         for rule in [TipRule::Core, TipRule::Vert, TipRule::Deepest] {
-            let opts = SeedOptions { tips: rule };
+            let opts = SeedOptions { tips: rule, ..Default::default() };
             let a = topo_bfg(&g, seed, &opts);
             prop_assert!(a.bfg.unreached().is_empty());
             prop_assert_eq!(a.bfg.component_count(), comps.count());

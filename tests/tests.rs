@@ -1,6 +1,7 @@
 //! Integration tests of the core and the mesh pipeline (one test binary, as
 //! ripgrep does).
 
+mod cap_rules;
 mod invariants;
 mod junction_regions;
 mod mesh;

@@ -316,6 +316,7 @@ impl AnalysisArgs {
                     TipsArg::Vert => TipRule::Vert,
                     TipsArg::Deepest => TipRule::Deepest,
                 },
+                ..Default::default()
             },
             segment: if self.absorb_junctions {
                 SegmentMethod::AbsorbJunctions

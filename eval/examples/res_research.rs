@@ -22,7 +22,11 @@
 //! the 4×-vs-original difference by whether the literal structure (tip and
 //! junction counts) is the same at both resolutions; `TIPS` picks AutoBFG's
 //! tip rule; `CENTRE=1` seeds one vertex per primer cap (nearest the cap's
-//! centroid) and `CENTRE=deepest` only the deepest cap's (experiments).
+//! centroid) and `CENTRE=deepest` only the deepest cap's (experiments);
+//! `SEEDRULE` picks AutoBFG's [`bfg::CapRule`] (`sigma`, `persist:0.1`,
+//! `sigma-persist:0.1`, `geodesic:0.1`). After preparing, it prints J±1
+//! (Table 6.2's part consistency of the final BFGs' junction counts) on
+//! all classes and the halves.
 
 use bfg::{auto_bfg, segment, Bfg, Csr, RefineOptions, SeedOptions, SegmentMethod, WindowScale};
 use bfg_eval::metrics::one_minus_rand_index;
@@ -57,7 +61,9 @@ fn res(mesh: TriMesh) -> Res {
     let graph = mesh.graph();
     // Env TIPS (core, vert, deepest) picks AutoBFG's tip rule.
     let tips = std::env::var("TIPS").map_or(Default::default(), |t| t.parse().unwrap());
-    let mut bfg = auto_bfg(&graph, mesh.positions(), &SeedOptions { tips }).bfg;
+    // Env SEEDRULE picks AutoBFG's cap rule (bfg::CapRule's names).
+    let caps = std::env::var("SEEDRULE").map_or(Default::default(), |t| t.parse().unwrap());
+    let mut bfg = auto_bfg(&graph, mesh.positions(), &SeedOptions { tips, caps }).bfg;
     if std::env::var("CENTRE").is_ok() {
         bfg = centre_seeds(&graph, mesh.positions()).unwrap_or(bfg);
     }
@@ -244,6 +250,37 @@ fn main() {
         d[d.len() / 2]
     );
     let half = |c: &str| classes.iter().position(|x| x == c).unwrap() % 2;
+    // J±1 of the final BFGs' junction fronts, per resolution: the mean over
+    // classes (all, A, B) of the % of a class's meshes within 1 of its mean.
+    let jpm1 = |junctions: &dyn Fn(&Item) -> usize| {
+        let mut out = [0.0f64; 3];
+        let mut cnt = [0.0f64; 3];
+        for c in &classes {
+            let j: Vec<f64> = items
+                .iter()
+                .filter(|it| &it.class == c)
+                .map(|it| junctions(it) as f64)
+                .collect();
+            if j.is_empty() {
+                continue;
+            }
+            let m = j.iter().sum::<f64>() / j.len() as f64;
+            let pct =
+                100.0 * j.iter().filter(|&&x| (x - m).abs() <= 1.0).count() as f64 / j.len() as f64;
+            for k in [0, 1 + half(c)] {
+                out[k] += pct;
+                cnt[k] += 1.0;
+            }
+        }
+        [0, 1, 2].map(|k| out[k] / cnt[k])
+    };
+    fn pick(it: &Item, k: usize) -> &Res {
+        [&it.orig, &it.fine, &it.simp][k]
+    }
+    for (k, name) in ["orig", "fine", "simp"].into_iter().enumerate() {
+        let j = jpm1(&|it: &Item| pick(it, k).bfg.kind_counts()[3]);
+        println!("J±1 {name}: ALL {:.1} A {:.1} B {:.1}", j[0], j[1], j[2]);
+    }
     println!("config | ALL: ri_o ri_f ri_s res_f res_s | A (even-position classes) the same | B (odd) the same");
     for spec in std::env::args().skip(1) {
         let m = parse(&spec);

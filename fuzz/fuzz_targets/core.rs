@@ -71,7 +71,7 @@ fuzz_target!(|data: &[u8]| {
     };
     let seed = u64::from(d.u16()) | (u64::from(d.u16()) << 48);
     for tips in [TipRule::Core, TipRule::Vert, TipRule::Deepest] {
-        let opts = SeedOptions { tips };
+        let opts = SeedOptions { tips, ..Default::default() };
         let runs = [auto_bfg(&g, &pos, &opts), topo_bfg(&g, seed, &opts)];
         for a in &runs {
             invariants::check_analysis(&g, a);

@@ -141,7 +141,10 @@ pub fn analyse_options(
     Ok(AnalyseOptions {
         method: method(kwargs)?.unwrap_or(Method::Auto),
         domain,
-        seeding: SeedOptions { tips },
+        seeding: SeedOptions {
+            tips,
+            ..Default::default()
+        },
         segment: if absorb {
             SegmentMethod::AbsorbJunctions
         } else if literal {

@@ -138,7 +138,10 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
                     options: AnalyseOptions {
                         method: Method::Auto,
                         domain,
-                        seeding: SeedOptions { tips },
+                        seeding: SeedOptions {
+                            tips,
+                            ..Default::default()
+                        },
                         segment: if absorb {
                             SegmentMethod::AbsorbJunctions
                         } else {
