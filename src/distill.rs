@@ -21,8 +21,9 @@ pub struct RoundTrace {
     pub lengths: Vec<u32>,
     /// Whether each of those was trimmed.
     pub trimmed: Vec<bool>,
-    /// The threshold: the population standard deviation of `lengths` (for
-    /// round 0, 1.5, since round 0 trims exactly the segments of length 1).
+    /// The threshold: the population standard deviation of `lengths`, or
+    /// `τ × depth` under [`DistillRule::Relative`] (for round 0, 1.5, since
+    /// round 0 trims exactly the segments of length 1).
     pub sigma: f64,
 }
 
@@ -80,7 +81,85 @@ impl Bfg {
 
     /// [`Bfg::distill`], consuming the BFG (no copy of its vertex arrays).
     pub fn into_distilled(self) -> Distilled {
-        distill(self)
+        distill(self, DistillRule::Sigma)
+    }
+
+    /// Distillation with a chosen threshold ([`DistillRule`]);
+    /// `DistillRule::Sigma` is [`Bfg::into_distilled`]. Round 0 (the hairs)
+    /// is the same for every rule. Cost as [`Bfg::distill`].
+    ///
+    /// ```
+    /// // The star of `distill`, arms 3, 3, 2 and 1: σ keeps the arm of 2
+    /// // (σ of [3, 3, 2] is 0.47); the relative rule with τ = 0.7 trims
+    /// // every segment shorter than 0.7 × depth 3 = 2.1 fronts.
+    /// let mut e = vec![];
+    /// let mut next = 1;
+    /// for len in [3, 3, 2, 1] {
+    ///     let mut prev = 0;
+    ///     for _ in 0..len { e.push((prev, next)); prev = next; next += 1; }
+    /// }
+    /// let g = bfg::Csr::from_edges(next, e).unwrap();
+    /// let b = bfg::Bfg::new(&g, &[0]).unwrap();
+    /// assert_eq!(b.clone().into_distilled().bfg.kind_counts()[1], 3);
+    /// let d = b.into_distilled_with(bfg::DistillRule::Relative(0.7));
+    /// // The arm of 2 is gone: the centre is a pipe between two arms of 3.
+    /// assert_eq!(d.bfg.kind_counts(), [0, 2, 5, 0]);
+    /// ```
+    pub fn into_distilled_with(self, rule: DistillRule) -> Distilled {
+        distill(self, rule)
+    }
+}
+
+/// The threshold of distillation's rounds after round 0
+/// (docs/segmentation.md#resolution-stable-seeding).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum DistillRule {
+    /// SPEC §3: a cap segment shorter than the population standard
+    /// deviation of the group's cap segment lengths is trimmed.
+    #[default]
+    Sigma,
+    /// Beyond the SPEC, scale-free: a cap segment shorter than `τ ×` the
+    /// group's depth (its deepest front level) is trimmed. A finer mesh
+    /// stretches every segment and the depth alike.
+    Relative(f64),
+}
+
+impl DistillRule {
+    /// `sigma` or `relative:τ`.
+    pub fn name(self) -> String {
+        match self {
+            DistillRule::Sigma => "sigma".into(),
+            DistillRule::Relative(t) => format!("relative:{t}"),
+        }
+    }
+}
+
+impl std::str::FromStr for DistillRule {
+    type Err = String;
+    /// Parses [`DistillRule::name`]'s forms; `τ` a finite number ≥ 0.
+    ///
+    /// ```
+    /// use bfg::DistillRule;
+    /// assert_eq!("relative:0.1".parse(), Ok(DistillRule::Relative(0.1)));
+    /// assert!("relative".parse::<DistillRule>().is_err());
+    /// ```
+    fn from_str(s: &str) -> Result<Self, String> {
+        if s == "sigma" {
+            return Ok(DistillRule::Sigma);
+        }
+        let bad = || {
+            format!("unknown distillation rule {s:?} (expected sigma or relative:T with T a number >= 0)")
+        };
+        let t: f64 = s
+            .strip_prefix("relative:")
+            .ok_or_else(bad)?
+            .parse()
+            .map_err(|_| bad())?;
+        if t.is_finite() && t >= 0.0 {
+            Ok(DistillRule::Relative(t))
+        } else {
+            Err(bad())
+        }
     }
 }
 
@@ -203,8 +282,15 @@ impl State {
     }
 }
 
-fn distill(bfg: Bfg) -> Distilled {
+fn distill(bfg: Bfg, rule: DistillRule) -> Distilled {
     let groups = bfg.group_count().max(1) as usize;
+    let mut depth = vec![0.0f64; groups];
+    if let DistillRule::Relative(_) = rule {
+        for f in 0..bfg.front_count() {
+            let g = bfg.front_group(f) as usize;
+            depth[g] = depth[g].max(bfg.front_level(f) as f64);
+        }
+    }
     let mut st = State::new(&bfg);
     let mut trace = Vec::new();
     let mut trimmed_fronts = 0;
@@ -244,7 +330,10 @@ fn distill(bfg: Bfg) -> Distilled {
         for i in 0..segs.anchor.len() {
             lengths[segs.group[i] as usize].push((segs.offsets[i + 1] - segs.offsets[i]) as u32);
         }
-        let sigma: Vec<f64> = lengths.iter().map(|x| population_sd(x)).collect();
+        let sigma: Vec<f64> = match rule {
+            DistillRule::Sigma => lengths.iter().map(|x| population_sd(x)).collect(),
+            DistillRule::Relative(t) => depth.iter().map(|d| t * d).collect(),
+        };
         let mut trimmed: Vec<Vec<bool>> = lengths.iter().map(|x| vec![false; x.len()]).collect();
         let mut idx = vec![0usize; groups];
         let mut any = vec![false; groups];

@@ -51,7 +51,7 @@ pub mod vec3;
 pub use crate::bfg::{Bfg, BfgError, FrontGraph, FrontKind};
 pub use bfs::bfs_levels;
 pub use components::Components;
-pub use distill::{Distilled, RoundTrace};
+pub use distill::{DistillRule, Distilled, RoundTrace};
 pub use graph::{Csr, Geometry, Graph, GraphError, NONE};
 pub use rng::SplitMix64;
 pub use seeding::{auto_bfg, topo_bfg, Analysis, CapRule, ComponentRun, SeedOptions, TipRule};

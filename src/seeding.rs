@@ -7,7 +7,7 @@ use std::borrow::Cow;
 
 use crate::bfg::{Bfg, FrontKind};
 use crate::components::Components;
-use crate::distill::RoundTrace;
+use crate::distill::{DistillRule, RoundTrace};
 use crate::graph::{Csr, Geometry, Graph};
 use crate::persistence::{dijkstra, maxima_persistence};
 use crate::rng::SplitMix64;
@@ -54,10 +54,21 @@ impl std::str::FromStr for TipRule {
 ///
 /// [`CapRule::Sigma`] is AutoBFG as SPEC §4 has it; the others are beyond
 /// the dissertation and aim at seeds that stay the same when the same
-/// surface is meshed finer or coarser. `τ` is a share of the component's
-/// depth (deepest primer level) or of its largest geodesic distance, so the
-/// rules are scale-free. `τ ≤ 0` keeps every cap (every maximum); `τ > 1`
-/// or NaN keeps only the oldest of each component.
+/// surface is meshed finer or coarser (decision D61; the refined pipeline
+/// uses [`CapRule::Geodesic`], [`SeedOptions::refined`], D62). `τ` is a
+/// share of the component's depth (deepest primer level) or of its largest
+/// geodesic distance, so the rules are scale-free: a 4× subdivision doubles
+/// every branch and the depth alike.
+///
+/// Odd input, for every rule: seeding is per connected component (each its
+/// own primer seed, depth and threshold); a component without a surviving
+/// cap (a single vertex, a cycle whose top is not a cap, `τ` too large) is
+/// seeded at its primer seed alone, as SPEC §4 does when the primer has no
+/// tips. `τ ≤ 0` keeps every cap (every maximum); `τ > 1` or NaN keeps only
+/// the oldest of each component. Ties — equal levels or distances — are
+/// broken by the smallest front or vertex id, and nothing depends on
+/// hashing, threads or time, so the same input gives the same seeds on
+/// every run.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum CapRule {
     /// The caps of the σ-distilled primer (SPEC §4, the default).
@@ -132,6 +143,29 @@ pub struct SeedOptions {
     pub tips: TipRule,
     /// Which primer caps seed the final BFG.
     pub caps: CapRule,
+    /// How the final BFG is distilled ([`DistillRule::Sigma`], SPEC §3, by
+    /// default). The primer, where a [`CapRule`] distils it, always uses σ.
+    pub distill: DistillRule,
+}
+
+impl SeedOptions {
+    /// The refined pipeline's seeding: what `bfg segment` without
+    /// `--literal` and `bfg_mesh::analyse::AnalyseOptions::default()` use
+    /// (decision D62, docs/segmentation.md#resolution-stable-seeding):
+    /// core tips, [`CapRule::Geodesic`] with τ = 0.2, σ distillation of the
+    /// final BFG. [`SeedOptions::default`] stays SPEC §4.
+    ///
+    /// ```
+    /// use bfg::{CapRule, SeedOptions};
+    /// assert_eq!(SeedOptions::refined().caps, CapRule::Geodesic(0.2));
+    /// assert_eq!(SeedOptions::default().caps, CapRule::Sigma);
+    /// ```
+    pub fn refined() -> SeedOptions {
+        SeedOptions {
+            caps: CapRule::Geodesic(0.2),
+            ..SeedOptions::default()
+        }
+    }
 }
 
 /// What happened in one connected component.
@@ -360,7 +394,7 @@ fn run(
     final_seeds.sort_unstable();
     final_seeds.dedup();
 
-    let fin = build(g, &final_seeds, grouped.then_some(&comps)).into_distilled();
+    let fin = build(g, &final_seeds, grouped.then_some(&comps)).into_distilled_with(opts.distill);
     let components = (0..comps.count())
         .map(|c| ComponentRun {
             first_vertex: comps.vertices_of(c)[0],

@@ -11,7 +11,7 @@ use std::process::ExitCode;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use anyhow::{bail, Context, Result};
-use bfg::{NodePosition, SeedOptions, SegmentMethod, SkeletonOptions, TipRule};
+use bfg::{CapRule, NodePosition, SeedOptions, SegmentMethod, SkeletonOptions, TipRule};
 use bfg_mesh::analyse::{analyse, AnalyseOptions, Domain, Method};
 use bfg_mesh::dual::DualKind;
 use bfg_mesh::read::{read_mesh, ReadOptions};
@@ -214,6 +214,14 @@ struct AnalysisArgs {
     /// Which vertices of each primer cap seed the final BFG.
     #[arg(long, value_enum, default_value = "core")]
     tips: TipsArg,
+    /// Which primer caps seed the final BFG: sigma (the dissertation's
+    /// σ-distilled primer), persist:T (primer caps whose branch persists
+    /// T × the primer's depth), sigma-persist:T, or geodesic:T (maxima of
+    /// the geodesic distance persisting T × the largest one). Default: the
+    /// refined pipeline's (docs/segmentation.md#resolution-stable-seeding),
+    /// sigma with --literal or --absorb-junctions.
+    #[arg(long, value_name = "RULE", value_parser = parse_cap_rule)]
+    cap_rule: Option<CapRule>,
     /// The dissertation's segmentation, literally: no re-cutting of the
     /// parts by front sizes (the default re-cuts them; it measured better).
     #[arg(long)]
@@ -297,7 +305,20 @@ struct SkeletonArgs {
     analysis: AnalysisArgs,
 }
 
+fn parse_cap_rule(s: &str) -> std::result::Result<CapRule, String> {
+    s.parse()
+}
+
 impl AnalysisArgs {
+    /// SPEC §4 for the literal segmentations, else the refined pipeline's.
+    fn base_seeding(&self) -> SeedOptions {
+        if self.literal || self.absorb_junctions {
+            SeedOptions::default()
+        } else {
+            SeedOptions::refined()
+        }
+    }
+
     fn options(&self) -> AnalyseOptions {
         AnalyseOptions {
             method: match self.method {
@@ -316,7 +337,8 @@ impl AnalysisArgs {
                     TipsArg::Vert => TipRule::Vert,
                     TipsArg::Deepest => TipRule::Deepest,
                 },
-                ..Default::default()
+                caps: self.cap_rule.unwrap_or(self.base_seeding().caps),
+                ..self.base_seeding()
             },
             segment: if self.absorb_junctions {
                 SegmentMethod::AbsorbJunctions

@@ -24,7 +24,8 @@
 //! tip rule; `CENTRE=1` seeds one vertex per primer cap (nearest the cap's
 //! centroid) and `CENTRE=deepest` only the deepest cap's (experiments);
 //! `SEEDRULE` picks AutoBFG's [`bfg::CapRule`] (`sigma`, `persist:0.1`,
-//! `sigma-persist:0.1`, `geodesic:0.1`). After preparing, it prints J±1
+//! `sigma-persist:0.1`, `geodesic:0.1`) and `FINALRULE` the final BFG's
+//! [`bfg::DistillRule`] (`sigma`, `relative:0.05`). After preparing, it prints J±1
 //! (Table 6.2's part consistency of the final BFGs' junction counts) on
 //! all classes and the halves.
 
@@ -63,7 +64,14 @@ fn res(mesh: TriMesh) -> Res {
     let tips = std::env::var("TIPS").map_or(Default::default(), |t| t.parse().unwrap());
     // Env SEEDRULE picks AutoBFG's cap rule (bfg::CapRule's names).
     let caps = std::env::var("SEEDRULE").map_or(Default::default(), |t| t.parse().unwrap());
-    let mut bfg = auto_bfg(&graph, mesh.positions(), &SeedOptions { tips, caps }).bfg;
+    // Env FINALRULE picks the final BFG's distillation (bfg::DistillRule).
+    let distill = std::env::var("FINALRULE").map_or(Default::default(), |t| t.parse().unwrap());
+    let opts = SeedOptions {
+        tips,
+        caps,
+        distill,
+    };
+    let mut bfg = auto_bfg(&graph, mesh.positions(), &opts).bfg;
     if std::env::var("CENTRE").is_ok() {
         bfg = centre_seeds(&graph, mesh.positions()).unwrap_or(bfg);
     }

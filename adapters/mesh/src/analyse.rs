@@ -73,7 +73,7 @@ impl Default for AnalyseOptions {
         AnalyseOptions {
             method: Method::Auto,
             domain: Domain::Vertices,
-            seeding: SeedOptions::default(),
+            seeding: SeedOptions::refined(),
             segment: SegmentMethod::refined(),
             skeleton: SkeletonOptions::default(),
             loop_bridges: true,
@@ -87,6 +87,7 @@ impl AnalyseOptions {
     /// and a skeleton without loop bridges.
     pub fn literal() -> AnalyseOptions {
         AnalyseOptions {
+            seeding: SeedOptions::default(),
             segment: SegmentMethod::Literal,
             loop_bridges: false,
             ..AnalyseOptions::default()

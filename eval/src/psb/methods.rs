@@ -3,9 +3,10 @@
 //! | name | what |
 //! |---|---|
 //! | `auto-<domain>[-<tips>][-absorb]` | AutoBFG on `primal` (vertex labels → faces by majority), `edge`, `fan` or `vertex` dual; tips `core` (default, no suffix), `vert`, `deepest`; `-absorb` = junction absorption |
-//! | `auto-<domain>-refine` | AutoBFG, the literal parts re-cut by front sizes (`bfg::SegmentMethod::Refined`, the default options) |
+//! | `auto-<domain>-refine` | AutoBFG on the refined seeding (`bfg::SeedOptions::refined`), the literal parts re-cut by front sizes (`bfg::SegmentMethod::Refined`, the default options) |
 //! | `auto-primal-refine-split13` | the same with `split_ratio` 1.3 (decision D44, measured and not adopted) |
-//! | `auto-primal-refine-counted` | the same with `bfg::RefineOptions::counted()`: the refinement as tuned before issue 13, windows counted in fronts |
+//! | `auto-primal-refine-counted` | the same with `bfg::RefineOptions::counted()` and SPEC §4 seeding: the refinement as tuned before issue 13, windows counted in fronts |
+//! | `auto-primal-refine-sigma` | the default segmentation on SPEC §4 seeding (the default before decision D62) |
 //! | `topo-<group>-s<k>` | TopoBFG with SplitMix64 seed `k` ([`topo_groups`]: `topo-fan`, `topo-primal` literal, `topo-vertex-refine`) |
 //! | `topo-<group>` | the mean over the seeds (an aggregate row, not run) |
 //! | `None`, `Every`, `Human` | one segment; a segment per face; each human against the other humans |
@@ -107,19 +108,24 @@ pub fn topo_groups() -> [TopoGroup; 3] {
 /// - the literal algorithm (docs/segmentation.md#literal-segmentation): AutoBFG for every domain ×
 ///   absorption {off, on} × tips {core, vert, deepest} (the edge dual, a
 ///   negative control, with core tips only): 20;
-/// - the refined segmentation ([`bfg::SegmentMethod::Refined`]), AutoBFG on the primal graph,
+/// - the refined segmentation ([`bfg::SegmentMethod::Refined`]) on the refined seeding
+///   ([`SeedOptions::refined`]), AutoBFG on the primal graph,
 ///   fan and vertex duals (`auto-<domain>-refine`): 3;
 /// - `auto-primal-refine-split13`: the default with `split_ratio` 1.3
 ///   (decision D44, measured and not adopted), for comparison;
 /// - `auto-primal-refine-counted`: the refinement as tuned before issue 13
-///   ([`RefineOptions::counted`], windows counted in fronts), for comparison;
+///   ([`RefineOptions::counted`], windows counted in fronts, SPEC §4
+///   seeding), for comparison;
+/// - `auto-primal-refine-sigma`: the default segmentation on SPEC §4's
+///   seeding ([`SeedOptions::default`] instead of [`SeedOptions::refined`],
+///   decision D62), for comparison;
 /// - the [`topo_groups`] with seeds `0..topo_seeds`.
 ///
 /// Skeleton options are the defaults throughout.
 ///
 /// ```
 /// let v = bfg_eval::psb::methods::variants(6);
-/// assert_eq!(v.len(), 20 + 3 + 2 + 18);
+/// assert_eq!(v.len(), 20 + 3 + 3 + 18);
 /// assert_eq!(v[0].name, "auto-primal");
 /// assert!(v.iter().any(|x| x.name == "topo-fan-s5"));
 /// assert!(v.iter().any(|x| x.name == "auto-vertex-refine"));
@@ -163,7 +169,7 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
             options: AnalyseOptions {
                 method: Method::Auto,
                 domain,
-                seeding: SeedOptions::default(),
+                seeding: SeedOptions::refined(),
                 segment: SegmentMethod::refined(),
                 skeleton: SkeletonOptions::default(),
                 loop_bridges: true,
@@ -183,7 +189,15 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
     out.push(Variant {
         name: "auto-primal-refine-counted".into(),
         options: AnalyseOptions {
+            seeding: SeedOptions::default(),
             segment: SegmentMethod::Refined(RefineOptions::counted()),
+            ..AnalyseOptions::default()
+        },
+    });
+    out.push(Variant {
+        name: "auto-primal-refine-sigma".into(),
+        options: AnalyseOptions {
+            seeding: SeedOptions::default(),
             ..AnalyseOptions::default()
         },
     });
