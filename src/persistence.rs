@@ -89,8 +89,9 @@ pub(crate) fn maxima_persistence(
 /// anything but the input.
 ///
 /// Cost: O(E log V) with a binary heap of `(distance, vertex)` and lazy
-/// deletion; lengths must be finite and non-negative (a negative or NaN
-/// length is read as 0).
+/// deletion. A negative or NaN length is read as 0; an infinite one
+/// leaves the edge unused (a vertex reached only through such edges keeps
+/// `+∞`, and the persistence sweep then sees it as the farthest).
 pub(crate) fn dijkstra(g: &Csr, sources: &[u32], length: impl Fn(usize, usize) -> f64) -> Vec<f64> {
     let n = g.vertex_count();
     let mut dist = vec![f64::INFINITY; n];
@@ -108,7 +109,10 @@ pub(crate) fn dijkstra(g: &Csr, sources: &[u32], length: impl Fn(usize, usize) -
         }
         for &v in g.neighbors_slice(u) {
             let l = length(u, v as usize);
-            let l = if l > 0.0 && l.is_finite() { l } else { 0.0 };
+            // NaN and negative lengths count as 0; +∞ (coordinates so
+            // large their squared difference overflows) keeps v unreached
+            // through this edge.
+            let l = if l >= 0.0 { l } else { 0.0 };
             let nd = d + l;
             if nd < dist[v as usize] {
                 dist[v as usize] = nd;

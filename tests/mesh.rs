@@ -234,7 +234,14 @@ fn psb_lost_handles_are_found_through_the_faces() {
         let mesh =
             bfg_mesh::read_mesh(&dir.join(format!("off/{id}.off")), &Default::default()).unwrap();
         assert_eq!(bfg_mesh::report(&mesh).genus_total(), Some(1), "mesh {id}");
-        let a = analyse(&mesh, &AnalyseOptions::default());
+        // SPEC §4's seeds: the six are the dissertation's AutoBFG's losses
+        // (the refined pipeline's geodesic seeds, D62, lose other handles:
+        // 379 of 380 agree with its bridges, docs/segmentation.md).
+        let opts = AnalyseOptions {
+            seeding: SeedOptions::default(),
+            ..AnalyseOptions::default()
+        };
+        let a = analyse(&mesh, &opts);
         let b = &a.analysis.bfg;
         let k = bfg_mesh::bands::bands(&mesh, b.levels());
         assert_eq!(b.loops(), 0, "mesh {id}");

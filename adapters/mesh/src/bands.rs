@@ -372,7 +372,13 @@ mod tests {
         assert_eq!((s.node_count(), s.loops()), (5, 1));
         // The analysis adds it by default and not in the literal options.
         use crate::analyse::{analyse, AnalyseOptions};
-        let a = analyse(&t, &AnalyseOptions::default());
+        // (On SPEC §4's seeds for both: the default's geodesic seeding, D62,
+        // gives another BFG.)
+        let d = AnalyseOptions {
+            seeding: bfg::SeedOptions::default(),
+            ..AnalyseOptions::default()
+        };
+        let a = analyse(&t, &d);
         let l = analyse(&t, &AnalyseOptions::literal());
         assert_eq!(a.analysis.bfg, l.analysis.bfg);
         assert_eq!(

@@ -510,9 +510,21 @@ fn one_triangle() {
     let a = analyse(&m, &literal);
     assert_eq!(a.segmentation.labels, vec![0, 0, 0]);
     assert_eq!(a.segmentation.segment_count(), 1);
+    // With the default's geodesic seeds (D62) vertex 0 is the primer seed,
+    // 1 and 2 tie at distance 1 and touch, so 1 (the smaller id) is the one
+    // maximum and the only final seed: the cut separates 1's cap from the
+    // front {0, 2}.
     let a = analyse(&m, &AnalyseOptions::default());
-    assert_eq!(a.segmentation.labels, vec![0, 1, 1]);
+    assert_eq!(a.analysis.final_seeds, vec![1]);
+    assert_eq!(a.segmentation.labels, vec![0, 1, 0]);
     assert_eq!(a.segmentation.segment_count(), 2);
+    // SPEC §4's seeds: the cap {1, 2} of the primer from 0.
+    let spec = AnalyseOptions {
+        seeding: bfg::SeedOptions::default(),
+        ..AnalyseOptions::default()
+    };
+    let a = analyse(&m, &spec);
+    assert_eq!(a.segmentation.labels, vec![0, 1, 1]);
     let r = report(&m);
     assert_eq!(
         (r.components, r.boundary_edges, r.genus.clone()),
@@ -552,7 +564,17 @@ fn regression_huge_finite_coordinates_overflow_to_infinity_not_nan() {
     let t = format!("OFF\n4 2 0\n0 0 0\n1 0 0\n{big}0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n");
     let m = read_off(t.as_bytes()).unwrap();
     assert!(m.positions()[2][0] > 1e198);
+    // The default (geodesic seeds, D62: its infinite edge lengths leave
+    // the far vertex the farthest) runs and gives no NaN either.
     let a = analyse(&m, &AnalyseOptions::default());
+    assert!(a.segmentation.labels.iter().all(|&l| l != bfg::NONE));
+    assert!(a.skeleton.radii().iter().all(|r| !r.is_nan()));
+    // SPEC §4's seeds put a skeleton node where the radius overflows.
+    let spec = AnalyseOptions {
+        seeding: bfg::SeedOptions::default(),
+        ..AnalyseOptions::default()
+    };
+    let a = analyse(&m, &spec);
     assert!(a.segmentation.labels.iter().all(|&l| l != bfg::NONE));
     let radii = a.skeleton.radii();
     assert!(radii.iter().all(|r| !r.is_nan()), "{radii:?}");

@@ -229,9 +229,17 @@ mod tests {
         let mut names: Vec<&str> = v.iter().map(|x| x.name.as_str()).collect();
         names.sort();
         names.dedup();
-        assert_eq!(names.len(), 43);
+        assert_eq!(names.len(), 44);
         let plain = v.iter().find(|x| x.name == "auto-primal").unwrap();
         assert_eq!(plain.options.segment, SegmentMethod::Literal);
+        // The literal variants keep SPEC §4's seeding (D62).
+        assert_eq!(plain.options.seeding, SeedOptions::default());
+        let sigma = v
+            .iter()
+            .find(|x| x.name == "auto-primal-refine-sigma")
+            .unwrap();
+        assert_eq!(sigma.options.seeding, SeedOptions::default());
+        assert_eq!(sigma.options.segment, SegmentMethod::refined());
         let best = v.iter().find(|x| x.name == "auto-primal-refine").unwrap();
         assert_eq!(best.options, AnalyseOptions::default());
         let t = v.iter().find(|x| x.name == "topo-primal-s3").unwrap();

@@ -245,9 +245,15 @@ fn distinct(labels: &[u32]) -> usize {
 /// came out empty).
 fn is_skeleton_run(o: &AnalyseOptions, method: Method) -> bool {
     let d = AnalyseOptions::default();
+    // Table 6.2 reports the default pipeline's AutoBFG seeding (D62/D64);
+    // the TopoBFG variants keep SPEC §4's, and Table 6.3 reports that.
+    let seeding = match method {
+        Method::Auto => d.seeding,
+        Method::Topo(_) => bfg::SeedOptions::default(),
+    };
     o.method == method
         && o.domain == Domain::Vertices
-        && o.seeding == d.seeding
+        && o.seeding == seeding
         && o.skeleton == d.skeleton
         && o.loop_bridges == d.loop_bridges
 }
