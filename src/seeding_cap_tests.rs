@@ -165,3 +165,22 @@ fn names_round_trip() {
     assert!("persist:inf".parse::<CapRule>().is_err());
     assert!("other:0.1".parse::<CapRule>().is_err());
 }
+
+/// Non-finite positions: NaN lengths count as 0, infinite ones leave the
+/// edge unused; every rule still seeds every vertex's component and the
+/// final BFG reaches everything.
+#[test]
+fn non_finite_positions_do_not_panic() {
+    let g = Csr::from_edges(5, (0..4).map(|i| (i, i + 1))).unwrap();
+    for bad in [f64::NAN, f64::INFINITY, 1e300] {
+        let pos: Vec<[f64; 3]> = (0..5)
+            .map(|i| [if i == 4 { bad } else { i as f64 }, 0.0, 0.0])
+            .collect();
+        for rule in [CapRule::Persistence(0.2), CapRule::Geodesic(0.2)] {
+            let a = auto_bfg(&g, &pos, &opts(rule));
+            assert!(a.bfg.unreached().is_empty(), "{bad} {rule:?}");
+            assert!(!a.final_seeds.is_empty());
+            assert_eq!(a, auto_bfg(&g, &pos, &opts(rule)));
+        }
+    }
+}

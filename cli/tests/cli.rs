@@ -191,3 +191,44 @@ fn refine_flags_front_measure_and_fallback() {
         .unwrap();
     assert!(!s.status.success());
 }
+
+/// `--cap-rule` (decisions D61/D62): the default is `geodesic:0.2`, so
+/// giving it changes nothing; `sigma` is SPEC §4's seeding, the default
+/// under `--literal`; a malformed rule is refused naming the forms.
+#[test]
+fn cap_rule_flag() {
+    let dir = scratch("cap-rule");
+    let mesh = dir.join("figure.off");
+    write_off(&mesh, &bfg_mesh::shapes::figure(3_000));
+    let seg = |name: &str, extra: &[&str]| {
+        let out = dir.join(name);
+        let s = bfg()
+            .arg("segment")
+            .arg(&mesh)
+            .arg("-o")
+            .arg(&out)
+            .arg("--no-timing")
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(s.status.success(), "{}", String::from_utf8_lossy(&s.stderr));
+        std::fs::read(out.join("figure.json")).unwrap()
+    };
+    assert_eq!(
+        seg("default", &[]),
+        seg("geodesic", &["--cap-rule", "geodesic:0.2"])
+    );
+    assert_eq!(
+        seg("literal", &["--literal"]),
+        seg("literal-sigma", &["--literal", "--cap-rule", "sigma"])
+    );
+    seg("persist", &["--cap-rule", "persist:0.15"]);
+    let s = bfg()
+        .arg("segment")
+        .arg(&mesh)
+        .args(["-o", "x", "--cap-rule", "geodesic"])
+        .output()
+        .unwrap();
+    assert!(!s.status.success());
+    assert!(String::from_utf8_lossy(&s.stderr).contains("geodesic:T"));
+}

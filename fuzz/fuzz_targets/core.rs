@@ -70,8 +70,20 @@ fuzz_target!(|data: &[u8]| {
         ..SkeletonOptions::default()
     };
     let seed = u64::from(d.u16()) | (u64::from(d.u16()) << 48);
+    // The cap rules of D61 too, τ drawn in [0, 1.27].
+    let tau = f64::from(d.u8() % 128) / 100.0;
+    let caps = match d.u8() % 4 {
+        0 => bfg::CapRule::Sigma,
+        1 => bfg::CapRule::Persistence(tau),
+        2 => bfg::CapRule::SigmaPersistence(tau),
+        _ => bfg::CapRule::Geodesic(tau),
+    };
     for tips in [TipRule::Core, TipRule::Vert, TipRule::Deepest] {
-        let opts = SeedOptions { tips, ..Default::default() };
+        let opts = SeedOptions {
+            tips,
+            caps,
+            ..Default::default()
+        };
         let runs = [auto_bfg(&g, &pos, &opts), topo_bfg(&g, seed, &opts)];
         for a in &runs {
             invariants::check_analysis(&g, a);
