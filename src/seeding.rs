@@ -186,7 +186,8 @@ pub struct ComponentRun {
     /// distil it).
     pub primer_rounds: u32,
     /// Distillation rounds of the final BFG (equal to `primer_rounds` when
-    /// `final_is_primer`).
+    /// `final_is_primer` under [`CapRule::Sigma`] and
+    /// [`CapRule::SigmaPersistence`], which distil the primer by σ too).
     pub distill_rounds: u32,
 }
 
