@@ -63,9 +63,9 @@ fn limit_one_on_three_classes() {
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines[0], "method,class,CD,HD,Rm,Rf,RI,GCE,LCE");
     // 20 literal AutoBFG + 3 refined + refine-split13 + refine-counted
-    // + 3×2 TopoBFG seeds + 3 TopoBFG means + None, Every, Human, each with
+    // + refine-sigma + 3×2 TopoBFG seeds + 3 TopoBFG means + None, Every, Human, each with
     // 3 classes and ALL.
-    assert_eq!(lines.len(), 1 + (20 + 3 + 2 + 6 + 3 + 3) * 4);
+    assert_eq!(lines.len(), 1 + (20 + 3 + 3 + 6 + 3 + 3) * 4);
     let rows = |m: &str| -> Vec<Vec<&str>> {
         lines
             .iter()
@@ -100,7 +100,7 @@ fn limit_one_on_three_classes() {
     assert_eq!(timing.lines().count(), 4);
     assert_eq!(
         fields(timing.lines().next().unwrap()).len(),
-        3 + 20 + 3 + 2 + 6
+        3 + 20 + 3 + 3 + 6
     );
     let loops = std::fs::read_to_string(out.join("loops.csv")).unwrap();
     assert_eq!(loops.lines().count(), 4);
@@ -141,7 +141,7 @@ fn resolution_on_one_mesh() {
         lines[0],
         "method,copy,CD,HD,Rm,Rf,RI,GCE,LCE,RI_vs_original"
     );
-    let variants = 20 + 3 + 2 + 3;
+    let variants = 20 + 3 + 3 + 3;
     assert_eq!(lines.len(), 1 + 3 * variants);
     // The original row of each variant equals its segmentation.csv ALL row.
     let seg = std::fs::read_to_string(out.join("segmentation.csv")).unwrap();
