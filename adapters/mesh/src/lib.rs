@@ -17,6 +17,7 @@ pub mod read;
 pub mod report;
 pub mod resample;
 pub mod shapes;
+pub mod snap;
 pub mod write;
 
 pub use dual::{dual_graph, DualKind};

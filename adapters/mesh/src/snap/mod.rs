@@ -1,0 +1,431 @@
+//! Boundary snapping: a post-process on face labels that re-cuts the band
+//! of faces around every boundary between two segments by a minimum cut
+//! whose edge costs are cheap on concave creases and expensive on flat or
+//! convex surface (docs/segmentation.md#boundary-snapping, decisions
+//! D65–D68).
+//!
+//! The BFG's segment boundaries are level-set fronts: they follow hop
+//! distance from the seeds, so they are jagged and cross a limb wherever the
+//! BFS happened to reach, not where the shape narrows or folds. People cut
+//! along concave creases (necks, armpits), as graph-cut segmentations do
+//! (Katz and Tal 2003; Shapira et al. 2008 and CGAL's
+//! `segmentation_via_sdf_values`). This module keeps the BFG's decision
+//! *which* segments exist and which pairs touch, and moves each boundary
+//! within a band whose width is a fraction of the boundary's own length
+//! (the local girth), so it is the same on any mesh of the same surface.
+//!
+//! This reads positions (edge lengths, face normals, centroids, areas); the
+//! literal BFG and its distillation never do.
+
+mod maxflow;
+
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+
+use bfg::vec3::{cross, dist, dot, norm, scale, sub};
+use bfg::{UnionFind, NONE};
+
+use crate::TriMesh;
+use maxflow::Network;
+
+/// Options of [`snap_boundaries`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SnapOptions {
+    /// Half-width of the band around a boundary, in units of the boundary's
+    /// radius `L / 2π` (`L` its length): faces of the two segments within
+    /// this distance of the boundary (along the dual graph, centroid to
+    /// centroid) may change sides. A property of the shape: a finer mesh of
+    /// the same surface gives the same band. Default 0.5 (decision D66).
+    pub width: f64,
+    /// The factor on a convex edge's turning angle before its cost is taken
+    /// (CGAL's SDF segmentation and Shapira et al. use 0.08): convex edges
+    /// cost more than concave ones of the same angle. Default 0.08.
+    pub convex_factor: f64,
+    /// Weight of keeping the current labels: a face that changes sides pays
+    /// `stay · area / h` (`h` the band's half-width), so among equally cheap
+    /// cuts the current one wins and a cut moves only for a clear crease.
+    /// Default 0.5 (decision D66).
+    pub stay: f64,
+}
+
+impl Default for SnapOptions {
+    fn default() -> Self {
+        SnapOptions {
+            width: 0.5,
+            convex_factor: 0.08,
+            stay: 0.5,
+        }
+    }
+}
+
+/// The smallest share of π a turning angle is taken as (CGAL's epsilon):
+/// a flat edge costs `−ln(5·10⁻⁶) ≈ 12.2` per unit length.
+const EPSILON: f64 = 5e-6;
+
+/// The cost per unit length of an edge whose faces turn by `turn` radians
+/// (0 flat, π folded back), concave or convex (decision D65): `−ln(max(x,
+/// ε))` with `x = turn/π` on a concave edge and `convex_factor · turn/π` on
+/// a convex one — Shapira et al.'s and CGAL's weight. In `[0, 12.2]`; NaN
+/// turns count as flat.
+pub fn crease_cost(turn: f64, concave: bool, convex_factor: f64) -> f64 {
+    let x = if turn.is_nan() {
+        0.0
+    } else {
+        turn.clamp(0.0, std::f64::consts::PI) / std::f64::consts::PI
+    };
+    let x = if concave { x } else { x * convex_factor };
+    -(x.max(EPSILON)).ln()
+}
+
+/// Faces joined across the manifold edges (exactly two faces on an edge),
+/// with the cut cost and the centroid distance of each such edge.
+struct Dual {
+    /// `(f, g)`, `f < g`.
+    ends: Vec<[u32; 2]>,
+    /// The mesh edge's corners.
+    corners: Vec<[u32; 2]>,
+    /// Length × crease cost.
+    cap: Vec<f64>,
+    /// Edge length.
+    len: Vec<f64>,
+    /// Centroid distance.
+    step: Vec<f64>,
+    /// CSR over faces: dual edge ids.
+    start: Vec<u32>,
+    adj: Vec<u32>,
+}
+
+fn unit_normal(p: &[[f64; 3]], t: [u32; 3]) -> Option<[f64; 3]> {
+    let [a, b, c] = t.map(|i| p[i as usize]);
+    let n = cross(sub(b, a), sub(c, a));
+    let l = norm(n);
+    (l > 0.0 && l.is_finite()).then(|| scale(n, 1.0 / l))
+}
+
+impl Dual {
+    /// O(F log F): sides sorted by their corners; an edge in one face
+    /// (open boundary) or in three or more (non-manifold) joins nothing.
+    fn new(mesh: &TriMesh, convex_factor: f64) -> Dual {
+        let p = mesh.positions();
+        let tris = mesh.triangles();
+        let mut sides: Vec<(u32, u32, u32, u8)> = Vec::with_capacity(3 * tris.len());
+        for (f, t) in tris.iter().enumerate() {
+            for k in 0..3u8 {
+                let (u, v) = (t[k as usize], t[(k as usize + 1) % 3]);
+                if u != v {
+                    sides.push((u.min(v), u.max(v), f as u32, k));
+                }
+            }
+        }
+        sides.sort_unstable();
+        let normals: Vec<Option<[f64; 3]>> = tris.iter().map(|&t| unit_normal(p, t)).collect();
+        let centroids = mesh.face_centroids();
+        let mut d = Dual {
+            ends: Vec::new(),
+            corners: Vec::new(),
+            cap: Vec::new(),
+            len: Vec::new(),
+            step: Vec::new(),
+            start: vec![0; tris.len() + 1],
+            adj: Vec::new(),
+        };
+        let mut i = 0;
+        while i < sides.len() {
+            let mut j = i + 1;
+            while j < sides.len() && sides[j].0 == sides[i].0 && sides[j].1 == sides[i].1 {
+                j += 1;
+            }
+            if j - i == 2 && sides[i].2 != sides[i + 1].2 {
+                let (u, v, f, kf) = sides[i];
+                let (_, _, g, kg) = sides[i + 1];
+                let (tf, tg) = (tris[f as usize], tris[g as usize]);
+                let len = dist(p[u as usize], p[v as usize]);
+                // Consistent orientation: f runs the edge one way, g the other.
+                let oriented = tf[kf as usize] != tg[kg as usize];
+                let opposite = |t: [u32; 3], k: u8| t[(k as usize + 2) % 3];
+                let cost = match (normals[f as usize], normals[g as usize], oriented) {
+                    (Some(nf), Some(ng), true) => {
+                        let turn = dot(nf, ng).clamp(-1.0, 1.0).acos();
+                        let w = p[opposite(tg, kg) as usize];
+                        let concave = dot(nf, sub(w, p[u as usize])) > 0.0;
+                        crease_cost(turn, concave, convex_factor)
+                    }
+                    // Degenerate or misoriented: no crease can be read, flat.
+                    _ => crease_cost(0.0, false, convex_factor),
+                };
+                d.ends.push([f, g]);
+                d.corners.push([u, v]);
+                d.cap.push(len * cost);
+                d.len.push(len);
+                d.step
+                    .push(dist(centroids[f as usize], centroids[g as usize]));
+            }
+            i = j;
+        }
+        for e in &d.ends {
+            d.start[e[0] as usize + 1] += 1;
+            d.start[e[1] as usize + 1] += 1;
+        }
+        for f in 0..tris.len() {
+            d.start[f + 1] += d.start[f];
+        }
+        d.adj = vec![0; *d.start.last().unwrap() as usize];
+        let mut fill = d.start.clone();
+        for (k, e) in d.ends.iter().enumerate() {
+            for &f in e {
+                d.adj[fill[f as usize] as usize] = k as u32;
+                fill[f as usize] += 1;
+            }
+        }
+        d
+    }
+
+    fn edges(&self, f: usize) -> &[u32] {
+        &self.adj[self.start[f] as usize..self.start[f + 1] as usize]
+    }
+
+    fn other(&self, e: usize, f: usize) -> usize {
+        let [a, b] = self.ends[e];
+        if a as usize == f {
+            b as usize
+        } else {
+            a as usize
+        }
+    }
+}
+
+/// One connected piece of the boundary between segments `a < b`: the dual
+/// edges between an `a` face and a `b` face, joined when they share a
+/// corner.
+struct Piece {
+    a: u32,
+    b: u32,
+    edges: Vec<u32>,
+}
+
+/// The boundary pieces of `labels`, in order of (pair, smallest edge id).
+fn pieces(d: &Dual, labels: &[u32]) -> Vec<Piece> {
+    let mut bound: Vec<(u32, u32, u32)> = Vec::new();
+    for (k, &[f, g]) in d.ends.iter().enumerate() {
+        let (x, y) = (labels[f as usize], labels[g as usize]);
+        if x != y && x != NONE && y != NONE {
+            bound.push((x.min(y), x.max(y), k as u32));
+        }
+    }
+    bound.sort_unstable();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < bound.len() {
+        let mut j = i + 1;
+        while j < bound.len() && bound[j].0 == bound[i].0 && bound[j].1 == bound[i].1 {
+            j += 1;
+        }
+        let run = &bound[i..j];
+        // Join the pair's edges that share a corner.
+        let mut by_corner: Vec<(u32, u32)> = Vec::with_capacity(2 * run.len());
+        for (x, &(_, _, e)) in run.iter().enumerate() {
+            for c in d.corners[e as usize] {
+                by_corner.push((c, x as u32));
+            }
+        }
+        by_corner.sort_unstable();
+        let mut uf = UnionFind::new(run.len());
+        for w in by_corner.windows(2) {
+            if w[0].0 == w[1].0 {
+                uf.union(w[0].1 as usize, w[1].1 as usize);
+            }
+        }
+        // Roots are the smallest member (union under the smaller root), so
+        // pieces come out in order of their smallest edge id.
+        let mut slot = vec![u32::MAX; run.len()];
+        let first = out.len();
+        for x in 0..run.len() {
+            let r = uf.find(x);
+            if slot[r] == u32::MAX {
+                slot[r] = out.len() as u32;
+                out.push(Piece {
+                    a: run[0].0,
+                    b: run[0].1,
+                    edges: Vec::new(),
+                });
+            }
+            out[slot[r] as usize].edges.push(run[x].2);
+        }
+        debug_assert!(out[first..].iter().all(|p| !p.edges.is_empty()));
+        i = j;
+    }
+    out
+}
+
+/// Moves the boundaries between segments onto nearby concave creases.
+///
+/// For every pair of adjacent segments `a < b` (in increasing order) and
+/// every connected piece of their common boundary (in order of its smallest
+/// edge), with the labels as the previous pieces left them:
+///
+/// 1. `L` is the piece's length and `h = width · L / 2π`; the **band** is the
+///    faces labelled `a` or `b` within `h` of the boundary, measured along
+///    the dual graph (Dijkstra, centroid to centroid, from the faces on the
+///    boundary).
+/// 2. The band is re-cut by a **minimum s–t cut** (Dinic's algorithm,
+///    `maxflow.rs`): each dual edge costs its mesh edge's length times
+///    [`crease_cost`] of its dihedral angle; band faces next to an `a` face
+///    outside the band are tied to the source by that edge's cost, next to a
+///    `b` face to the sink; and each band face pays `stay · area / h` for
+///    leaving its current label. The source side becomes `a`, the rest `b`.
+/// 3. When either segment has no face outside the band (it lies entirely
+///    inside), the piece is left as it is.
+///
+/// Only band faces change, and only between `a` and `b`, so every segment
+/// keeps its faces outside every band, and labels stay a partition; `NONE`
+/// faces are never touched and never join a band. Faces across an edge
+/// with one face (an open boundary) or three or more (non-manifold) are not
+/// neighbours here, so such an edge is never part of a cut; a face whose
+/// normal cannot be computed (zero area) or an edge whose two faces
+/// disagree in orientation counts as flat. Deterministic: a fixed order,
+/// Dijkstra ties by face id, arcs in insertion order.
+///
+/// Cost: O(F log F) to build the dual graph, then per piece O(B log B) for
+/// the band of `B` faces plus the cut (Dinic, O(B² · edges) worst case, a
+/// few BFS phases in practice).
+///
+/// # Panics
+/// If `labels.len()` differs from `mesh.face_count()`.
+///
+/// ```
+/// use bfg_mesh::snap::{snap_boundaries, SnapOptions};
+/// // A flat strip of 8 squares cut after the 3rd: nothing to snap to, the
+/// // cut stays.
+/// let mut p = Vec::new();
+/// for i in 0..=8 {
+///     p.push([i as f64, 0.0, 0.0]);
+///     p.push([i as f64, 1.0, 0.0]);
+/// }
+/// let t: Vec<[u32; 3]> = (0..8u32)
+///     .flat_map(|i| [[2 * i, 2 * i + 2, 2 * i + 1], [2 * i + 1, 2 * i + 2, 2 * i + 3]])
+///     .collect();
+/// let mesh = bfg_mesh::TriMesh::new(p, t).unwrap();
+/// let labels: Vec<u32> = (0..16).map(|f| u32::from(f >= 6)).collect();
+/// assert_eq!(snap_boundaries(&mesh, &labels, &SnapOptions::default()), labels);
+/// ```
+pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Vec<u32> {
+    assert_eq!(
+        labels.len(),
+        mesh.face_count(),
+        "snap_boundaries: one label per face expected"
+    );
+    let mut out = labels.to_vec();
+    if !(opts.width > 0.0) || mesh.face_count() == 0 {
+        return out;
+    }
+    let d = Dual::new(mesh, opts.convex_factor);
+    let areas = mesh.face_areas();
+    let nf = mesh.face_count();
+    let mut distance = vec![f64::INFINITY; nf];
+    let mut local = vec![u32::MAX; nf];
+    let mut touched: Vec<u32> = Vec::new();
+    let mut band: Vec<u32> = Vec::new();
+    let mut heap: BinaryHeap<Reverse<(u64, u32)>> = BinaryHeap::new();
+    for piece in pieces(&d, labels) {
+        let (a, b) = (piece.a, piece.b);
+        // The piece as the labels are now.
+        let live: Vec<u32> = piece
+            .edges
+            .iter()
+            .copied()
+            .filter(|&e| {
+                let [f, g] = d.ends[e as usize];
+                let (x, y) = (out[f as usize], out[g as usize]);
+                (x == a && y == b) || (x == b && y == a)
+            })
+            .collect();
+        let length: f64 = live.iter().map(|&e| d.len[e as usize]).sum();
+        let h = opts.width * length / std::f64::consts::TAU;
+        if !(h > 0.0 && h.is_finite()) {
+            continue;
+        }
+        // 1. The band: Dijkstra from the boundary's faces over a and b.
+        for &f in &touched {
+            distance[f as usize] = f64::INFINITY;
+            local[f as usize] = u32::MAX;
+        }
+        touched.clear();
+        band.clear();
+        heap.clear();
+        for &e in &live {
+            for f in d.ends[e as usize] {
+                if distance[f as usize] != 0.0 {
+                    if distance[f as usize].is_infinite() {
+                        touched.push(f);
+                    }
+                    distance[f as usize] = 0.0;
+                    heap.push(Reverse((0, f)));
+                }
+            }
+        }
+        while let Some(Reverse((bits, f))) = heap.pop() {
+            let df = f64::from_bits(bits);
+            let fu = f as usize;
+            if df > distance[fu] || local[fu] != u32::MAX {
+                continue;
+            }
+            local[fu] = band.len() as u32;
+            band.push(f);
+            for &e in d.edges(fu) {
+                let g = d.other(e as usize, fu);
+                if out[g] != a && out[g] != b {
+                    continue;
+                }
+                let step = d.step[e as usize];
+                let dg = df + if step.is_finite() { step } else { 0.0 };
+                if dg <= h && dg < distance[g] {
+                    if distance[g].is_infinite() {
+                        touched.push(g as u32);
+                    }
+                    distance[g] = dg;
+                    heap.push(Reverse((dg.to_bits(), g as u32)));
+                }
+            }
+        }
+        // 2. The network: band faces, tied to a's and b's faces outside.
+        let mut net = Network::new(band.len());
+        let (mut outside_a, mut outside_b) = (false, false);
+        for (x, &f) in band.iter().enumerate() {
+            let fu = f as usize;
+            for &e in d.edges(fu) {
+                let g = d.other(e as usize, fu);
+                let c = d.cap[e as usize];
+                let y = local[g];
+                if y != u32::MAX {
+                    if (y as usize) > x {
+                        net.edge(x, y as usize, c);
+                    }
+                } else if out[g] == a {
+                    outside_a = true;
+                    net.to_source(x, c);
+                } else if out[g] == b {
+                    outside_b = true;
+                    net.to_sink(x, c);
+                }
+            }
+            let keep = opts.stay * areas[fu] / h;
+            if out[fu] == a {
+                net.to_source(x, keep);
+            } else {
+                net.to_sink(x, keep);
+            }
+        }
+        // 3. A segment inside the band stays as it is.
+        if !(outside_a && outside_b) {
+            continue;
+        }
+        let side = net.min_cut();
+        for (x, &f) in band.iter().enumerate() {
+            out[f as usize] = if side[x] { a } else { b };
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests;
