@@ -240,6 +240,19 @@ struct AnalysisArgs {
     /// (off by default; docs/segmentation.md#free-chain-fallback).
     #[arg(long, value_name = "RATIO", conflicts_with_all = ["literal", "absorb_junctions"])]
     free_split_ratio: Option<f64>,
+    /// Snap the face labels' segment boundaries to nearby concave creases
+    /// by a minimum cut in a band around each boundary
+    /// (docs/segmentation.md#boundary-snapping). Never on the literal
+    /// segmentation unless given.
+    #[arg(long, conflicts_with = "no_snap")]
+    snap: bool,
+    /// Keep the face labels' boundaries where the segmentation put them.
+    #[arg(long)]
+    no_snap: bool,
+    /// Half-width of the snapping band in units of the boundary's radius
+    /// (its length / 2π); implies --snap (default 0.5).
+    #[arg(long, value_name = "W", conflicts_with = "no_snap")]
+    snap_width: Option<f64>,
     /// Skeleton node placement.
     #[arg(long, value_enum, default_value = "core")]
     centroid: CentroidArg,
@@ -346,6 +359,19 @@ impl AnalysisArgs {
                 ..SkeletonOptions::default()
             },
             loop_bridges: !self.no_loop_bridges,
+            snap: if self.no_snap {
+                None
+            } else if self.snap || self.snap_width.is_some() {
+                let d = bfg_mesh::snap::SnapOptions::default();
+                Some(bfg_mesh::snap::SnapOptions {
+                    width: self.snap_width.unwrap_or(d.width),
+                    ..d
+                })
+            } else if self.literal || self.absorb_junctions {
+                None
+            } else {
+                bfg_mesh::analyse::DEFAULT_SNAP
+            },
         }
     }
 

@@ -2,9 +2,10 @@
 //! AutoBFG once per PSB mesh on the original, its midpoint subdivision and
 //! a ¼-faces simplification (env `COARSE`: `uniform`, the default, or
 //! `meshopt`; [`bfg_mesh::resample::coarsen`]), caches the graphs and BFGs, then scores each
-//! segmentation configuration given on the command line (1 − RI only, the
-//! benchmark's per-class-mean rule) on the original faces, with the
-//! between-resolution 1 − RI, on all classes and on the two class halves.
+//! segmentation configuration given on the command line with the
+//! benchmark's seven metrics (`bfg_eval::metrics`, the per-class-mean rule)
+//! on the original faces at each resolution, with the between-resolution
+//! 1 − RI, on all classes and on the two class halves.
 //!
 //! ```sh
 //! cargo run --release -p bfg-eval --example res_research -- literal counted "depth=60" "depth=60,tip_jump=1.6"
@@ -23,14 +24,19 @@
 //! junction counts) is the same at both resolutions; `TIPS` picks AutoBFG's
 //! tip rule; `CENTRE=1` seeds one vertex per primer cap (nearest the cap's
 //! centroid) and `CENTRE=deepest` only the deepest cap's (experiments).
+//! `SNAP=w[:stay],…` scores every configuration once per listed boundary
+//! snap ([`bfg_mesh::snap`], band half-width `w` in boundary radii, `0` or
+//! `off` = no snap; default `off`) applied to the face labels at every
+//! resolution. `DUMP=FILE` writes a per-mesh CSV of every row.
 
 use bfg::{auto_bfg, segment, Bfg, Csr, RefineOptions, SeedOptions, SegmentMethod, WindowScale};
-use bfg_eval::metrics::one_minus_rand_index;
+use bfg_eval::metrics::{one_minus_rand_index, MeshEvaluator, Scores};
 use bfg_eval::psb::dataset::Dataset;
 use bfg_mesh::read::{read_mesh, ReadOptions};
 use bfg_mesh::resample::{
     coarsen, majority_to_parent, nearest_faces, subdivide_midpoint, Simplifier,
 };
+use bfg_mesh::snap::{snap_boundaries, SnapOptions};
 use bfg_mesh::write::face_labels_from_vertex_labels;
 use bfg_mesh::TriMesh;
 use rayon::prelude::*;
@@ -45,6 +51,7 @@ struct Item {
     id: u32,
     class: String,
     humans: Vec<Vec<u32>>,
+    eval: MeshEvaluator,
     orig: Res,
     fine: Res,
     parent: Vec<u32>,
@@ -154,24 +161,79 @@ fn parse(spec: &str) -> SegmentMethod {
     SegmentMethod::Refined(o)
 }
 
-fn labels(r: &Res, m: &SegmentMethod) -> Vec<u32> {
+fn labels(r: &Res, m: &SegmentMethod, snap: Option<&SnapOptions>) -> Vec<u32> {
     let s = bfg::segment_with_geometry(&r.graph, &r.bfg, r.mesh.positions(), m);
-    face_labels_from_vertex_labels(&r.mesh, &s.labels)
+    let l = face_labels_from_vertex_labels(&r.mesh, &s.labels);
+    match snap {
+        Some(o) => snap_boundaries(&r.mesh, &l, o),
+        None => l,
+    }
 }
 
-fn human_ri(l: &[u32], humans: &[Vec<u32>]) -> f64 {
-    humans
-        .iter()
-        .map(|h| one_minus_rand_index(l, h))
-        .sum::<f64>()
-        / humans.len() as f64
+/// `SNAP=w[:stay],…`: the snap settings to score (None = unsnapped).
+fn snaps() -> Vec<(String, Option<SnapOptions>)> {
+    let v = std::env::var("SNAP").unwrap_or_else(|_| "off".into());
+    v.split(',')
+        .map(|x| {
+            let (w, stay) = x.split_once(':').unwrap_or((x, ""));
+            if w == "off" || w == "0" {
+                return ("".into(), None);
+            }
+            let mut o = SnapOptions {
+                width: w.parse().expect("SNAP width"),
+                ..SnapOptions::default()
+            };
+            if !stay.is_empty() {
+                o.stay = stay.parse().expect("SNAP stay");
+            }
+            (format!(" snap={w}:{}", o.stay), Some(o))
+        })
+        .collect()
 }
 
-fn f5(a: &[f64; 5]) -> String {
+/// Per mesh: the seven metrics at the original (CD as NaN when undefined),
+/// 1 − RI, GCE, LCE of the 4× and ¼ copies, the two between-resolution
+/// 1 − RI and the segment count at the original.
+const NAMES: [&str; 16] = [
+    "CD", "HD", "Rm", "Rf", "RI", "GCE", "LCE", "RI4", "GCE4", "LCE4", "RIq", "GCEq", "LCEq",
+    "res4", "resq", "segs",
+];
+type Row = [f64; 16];
+
+fn segs(l: &[u32]) -> f64 {
+    let mut v = l.to_vec();
+    v.sort_unstable();
+    v.dedup();
+    v.len() as f64
+}
+
+fn fmt(a: &Row) -> String {
     a.iter()
         .map(|x| format!("{x:.3}"))
         .collect::<Vec<_>>()
         .join(" ")
+}
+
+/// The benchmark's rule: mean over each class's meshes (CD over the meshes
+/// where it is defined), then over the classes.
+fn aggregate(items: &[Item], per: &[Row], classes: &[String], keep: &dyn Fn(&str) -> bool) -> Row {
+    let mut sum = [0.0; 16];
+    let mut nc = [0.0; 16];
+    for c in classes.iter().filter(|c| keep(c)) {
+        for k in 0..16 {
+            let v: Vec<f64> = items
+                .iter()
+                .zip(per)
+                .filter(|(it, p)| &it.class == c && !p[k].is_nan())
+                .map(|(_, p)| p[k])
+                .collect();
+            if !v.is_empty() {
+                sum[k] += v.iter().sum::<f64>() / v.len() as f64;
+                nc[k] += 1.0;
+            }
+        }
+    }
+    std::array::from_fn(|k| sum[k] / nc[k])
 }
 
 fn main() {
@@ -200,6 +262,7 @@ fn main() {
             Item {
                 id: e.id,
                 class: e.class.clone(),
+                eval: MeshEvaluator::with_humans(&mesh, &humans),
                 humans,
                 parent: sub.parent,
                 fine: res(sub.mesh),
@@ -244,52 +307,66 @@ fn main() {
         d[d.len() / 2]
     );
     let half = |c: &str| classes.iter().position(|x| x == c).unwrap() % 2;
-    println!("config | ALL: ri_o ri_f ri_s res_f res_s | A (even-position classes) the same | B (odd) the same");
-    for spec in std::env::args().skip(1) {
+    println!("columns: {}", NAMES.join(" "));
+    let mut dump = std::env::var("DUMP")
+        .ok()
+        .map(|p| std::io::BufWriter::new(std::fs::File::create(p).expect("DUMP file")));
+    if let Some(d) = dump.as_mut() {
+        use std::io::Write;
+        writeln!(d, "config,id,class,{}", NAMES.join(",")).unwrap();
+    }
+    let snaps = snaps();
+    for (spec, (snap_name, snap)) in std::env::args()
+        .skip(1)
+        .flat_map(|a| snaps.iter().map(move |s| (a.clone(), s.clone())))
+    {
         let m = parse(&spec);
-        // per mesh: [ri_o, ri_f, ri_s, res_f, res_s]
-        let per: Vec<[f64; 5]> = items
+        let snap = snap.as_ref();
+        let per: Vec<Row> = items
             .par_iter()
             .map(|it| {
-                let lo = labels(&it.orig, &m);
-                let lf = majority_to_parent(&labels(&it.fine, &m), &it.parent, lo.len());
-                let ls_c = labels(&it.simp, &m);
+                let lo = labels(&it.orig, &m, snap);
+                let lf = majority_to_parent(&labels(&it.fine, &m, snap), &it.parent, lo.len());
+                let ls_c = labels(&it.simp, &m, snap);
                 let ls: Vec<u32> = it.near.iter().map(|&g| ls_c[g as usize]).collect();
+                let so: Scores = it.eval.evaluate(&lo, &it.humans);
+                let sf = it.eval.evaluate(&lf, &it.humans);
+                let ss = it.eval.evaluate(&ls, &it.humans);
                 [
-                    human_ri(&lo, &it.humans),
-                    human_ri(&lf, &it.humans),
-                    human_ri(&ls, &it.humans),
+                    so.cd.unwrap_or(f64::NAN),
+                    so.hd,
+                    so.rm,
+                    so.rf,
+                    so.ri,
+                    so.gce,
+                    so.lce,
+                    sf.ri,
+                    sf.gce,
+                    sf.lce,
+                    ss.ri,
+                    ss.gce,
+                    ss.lce,
                     one_minus_rand_index(&lo, &lf),
                     one_minus_rand_index(&lo, &ls),
+                    segs(&lo),
                 ]
             })
             .collect();
-        let agg = |keep: &dyn Fn(&str) -> bool| {
-            let mut sum = [0.0; 5];
-            let mut nc = 0.0;
-            for c in classes.iter().filter(|c| keep(c)) {
-                let rows: Vec<&[f64; 5]> = items
-                    .iter()
-                    .zip(&per)
-                    .filter(|(it, _)| &it.class == c)
-                    .map(|(_, p)| p)
-                    .collect();
-                if rows.is_empty() {
-                    continue;
-                }
-                nc += 1.0;
-                for k in 0..5 {
-                    sum[k] += rows.iter().map(|r| r[k]).sum::<f64>() / rows.len() as f64;
-                }
+        let spec = format!("{spec}{snap_name}");
+        if let Some(d) = dump.as_mut() {
+            use std::io::Write;
+            for (it, p) in items.iter().zip(&per) {
+                let v: Vec<String> = p.iter().map(|x| format!("{x:.5}")).collect();
+                writeln!(d, "\"{spec}\",{},{},{}", it.id, it.class, v.join(",")).unwrap();
             }
-            sum.map(|s| s / nc)
-        };
+        }
+        let agg = |keep: &dyn Fn(&str) -> bool| aggregate(&items, &per, &classes, keep);
         if let Ok(n) = std::env::var("PERMESH") {
             // The meshes whose 4× segmentation differs most, with the
             // literal part counts [tip, junction, body] at both resolutions
             // and the segment counts of this configuration.
             let mut order: Vec<usize> = (0..items.len()).collect();
-            order.sort_by(|&x, &y| per[y][3].total_cmp(&per[x][3]));
+            order.sort_by(|&x, &y| per[y][13].total_cmp(&per[x][13]));
             for &x in order.iter().take(n.parse().unwrap()) {
                 let it = &items[x];
                 let lit =
@@ -299,9 +376,9 @@ fn main() {
                     "  mesh {} {}: res_f {:.3} ri_o {:.3} ri_f {:.3} literal {:?} -> {:?} segments {} -> {}",
                     it.id,
                     it.class,
-                    per[x][3],
-                    per[x][0],
-                    per[x][1],
+                    per[x][13],
+                    per[x][4],
+                    per[x][7],
                     lit(&it.orig),
                     lit(&it.fine),
                     cnt(&it.orig),
@@ -327,7 +404,7 @@ fn main() {
                     .iter()
                     .zip(&same)
                     .filter(|(_, &s)| s == want)
-                    .map(|(p, _)| p[3])
+                    .map(|(p, _)| p[13])
                     .collect();
                 (
                     v.len(),
@@ -348,13 +425,13 @@ fn main() {
                 .iter()
                 .zip(&jf)
                 .filter(|(_, &x)| x)
-                .map(|(p, _)| p[3])
+                .map(|(p, _)| p[13])
                 .sum();
             println!(
                 "  junction-free at one resolution only: {} meshes, share of mesh mean res_f {:.3}; mesh mean {:.3}",
                 jf.iter().filter(|&&x| x).count(),
                 jsum / per.len() as f64,
-                per.iter().map(|p| p[3]).sum::<f64>() / per.len() as f64
+                per.iter().map(|p| p[13]).sum::<f64>() / per.len() as f64
             );
             let (ns, ms, cs) = part(true);
             let (nd, md, cd) = part(false);
@@ -365,15 +442,16 @@ fn main() {
         let a = agg(&|_| true);
         let e = agg(&|c| half(c) == 0);
         let o = agg(&|c| half(c) == 1);
+        println!(
+            "{spec}\n  ALL {}\n  A   {}\n  B   {}",
+            fmt(&a),
+            fmt(&e),
+            fmt(&o)
+        );
         if std::env::var("PERCLASS").is_ok() {
             for c in &classes {
-                let r = agg(&|x| x == c);
-                println!(
-                    "  {c}: {:.3} {:.3} {:.3} {:.3} {:.3}",
-                    r[0], r[1], r[2], r[3], r[4]
-                );
+                println!("  {c}: {}", fmt(&agg(&|x| x == c)));
             }
         }
-        println!("{spec} | {} | A {} | B {}", f5(&a), f5(&e), f5(&o));
     }
 }

@@ -10,6 +10,7 @@ use bfg::{
 };
 
 use crate::dual::{dual_graph, DualKind};
+use crate::snap::SnapOptions;
 use crate::TriMesh;
 
 /// How the primer seed is chosen.
@@ -59,6 +60,12 @@ pub struct AnalyseOptions {
     /// [`AnalyseOptions::literal`]. Never changes the BFG or the
     /// segmentation; ignored on a dual graph.
     pub loop_bridges: bool,
+    /// Boundary snapping of the face labels ([`crate::snap`],
+    /// docs/segmentation.md#boundary-snapping): `Some` re-cuts every
+    /// boundary between two segments along nearby concave creases in
+    /// [`MeshAnalysis::face_labels`]. The vertex or face segmentation
+    /// itself is never changed. `None` in [`AnalyseOptions::literal`].
+    pub snap: Option<SnapOptions>,
 }
 
 /// The defaults are the settings that measured best on the Princeton
@@ -77,9 +84,13 @@ impl Default for AnalyseOptions {
             segment: SegmentMethod::refined(),
             skeleton: SkeletonOptions::default(),
             loop_bridges: true,
+            snap: DEFAULT_SNAP,
         }
     }
 }
+
+/// The default of [`AnalyseOptions::snap`] (decision D67).
+pub const DEFAULT_SNAP: Option<SnapOptions> = None;
 
 impl AnalyseOptions {
     /// The dissertation's algorithm, literally: AutoBFG, core tips, literal
@@ -89,6 +100,7 @@ impl AnalyseOptions {
         AnalyseOptions {
             segment: SegmentMethod::Literal,
             loop_bridges: false,
+            snap: None,
             ..AnalyseOptions::default()
         }
     }
@@ -106,17 +118,29 @@ pub struct MeshAnalysis {
     /// Wall-clock seconds of the analysis (graph building included, reading
     /// excluded).
     pub seconds: f64,
+    /// The boundary snap [`MeshAnalysis::face_labels`] applies
+    /// ([`AnalyseOptions::snap`]).
+    pub snap: Option<SnapOptions>,
 }
 
 impl MeshAnalysis {
     /// Per-face labels: the segmentation itself for a face domain, else the
-    /// majority of each face's corners (ties: smallest label).
+    /// majority of each face's corners (ties: smallest label); then, when
+    /// [`MeshAnalysis::snap`] is set, the boundaries snapped to nearby
+    /// concave creases ([`crate::snap::snap_boundaries`]). Cost O(F), plus
+    /// the snap's when set.
     pub fn face_labels(&self, mesh: &TriMesh, domain: Domain) -> Vec<u32> {
-        match domain {
+        let labels = match domain {
             Domain::Faces(_) => self.segmentation.labels.clone(),
             Domain::Vertices => {
                 crate::write::face_labels_from_vertex_labels(mesh, &self.segmentation.labels)
             }
+        };
+        match &self.snap {
+            Some(o) if labels.len() == mesh.face_count() => {
+                crate::snap::snap_boundaries(mesh, &labels, o)
+            }
+            _ => labels,
         }
     }
 }
@@ -183,6 +207,7 @@ pub fn analyse(mesh: &TriMesh, opts: &AnalyseOptions) -> MeshAnalysis {
         segmentation,
         skeleton,
         seconds: start.elapsed().as_secs_f64(),
+        snap: opts.snap,
     }
 }
 

@@ -155,6 +155,11 @@ pub fn analyse_options(
             ..SkeletonOptions::default()
         },
         loop_bridges,
+        snap: if literal || absorb {
+            None
+        } else {
+            bfg_mesh::analyse::DEFAULT_SNAP
+        },
     })
 }
 

@@ -146,6 +146,7 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
                         },
                         skeleton: SkeletonOptions::default(),
                         loop_bridges: true,
+                        snap: None,
                     },
                 });
             }
@@ -164,6 +165,11 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
                 segment: SegmentMethod::refined(),
                 skeleton: SkeletonOptions::default(),
                 loop_bridges: true,
+                snap: if domain == Domain::Vertices {
+                    bfg_mesh::analyse::DEFAULT_SNAP
+                } else {
+                    None
+                },
             },
         });
     }
@@ -195,6 +201,7 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
                     segment: group.segment,
                     skeleton: SkeletonOptions::default(),
                     loop_bridges: true,
+                    snap: None,
                 },
             });
         }

@@ -122,6 +122,10 @@ impl Network {
             while head < queue.len() {
                 let u = queue[head] as usize;
                 head += 1;
+                // Nothing beyond the sink's level lies on a shortest path.
+                if level[t] != u32::MAX && level[u] >= level[t] {
+                    break;
+                }
                 for &a in &arcs[start[u] as usize..start[u + 1] as usize] {
                     let v = to[a as usize] as usize;
                     if cap[a as usize] > tol && level[v] == u32::MAX {

@@ -219,6 +219,20 @@ fn bfs_labels(m: &TriMesh, seeds: &[usize]) -> Vec<u32> {
     l
 }
 
+/// Σ length × crease cost over the edges between two labelled faces of
+/// different labels.
+fn cut_cost(d: &Dual, l: &[u32]) -> f64 {
+    d.ends
+        .iter()
+        .zip(&d.cap)
+        .filter(|(e, _)| {
+            let (x, y) = (l[e[0] as usize], l[e[1] as usize]);
+            x != y && x != NONE && y != NONE
+        })
+        .map(|(_, c)| c)
+        .sum()
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]
     #[test]
@@ -237,6 +251,10 @@ proptest! {
         before.sort_unstable();
         before.dedup();
         prop_assert!(got.iter().all(|l| before.binary_search(l).is_ok()));
+        // Each piece's cut plus stay is at most its current cut, so the
+        // total boundary cost never grows.
+        let dd = Dual::new(&m, convex);
+        prop_assert!(cut_cost(&dd, &got) <= cut_cost(&dd, &labels) * (1.0 + 1e-9) + 1e-9);
         // Reach: each piece's band is at most width · (all boundary length)
         // / 2π deep around a boundary that earlier pieces moved by as much,
         // so faces further than pieces · that from the original boundary
