@@ -24,7 +24,7 @@
 //! junction counts) is the same at both resolutions; `TIPS` picks AutoBFG's
 //! tip rule; `CENTRE=1` seeds one vertex per primer cap (nearest the cap's
 //! centroid) and `CENTRE=deepest` only the deepest cap's (experiments).
-//! `SNAP=w[:stay],…` scores every configuration once per listed boundary
+//! `SNAP=w[:stay[:c]],…` (`c`: `SnapOptions::curvature`) scores every configuration once per listed boundary
 //! snap ([`bfg_mesh::snap`], band half-width `w` in boundary radii, `0` or
 //! `off` = no snap; default `off`) applied to the face labels at every
 //! resolution. `DUMP=FILE` writes a per-mesh CSV of every row.
@@ -175,7 +175,10 @@ fn snaps() -> Vec<(String, Option<SnapOptions>)> {
     let v = std::env::var("SNAP").unwrap_or_else(|_| "off".into());
     v.split(',')
         .map(|x| {
-            let (w, stay) = x.split_once(':').unwrap_or((x, ""));
+            let mut parts = x.split(':');
+            let w = parts.next().unwrap_or("off");
+            let stay = parts.next().unwrap_or("");
+            let curvature = parts.next() == Some("c");
             if w == "off" || w == "0" {
                 return ("".into(), None);
             }
@@ -186,7 +189,9 @@ fn snaps() -> Vec<(String, Option<SnapOptions>)> {
             if !stay.is_empty() {
                 o.stay = stay.parse().expect("SNAP stay");
             }
-            (format!(" snap={w}:{}", o.stay), Some(o))
+            o.curvature = curvature;
+            let c = if curvature { ":c" } else { "" };
+            (format!(" snap={w}:{}{c}", o.stay), Some(o))
         })
         .collect()
 }

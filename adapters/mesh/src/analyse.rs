@@ -89,8 +89,10 @@ impl Default for AnalyseOptions {
     }
 }
 
-/// The default of [`AnalyseOptions::snap`] (decision D67).
-pub const DEFAULT_SNAP: Option<SnapOptions> = None;
+/// The default of [`AnalyseOptions::snap`]: snapping on, with
+/// [`SnapOptions::DEFAULT`] (decision D67: it won on both halves of the
+/// benchmark's classes).
+pub const DEFAULT_SNAP: Option<SnapOptions> = Some(SnapOptions::DEFAULT);
 
 impl AnalyseOptions {
     /// The dissertation's algorithm, literally: AutoBFG, core tips, literal

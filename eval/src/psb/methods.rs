@@ -5,7 +5,8 @@
 //! | `auto-<domain>[-<tips>][-absorb]` | AutoBFG on `primal` (vertex labels → faces by majority), `edge`, `fan` or `vertex` dual; tips `core` (default, no suffix), `vert`, `deepest`; `-absorb` = junction absorption |
 //! | `auto-<domain>-refine` | AutoBFG, the literal parts re-cut by front sizes (`bfg::SegmentMethod::Refined`, the default options) |
 //! | `auto-primal-refine-split13` | the same with `split_ratio` 1.3 (decision D44, measured and not adopted) |
-//! | `auto-primal-refine-counted` | the same with `bfg::RefineOptions::counted()`: the refinement as tuned before issue 13, windows counted in fronts |
+//! | `auto-primal-refine-counted` | the same with `bfg::RefineOptions::counted()`: the refinement as tuned before issue 13, windows counted in fronts, unsnapped |
+//! | `auto-primal-refine-nosnap` | the default without boundary snapping of its face labels (`bfg_mesh::snap`, decision D67) |
 //! | `topo-<group>-s<k>` | TopoBFG with SplitMix64 seed `k` ([`topo_groups`]: `topo-fan`, `topo-primal` literal, `topo-vertex-refine`) |
 //! | `topo-<group>` | the mean over the seeds (an aggregate row, not run) |
 //! | `None`, `Every`, `Human` | one segment; a segment per face; each human against the other humans |
@@ -112,14 +113,17 @@ pub fn topo_groups() -> [TopoGroup; 3] {
 /// - `auto-primal-refine-split13`: the default with `split_ratio` 1.3
 ///   (decision D44, measured and not adopted), for comparison;
 /// - `auto-primal-refine-counted`: the refinement as tuned before issue 13
-///   ([`RefineOptions::counted`], windows counted in fronts), for comparison;
+///   ([`RefineOptions::counted`], windows counted in fronts, face labels not
+///   snapped), for comparison;
+/// - `auto-primal-refine-nosnap`: the default without boundary snapping
+///   (`bfg_mesh::snap`, decision D67), for comparison;
 /// - the [`topo_groups`] with seeds `0..topo_seeds`.
 ///
 /// Skeleton options are the defaults throughout.
 ///
 /// ```
 /// let v = bfg_eval::psb::methods::variants(6);
-/// assert_eq!(v.len(), 20 + 3 + 2 + 18);
+/// assert_eq!(v.len(), 20 + 3 + 3 + 18);
 /// assert_eq!(v[0].name, "auto-primal");
 /// assert!(v.iter().any(|x| x.name == "topo-fan-s5"));
 /// assert!(v.iter().any(|x| x.name == "auto-vertex-refine"));
@@ -187,6 +191,14 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
         name: "auto-primal-refine-counted".into(),
         options: AnalyseOptions {
             segment: SegmentMethod::Refined(RefineOptions::counted()),
+            snap: None,
+            ..AnalyseOptions::default()
+        },
+    });
+    out.push(Variant {
+        name: "auto-primal-refine-nosnap".into(),
+        options: AnalyseOptions {
+            snap: None,
             ..AnalyseOptions::default()
         },
     });
@@ -219,7 +231,7 @@ mod tests {
         let mut names: Vec<&str> = v.iter().map(|x| x.name.as_str()).collect();
         names.sort();
         names.dedup();
-        assert_eq!(names.len(), 43);
+        assert_eq!(names.len(), 44);
         let plain = v.iter().find(|x| x.name == "auto-primal").unwrap();
         assert_eq!(plain.options.segment, SegmentMethod::Literal);
         let best = v.iter().find(|x| x.name == "auto-primal-refine").unwrap();

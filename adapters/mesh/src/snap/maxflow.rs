@@ -42,12 +42,12 @@ impl Network {
     }
 
     /// Adds `c` to the capacity source → `u`.
-    pub(crate) fn to_source(&mut self, u: usize, c: f64) {
+    pub(crate) fn link_source(&mut self, u: usize, c: f64) {
         self.source[u] += clean(c);
     }
 
     /// Adds `c` to the capacity `u` → sink.
-    pub(crate) fn to_sink(&mut self, u: usize, c: f64) {
+    pub(crate) fn link_sink(&mut self, u: usize, c: f64) {
         self.sink[u] += clean(c);
     }
 
@@ -254,11 +254,11 @@ mod tests {
     #[test]
     fn path_is_cut_at_its_cheapest_edge() {
         let mut net = Network::new(4);
-        net.to_source(0, 10.0);
+        net.link_source(0, 10.0);
         net.edge(0, 1, 5.0);
         net.edge(1, 2, 1.0);
         net.edge(2, 3, 5.0);
-        net.to_sink(3, 10.0);
+        net.link_sink(3, 10.0);
         assert_eq!(net.min_cut(), vec![true, true, false, false]);
     }
 
@@ -280,15 +280,15 @@ mod tests {
             let r = |rng: &mut bfg::SplitMix64| (rng.next_u64() % 5) as f64 * 0.5;
             for u in 0..n {
                 for v in u + 1..n {
-                    if rng.next_u64() % 2 == 0 {
+                    if rng.next_u64().is_multiple_of(2) {
                         let c = r(&mut rng);
                         net.edge(u, v, c);
                     }
                 }
                 let c = r(&mut rng);
-                net.to_source(u, c);
+                net.link_source(u, c);
                 let c = r(&mut rng);
-                net.to_sink(u, c);
+                net.link_sink(u, c);
             }
             let side = net.min_cut();
             let found = cut_value(&net, &side);

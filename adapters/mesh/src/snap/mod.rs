@@ -46,15 +46,29 @@ pub struct SnapOptions {
     /// cuts the current one wins and a cut moves only for a clear crease.
     /// Default 0.5 (decision D66).
     pub stay: f64,
+    /// Read an edge's turning angle per unit of the boundary's radius
+    /// instead of as it is (decision D65): `x = θ · r / d` with `d` the
+    /// distance of the two face centroids and `r = L / 2π`, so a smooth
+    /// surface meshed twice as finely (half the angle across half the
+    /// distance) gives the same costs, where the raw angle would make
+    /// every edge of a finer mesh look flatter. Default `false` (D66).
+    pub curvature: bool,
+}
+
+impl SnapOptions {
+    /// The defaults (decisions D65, D66): width 0.5, convex factor 0.08,
+    /// stay 0.5, raw angles.
+    pub const DEFAULT: SnapOptions = SnapOptions {
+        width: 0.5,
+        convex_factor: 0.08,
+        stay: 0.5,
+        curvature: false,
+    };
 }
 
 impl Default for SnapOptions {
     fn default() -> Self {
-        SnapOptions {
-            width: 0.5,
-            convex_factor: 0.08,
-            stay: 0.5,
-        }
+        SnapOptions::DEFAULT
     }
 }
 
@@ -84,8 +98,12 @@ struct Dual {
     ends: Vec<[u32; 2]>,
     /// The mesh edge's corners.
     corners: Vec<[u32; 2]>,
-    /// Length × crease cost.
+    /// Length × crease cost of the raw angle.
     cap: Vec<f64>,
+    /// Turning angle (0 for a degenerate or misoriented edge).
+    turn: Vec<f64>,
+    /// Whether the edge is concave.
+    concave: Vec<bool>,
     /// Edge length.
     len: Vec<f64>,
     /// Centroid distance.
@@ -124,6 +142,8 @@ impl Dual {
             ends: Vec::new(),
             corners: Vec::new(),
             cap: Vec::new(),
+            turn: Vec::new(),
+            concave: Vec::new(),
             len: Vec::new(),
             step: Vec::new(),
             start: vec![0; tris.len() + 1],
@@ -143,16 +163,20 @@ impl Dual {
                 // Consistent orientation: f runs the edge one way, g the other.
                 let oriented = tf[kf as usize] != tg[kg as usize];
                 let opposite = |t: [u32; 3], k: u8| t[(k as usize + 2) % 3];
-                let cost = match (normals[f as usize], normals[g as usize], oriented) {
+                let (turn, concave) = match (normals[f as usize], normals[g as usize], oriented) {
                     (Some(nf), Some(ng), true) => {
-                        let turn = dot(nf, ng).clamp(-1.0, 1.0).acos();
                         let w = p[opposite(tg, kg) as usize];
-                        let concave = dot(nf, sub(w, p[u as usize])) > 0.0;
-                        crease_cost(turn, concave, convex_factor)
+                        (
+                            dot(nf, ng).clamp(-1.0, 1.0).acos(),
+                            dot(nf, sub(w, p[u as usize])) > 0.0,
+                        )
                     }
                     // Degenerate or misoriented: no crease can be read, flat.
-                    _ => crease_cost(0.0, false, convex_factor),
+                    _ => (0.0, false),
                 };
+                let cost = crease_cost(turn, concave, convex_factor);
+                d.turn.push(turn);
+                d.concave.push(concave);
                 d.ends.push([f, g]);
                 d.corners.push([u, v]);
                 d.cap.push(len * cost);
@@ -315,7 +339,7 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
         "snap_boundaries: one label per face expected"
     );
     let mut out = labels.to_vec();
-    if !(opts.width > 0.0) || mesh.face_count() == 0 {
+    if opts.width.is_nan() || opts.width <= 0.0 || mesh.face_count() == 0 {
         return out;
     }
     let d = Dual::new(mesh, opts.convex_factor);
@@ -388,13 +412,26 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
             }
         }
         // 2. The network: band faces, tied to a's and b's faces outside.
+        let radius = length / std::f64::consts::TAU;
+        let cap = |e: usize| {
+            if opts.curvature {
+                let x = if d.step[e] > 0.0 {
+                    d.turn[e] * radius / d.step[e]
+                } else {
+                    std::f64::consts::PI
+                };
+                d.len[e] * crease_cost(x, d.concave[e], opts.convex_factor)
+            } else {
+                d.cap[e]
+            }
+        };
         let mut net = Network::new(band.len());
         let (mut outside_a, mut outside_b) = (false, false);
         for (x, &f) in band.iter().enumerate() {
             let fu = f as usize;
             for &e in d.edges(fu) {
                 let g = d.other(e as usize, fu);
-                let c = d.cap[e as usize];
+                let c = cap(e as usize);
                 let y = local[g];
                 if y != u32::MAX {
                     if (y as usize) > x {
@@ -402,17 +439,17 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
                     }
                 } else if out[g] == a {
                     outside_a = true;
-                    net.to_source(x, c);
+                    net.link_source(x, c);
                 } else if out[g] == b {
                     outside_b = true;
-                    net.to_sink(x, c);
+                    net.link_sink(x, c);
                 }
             }
             let keep = opts.stay * areas[fu] / h;
             if out[fu] == a {
-                net.to_source(x, keep);
+                net.link_source(x, keep);
             } else {
-                net.to_sink(x, keep);
+                net.link_sink(x, keep);
             }
         }
         // 3. A segment inside the band stays as it is.

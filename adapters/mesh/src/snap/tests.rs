@@ -241,10 +241,11 @@ proptest! {
         width in 0.05f64..3.0,
         stay in 0.0f64..2.0,
         convex in 0.0f64..1.0,
+        curvature in any::<bool>(),
     ) {
         let m = crate::shapes::torus(48, 12, 3.0, 1.0);
         let labels = bfs_labels(&m, &seeds);
-        let o = SnapOptions { width, stay, convex_factor: convex };
+        let o = SnapOptions { width, stay, convex_factor: convex, curvature };
         let got = snap_boundaries(&m, &labels, &o);
         prop_assert_eq!(&got, &snap_boundaries(&m, &labels, &o));
         let mut before: Vec<u32> = labels.clone();
@@ -252,9 +253,12 @@ proptest! {
         before.dedup();
         prop_assert!(got.iter().all(|l| before.binary_search(l).is_ok()));
         // Each piece's cut plus stay is at most its current cut, so the
-        // total boundary cost never grows.
-        let dd = Dual::new(&m, convex);
-        prop_assert!(cut_cost(&dd, &got) <= cut_cost(&dd, &labels) * (1.0 + 1e-9) + 1e-9);
+        // total boundary cost never grows (with the raw angles, whose costs
+        // do not depend on the piece).
+        if !curvature {
+            let dd = Dual::new(&m, convex);
+            prop_assert!(cut_cost(&dd, &got) <= cut_cost(&dd, &labels) * (1.0 + 1e-9) + 1e-9);
+        }
         // Reach: each piece's band is at most width · (all boundary length)
         // / 2π deep around a boundary that earlier pieces moved by as much,
         // so faces further than pieces · that from the original boundary
