@@ -191,3 +191,56 @@ fn refine_flags_front_measure_and_fallback() {
         .unwrap();
     assert!(!s.status.success());
 }
+
+/// `--faces` snaps the face labels by default (decision D67): the `.seg`
+/// file is the library's snapped labels; `--no-snap` writes the corner
+/// majority as it is, `--snap-width` another band; `--snap` with
+/// `--no-snap` is refused.
+#[test]
+fn faces_are_snapped_unless_no_snap() {
+    use bfg_mesh::analyse::{analyse, AnalyseOptions, Domain};
+    let dir = scratch("snap-flags");
+    let mesh_path = dir.join("figure.off");
+    let mesh = bfg_mesh::shapes::figure(3_000);
+    write_off(&mesh_path, &mesh);
+    let mesh = bfg_mesh::read_mesh(&mesh_path, &Default::default()).unwrap();
+    let seg = |extra: &[&str]| -> Vec<u32> {
+        let out = dir.join(format!("out{}", extra.join("")));
+        let s = bfg()
+            .arg("segment")
+            .arg(&mesh_path)
+            .arg("-o")
+            .arg(&out)
+            .arg("--faces")
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(s.status.success(), "{}", String::from_utf8_lossy(&s.stderr));
+        std::fs::read_to_string(out.join("figure.seg"))
+            .unwrap()
+            .lines()
+            .map(|l| l.trim().parse().unwrap())
+            .collect()
+    };
+    let lib = |snap| {
+        let o = AnalyseOptions {
+            snap,
+            ..AnalyseOptions::default()
+        };
+        analyse(&mesh, &o).face_labels(&mesh, Domain::Vertices)
+    };
+    let wide = bfg_mesh::snap::SnapOptions {
+        width: 1.0,
+        ..Default::default()
+    };
+    assert_eq!(seg(&[]), lib(bfg_mesh::analyse::DEFAULT_SNAP));
+    assert_eq!(seg(&["--no-snap"]), lib(None));
+    assert_eq!(seg(&["--snap-width", "1"]), lib(Some(wide)));
+    let s = bfg()
+        .arg("segment")
+        .arg(&mesh_path)
+        .args(["-o", "y", "--snap", "--no-snap"])
+        .output()
+        .unwrap();
+    assert!(!s.status.success());
+}
