@@ -7,6 +7,7 @@
 //! | `auto-primal-refine-split13` | the same with `split_ratio` 1.3 (decision D44, measured and not adopted) |
 //! | `auto-primal-refine-counted` | the same with `bfg::RefineOptions::counted()` and SPEC §4 seeding: the refinement as tuned before issue 13, windows counted in fronts |
 //! | `auto-primal-refine-sigma` | the default segmentation on SPEC §4 seeding (the default before decision D62) |
+//! | `auto-primal-refine-snap` | the default with boundary snapping of its face labels (`bfg_mesh::snap`, `--snap`; decision D67: measured, not the default) |
 //! | `topo-<group>-s<k>` | TopoBFG with SplitMix64 seed `k` ([`topo_groups`]: `topo-fan`, `topo-primal` literal, `topo-vertex-refine`) |
 //! | `topo-<group>` | the mean over the seeds (an aggregate row, not run) |
 //! | `None`, `Every`, `Human` | one segment; a segment per face; each human against the other humans |
@@ -119,6 +120,9 @@ pub fn topo_groups() -> [TopoGroup; 3] {
 /// - `auto-primal-refine-sigma`: the default segmentation on SPEC §4's
 ///   seeding ([`SeedOptions::default`] instead of [`SeedOptions::refined`],
 ///   decision D62), for comparison;
+/// - `auto-primal-refine-snap`: the default with boundary snapping of its
+///   face labels (`bfg_mesh::snap`, decision D67, measured and not the
+///   default), for comparison;
 /// - the [`topo_groups`] with seeds `0..topo_seeds`.
 ///
 /// Skeleton options are the defaults throughout.
@@ -155,6 +159,7 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
                         },
                         skeleton: SkeletonOptions::default(),
                         loop_bridges: true,
+                        snap: None,
                     },
                 });
             }
@@ -173,6 +178,7 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
                 segment: SegmentMethod::refined(),
                 skeleton: SkeletonOptions::default(),
                 loop_bridges: true,
+                snap: None,
             },
         });
     }
@@ -195,6 +201,13 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
         },
     });
     out.push(Variant {
+        name: "auto-primal-refine-snap".into(),
+        options: AnalyseOptions {
+            snap: Some(bfg_mesh::snap::SnapOptions::default()),
+            ..AnalyseOptions::default()
+        },
+    });
+    out.push(Variant {
         name: "auto-primal-refine-sigma".into(),
         options: AnalyseOptions {
             seeding: SeedOptions::default(),
@@ -212,6 +225,7 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
                     segment: group.segment,
                     skeleton: SkeletonOptions::default(),
                     loop_bridges: true,
+                    snap: None,
                 },
             });
         }
