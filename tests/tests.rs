@@ -6,4 +6,5 @@ mod junction_regions;
 mod mesh;
 mod props;
 mod reference;
+mod refine_limbs;
 mod refine_resolution;

@@ -20,6 +20,7 @@ mod front_measure;
 mod literal;
 mod refine;
 mod refine_free;
+mod refine_limb;
 mod refine_options;
 mod types;
 

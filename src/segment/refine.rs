@@ -43,18 +43,19 @@ use super::refine_options::RefineOptions;
 
 /// A maximal path (or cycle) of non-junction fronts, in walking order, and
 /// the junction at each end ([`NONE`] where there is none).
-struct Chain {
-    fronts: Vec<u32>,
-    ends: [u32; 2],
+pub(super) struct Chain {
+    pub(super) fronts: Vec<u32>,
+    /// The junction next to `fronts[0]` and the one next to the last front.
+    pub(super) ends: [u32; 2],
     /// Starts at a cap (degree ≤ 1).
-    from_cap: bool,
+    pub(super) from_cap: bool,
 }
 
 /// Chains of non-junction fronts: first walked from caps and lone fronts,
 /// then from fronts next to a junction, then (cycles) from any front, each
 /// time in front-id order, each step to the smallest unvisited non-junction
 /// neighbour. O(F + E_bfg).
-fn chains(b: &Bfg) -> Vec<Chain> {
+pub(super) fn chains(b: &Bfg) -> Vec<Chain> {
     let f = b.front_count();
     let junc = |x: usize| b.kind(x) == FrontKind::Junction;
     let first_junction = |x: usize, not: u32| {
@@ -261,6 +262,16 @@ pub(super) fn refine<G: Graph + ?Sized>(
             }
         }
     }
+    // Limb units (refine_limb.rs): each unit's cluster is a tip part.
+    let chains = chains(bfg);
+    let limbs = super::refine_limb::limbs(bfg, &chains, opts.limb_share, &is_tip);
+    let first_unit = kind.len() as u32;
+    kind.extend(std::iter::repeat_n(PartKind::Tip, limbs.units));
+    for (s, &u) in seg.iter_mut().zip(&limbs.front_unit) {
+        if u != NONE {
+            *s = first_unit + u;
+        }
+    }
     let mut part_seg = vec![NONE; initial.kinds.len()];
     for s in 0..f {
         if seg[s] == NONE {
@@ -277,18 +288,30 @@ pub(super) fn refine<G: Graph + ?Sized>(
     let mut scratch = Vec::new();
     let base = *opts;
     let measured = super::front_measure::front_sizes(graph, bfg, geometry, opts.measure);
-    for c in chains(bfg) {
+    for (ci, c) in chains.iter().enumerate() {
         let counts: Vec<usize> = c
             .fronts
             .iter()
             .map(|&x| bfg.core(x as usize).len())
             .collect();
         let opts = &base.for_chain(median(&counts, &mut scratch));
-        let sizes: Vec<usize> = c.fronts.iter().map(|&x| measured[x as usize]).collect();
-        let tip_chain = c.from_cap && c.ends[1] != NONE && is_tip(c.fronts[0] as usize);
+        let mut sizes: Vec<usize> = c.fronts.iter().map(|&x| measured[x as usize]).collect();
+        let mut fronts: &[u32] = &c.fronts;
+        let mut anchor = c.ends[1] as usize;
+        let reversed: Vec<u32>;
+        let side = limbs.chain_side[ci];
+        let unit_chain = side < 2;
+        if side == 1 {
+            // A unit's chain, walked from the unit towards the trunk.
+            sizes.reverse();
+            reversed = c.fronts.iter().rev().copied().collect();
+            fronts = &reversed;
+            anchor = c.ends[0] as usize;
+        }
+        let tip_chain =
+            unit_chain || (c.from_cap && c.ends[1] != NONE && is_tip(c.fronts[0] as usize));
         if tip_chain {
             let cut = tip_cut(&sizes, opts, &mut scratch).unwrap_or(sizes.len());
-            let anchor = c.ends[1] as usize;
             let limb = median(
                 &sizes[cut.saturating_sub(opts.behind.max(1))..cut],
                 &mut scratch,
@@ -296,8 +319,15 @@ pub(super) fn refine<G: Graph + ?Sized>(
             let thick = limb >= opts.thick_tip * bfg.core(anchor).len() as f64;
             let from = if thick { 0 } else { cut };
             let body = seg[anchor];
-            for &x in &c.fronts[from..] {
+            for &x in &fronts[from..] {
                 seg[x as usize] = body;
+            }
+            if unit_chain {
+                // The fronts before the cut belong to the unit.
+                let own = seg[c.ends[side as usize] as usize];
+                for &x in &fronts[..from] {
+                    seg[x as usize] = own;
+                }
             }
         } else {
             let mut cuts = chain_splits(

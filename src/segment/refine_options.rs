@@ -68,6 +68,16 @@ pub struct RefineOptions {
     /// `ahead`, `split_window`, `split_min_fronts`): fronts, or a share of
     /// the BFG's depth ([`WindowScale`]).
     pub scale: WindowScale,
+    /// Limb units (decision D69, docs/segmentation.md#limb-units): a chain
+    /// between two junctions whose far side — the chain, the junction at
+    /// its end and everything beyond (tips, loops, smaller units) — holds
+    /// at most this share of its component's vertices, no more than lies
+    /// beyond the other end, is cut like a tip chain from the far junction
+    /// towards the trunk, and the far side up to the cut becomes one tip
+    /// part (a hand with its fingers and forearm). Found from the leaves
+    /// towards the trunk, so nested limbs work. NaN or ≤ 0 is off (default
+    /// 0: off).
+    pub limb_share: f64,
     /// What the size of a front is: its core count, or its perimeter read
     /// from positions ([`FrontMeasure`]; default `Core`). Only the size
     /// profile along a chain uses it; the windows of `scale` are always
@@ -128,6 +138,7 @@ impl RefineOptions {
             split_window: 4,
             split_min_fronts: 4,
             min_fraction: 0.015,
+            limb_share: 0.0,
             scale: WindowScale::FrontSize(14.0),
             measure: FrontMeasure::Core,
         }

@@ -178,7 +178,7 @@ pub fn double_torus(size: usize) -> TriMesh {
 
 /// Maps a point on the surface of the cube `[-1, 1]³` to the unit sphere,
 /// spreading the points more evenly than a central projection.
-fn cube_to_sphere([x, y, z]: [f64; 3]) -> [f64; 3] {
+pub(super) fn cube_to_sphere([x, y, z]: [f64; 3]) -> [f64; 3] {
     let (x2, y2, z2) = (x * x, y * y, z * z);
     [
         x * (1.0 - y2 / 2.0 - z2 / 2.0 + y2 * z2 / 3.0).sqrt(),

@@ -5,7 +5,8 @@
 //! - [`torus`] (genus 1) and [`double_torus`] (genus 2).
 //! - [`figure`]: an articulated figure — torso, head, two arms, two legs —
 //!   and [`star`]: a flat star with any number of arms; both genus 0, made
-//!   for segmentation and skeleton tests and benchmarks.
+//!   for segmentation and skeleton tests and benchmarks; [`detailed_figure`]:
+//!   the figure with fingers, toes, ears and a nose (`detailed.rs`).
 //!
 //! The organic shapes ([`figure`], [`star`], [`double_torus`]) are modelled
 //! as a coarse closed quad mesh (a union of unit cubes, or a thickened planar
@@ -22,11 +23,13 @@
 //! (smoothing to the vertex budget and the final grid refinement into
 //! triangles).
 
+mod detailed;
 mod figures;
 mod primitives;
 mod quad;
 mod subdivision;
 
+pub use detailed::detailed_figure;
 pub use figures::{double_torus, figure, star};
 pub use primitives::{icosphere, tetrahedron, torus};
 
