@@ -211,6 +211,38 @@ proptest! {
         }
     }
 
+    /// Limb units (D69) keep the refined segmentation a partition of the
+    /// reached vertices (§5.1 invariants), with every vertex labelled as
+    /// its front's segment, and are deterministic; on sparse tree-like
+    /// graphs, with many junctions and inter-junction chains, distilled or
+    /// not.
+    #[test]
+    fn limb_units_keep_a_deterministic_partition(
+        (n, e, s) in tree_like(),
+        share in prop_oneof![Just(0.0), 0.0f64..1.2, Just(f64::INFINITY), Just(f64::NAN)],
+        whole in any::<bool>(),
+        min_fraction in prop_oneof![Just(0.0), Just(0.015), Just(0.1)],
+        distil in any::<bool>(),
+    ) {
+        let g = Csr::from_edges(n, e.iter().copied()).unwrap();
+        let raw = Bfg::new(&g, &s).unwrap();
+        let b = if distil { raw.distill().bfg } else { raw };
+        let m = bfg::SegmentMethod::Refined(bfg::RefineOptions {
+            limb_share: share,
+            limb_whole: whole,
+            min_fraction,
+            ..bfg::RefineOptions::default()
+        });
+        let r = bfg::segment(&g, &b, &m);
+        crate::invariants::check_segmentation(&b, &r);
+        for v in 0..n {
+            if let Some(f) = b.front_of(v) {
+                prop_assert_eq!(r.labels[v], r.front_segment[f]);
+            }
+        }
+        prop_assert_eq!(&r, &bfg::segment(&g, &b, &m));
+    }
+
     /// Distillation never reads positions: AutoBFG with two geometries that
     /// pick the same primer seeds gives the same BFG, even though one of them
     /// moves every vertex.

@@ -22,48 +22,48 @@ fn nearest(mesh: &TriMesh, p: [f64; 3]) -> usize {
         .unwrap()
 }
 
-/// Probe points of `detailed_figure`: torso, then the middle of each
-/// forearm, shin and the head.
-const PROBES: [(&str, [f64; 3]); 6] = [
-    ("torso", [0.0, 0.0, 0.0]),
-    ("right forearm", [-3.2, 0.0, 0.8]),
-    ("left forearm", [3.2, 0.0, 0.8]),
-    ("right shin", [-0.6, 0.0, -4.4]),
-    ("left shin", [0.6, 0.0, -4.4]),
-    ("head", [0.0, 0.0, 3.0]),
+/// Probe points of `detailed_figure`: the torso, then each limb's far end
+/// (hand, foot, the head's top half) and its middle (forearm, shin, neck).
+const PROBES: [(&str, [f64; 3], [f64; 3]); 5] = [
+    ("right arm", [-4.1, 0.0, 0.8], [-3.0, 0.0, 0.8]),
+    ("left arm", [4.1, 0.0, 0.8], [3.0, 0.0, 0.8]),
+    ("right leg", [-0.6, 0.0, -5.8], [-0.6, 0.0, -4.4]),
+    ("left leg", [0.6, 0.0, -5.8], [0.6, 0.0, -4.4]),
+    ("head", [0.0, 0.0, 3.0], [0.0, 0.0, 2.5]),
 ];
 
-fn probe_labels(mesh: &TriMesh, method: &SegmentMethod) -> Vec<u32> {
+/// For each limb of [`PROBES`], the labels at its end and its middle; and
+/// the torso's label.
+fn limb_labels(mesh: &TriMesh, method: &SegmentMethod) -> (u32, Vec<[u32; 2]>) {
     let l = labels(mesh, method);
-    PROBES.iter().map(|&(_, p)| l[nearest(mesh, p)]).collect()
+    let at = |p| l[nearest(mesh, p)];
+    let limbs = PROBES.iter().map(|&(_, a, b)| [at(a), at(b)]).collect();
+    (at([0.0, 0.0, 0.0]), limbs)
 }
 
+/// Measured (`detailed_figure(20_000)`): `front_size()` (limb units off) puts
+/// both hands, both feet and the head into the torso's segment (the chain
+/// splits cut the arms and legs near the body, so the limbs' middles are
+/// parts of their own but their ends are not); with limb units every
+/// limb's end and middle share one part of its own, at 1× and 4×.
 #[test]
-fn probe() {
+fn limb_units_give_each_limb_of_a_detailed_figure_its_own_part() {
     let m = shapes::detailed_figure(20_000);
     let sub = subdivide_midpoint(&m).unwrap().mesh;
-    for share in [0.0, 0.15, 0.25, 0.35] {
-        let o = SegmentMethod::Refined(RefineOptions {
-            limb_share: share,
-            ..RefineOptions::default()
-        });
-        for (name, mesh) in [("1x", &m), ("4x", &sub)] {
-            let l = labels(mesh, &o);
-            let k = l.iter().max().unwrap() + 1;
-            eprintln!(
-                "{share} {name}: {} segments, probes {:?}",
-                k,
-                probe_labels(mesh, &o)
-            );
-            for seg in 0..k {
-                let vs: Vec<usize> = (0..l.len()).filter(|&v| l[v] == seg).collect();
-                let c: Vec<f64> = (0..3)
-                    .map(|d| {
-                        vs.iter().map(|&v| mesh.positions()[v][d]).sum::<f64>() / vs.len() as f64
-                    })
-                    .collect();
-                eprintln!("   seg {seg}: {} vertices at {:.2?}", vs.len(), c);
-            }
+    let on = SegmentMethod::refined(); // limb_share 0.25
+    let off = SegmentMethod::Refined(RefineOptions::front_size());
+    for (res, mesh) in [("1x", &m), ("4x", &sub)] {
+        let (torso, limbs) = limb_labels(mesh, &off);
+        let merged = limbs.iter().filter(|l| l[0] == torso).count();
+        assert_eq!(merged, 5, "{res}, off: {torso} {limbs:?}");
+        let (torso, limbs) = limb_labels(mesh, &on);
+        for (&(name, _, _), l) in PROBES.iter().zip(&limbs) {
+            assert_eq!(l[0], l[1], "{res}, {name}: end and middle apart");
+            assert_ne!(l[0], torso, "{res}, {name}: in the torso");
         }
+        let mut own: Vec<u32> = limbs.iter().map(|l| l[0]).collect();
+        own.sort_unstable();
+        own.dedup();
+        assert_eq!(own.len(), 5, "{res}: limbs share parts {limbs:?}");
     }
 }

@@ -67,7 +67,8 @@ fn resolution_difference(mesh: &TriMesh, method: &SegmentMethod) -> f64 {
     one_minus_ri(&coarse, &back)
 }
 
-/// Measured: figure 0.001 (perimeter 0.002), star 0.007 (0.014). Not the
+/// Measured: figure 0.001 (perimeter 0.002), star 0.007 (0.014), detailed
+/// figure with fingers 0.009 (0.009; limb units, D69). Not the
 /// torus: its profile is symmetric, every split there is a near-tie, and the
 /// two resolutions differ by 1 − RI 0.48 (docs/segmentation.md#front-measure).
 #[test]
@@ -79,6 +80,7 @@ fn default_is_nearly_the_same_at_4x_on_built_in_shapes() {
     for (name, mesh, tol) in [
         ("figure", shapes::figure(10_000), 0.05),
         ("star", shapes::star(5, 10_000), 0.05),
+        ("detailed figure", shapes::detailed_figure(20_000), 0.05),
     ] {
         for m in [SegmentMethod::refined(), perimeter] {
             let d = resolution_difference(&mesh, &m);

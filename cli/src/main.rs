@@ -240,6 +240,12 @@ struct AnalysisArgs {
     /// (off by default; docs/segmentation.md#free-chain-fallback).
     #[arg(long, value_name = "RATIO", conflicts_with_all = ["literal", "absorb_junctions"])]
     free_split_ratio: Option<f64>,
+    /// Refinement: limb units — a limb that ends in a small junction (a hand
+    /// with fingers, a foot with toes) is cut like a tip when its far side
+    /// holds at most this share of its component's vertices (default 0.25;
+    /// 0 turns it off; docs/segmentation.md#limb-units).
+    #[arg(long, value_name = "SHARE", conflicts_with_all = ["literal", "absorb_junctions"])]
+    limb_share: Option<f64>,
     /// Skeleton node placement.
     #[arg(long, value_enum, default_value = "core")]
     centroid: CentroidArg,
@@ -334,6 +340,7 @@ impl AnalysisArgs {
                     },
                     free_split_ratio: self.free_split_ratio.unwrap_or(base.free_split_ratio),
                     split_ratio: self.split_ratio.unwrap_or(base.split_ratio),
+                    limb_share: self.limb_share.unwrap_or(base.limb_share),
                     ..base
                 })
             },

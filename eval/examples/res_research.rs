@@ -12,7 +12,7 @@
 //! Keys: `depth` (WindowScale::Depth reference; absent = Fronts), `tip_jump`,
 //! `tip_min`, `behind`, `ahead`, `thick`, `split_ratio`, `split_window`,
 //! `split_min`, `min_fraction`, `free_split` (free_split_ratio), `perimeter`
-//! (1: FrontMeasure::Perimeter), `limb` (limb_share, D69; 0 = off). `literal` is the literal segmentation,
+//! (1: FrontMeasure::Perimeter), `limb` (limb_share, D69; 0 = off), `limb_whole` (1: limb_whole). `literal` is the literal segmentation,
 //! `counted` RefineOptions::counted(), `front_size` RefineOptions::front_size()
 //! (the default of D34), `default` RefineOptions::default(); inside a list,
 //! `default`, `counted` or `front_size` first sets the base the keys change
@@ -149,6 +149,7 @@ fn parse(spec: &str) -> SegmentMethod {
             "split_min" => o.split_min_fronts = f as usize,
             "min_fraction" => o.min_fraction = f,
             "limb" => o.limb_share = f,
+            "limb_whole" => o.limb_whole = f != 0.0,
             _ => panic!("unknown key {k}"),
         }
     }

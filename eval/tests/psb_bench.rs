@@ -53,6 +53,7 @@ fn limit_one_on_three_classes() {
         "seg/topo-primal-s1/21.seg",
         "seg/auto-primal-refine-counted/41.seg",
         "seg/auto-primal-refine-split13/41.seg",
+        "seg/auto-primal-refine-front-size/41.seg",
     ] {
         assert!(out.join(f).is_file(), "missing {f}");
     }
@@ -62,10 +63,10 @@ fn limit_one_on_three_classes() {
     let csv = std::fs::read_to_string(out.join("segmentation.csv")).unwrap();
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines[0], "method,class,CD,HD,Rm,Rf,RI,GCE,LCE");
-    // 20 literal AutoBFG + 3 refined + refine-split13 + refine-counted
-    // + 3×2 TopoBFG seeds + 3 TopoBFG means + None, Every, Human, each with
+    // 20 literal AutoBFG + 3 refined + refine-split13 + refine-front-size
+    // + refine-counted + 3×2 TopoBFG seeds + 3 TopoBFG means + None, Every, Human, each with
     // 3 classes and ALL.
-    assert_eq!(lines.len(), 1 + (20 + 3 + 2 + 6 + 3 + 3) * 4);
+    assert_eq!(lines.len(), 1 + (20 + 3 + 3 + 6 + 3 + 3) * 4);
     let rows = |m: &str| -> Vec<Vec<&str>> {
         lines
             .iter()

@@ -45,6 +45,7 @@ fuzz_target!(|data: &[u8]| {
         split_min_fronts: d.below(8),
         min_fraction: d.coord(),
         limb_share: d.coord(),
+        limb_whole: d.below(2) == 1,
         // Any unit, with a drawn (possibly zero, negative or non-finite)
         // reference.
         scale: match d.below(3) {

@@ -8,8 +8,10 @@
 //! - [`SegmentMethod::AbsorbJunctions`] — the literal parts, then each
 //!   junction's vertices given to the neighbouring segments (`absorb.rs`).
 //! - [`SegmentMethod::Refined`] — the literal parts re-cut where the size of
-//!   the fronts changes, then small segments merged (`refine.rs`): the
-//!   setting that measured best on the Princeton benchmark.
+//!   the fronts changes, limbs that end in small junctions (hands with
+//!   fingers) cut like tips (`refine_limb.rs`), then small segments merged
+//!   (`refine.rs`): the setting that measured best on the Princeton
+//!   benchmark.
 //!
 //! Every method starts from the literal parts; the files import only
 //! downwards (`mod.rs` → a method → `types.rs`), and a [`Segmentation`] is

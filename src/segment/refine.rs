@@ -22,6 +22,14 @@
 //!    on one side differs by at least a factor `split_ratio` from the other
 //!    side, strongest first, no two cuts (nor a cut and a chain end) closer
 //!    than `split_min_fronts`.
+//!
+//! Between steps 1 and 2, **limb units** (`refine_limb.rs`, decision D69,
+//! `limb_share`): a chain between two junctions whose far side (the
+//! junction cluster at its end, everything beyond it and the chain) is a
+//! small share of the component becomes, with that far side, one tip part,
+//! its chain read from the far end as a tip chain (step 2) and not split
+//! (step 3), so a hand with fingers and its arm is a limb, not body.
+//!
 //! 4. **Small segments** with fewer than `min_fraction · n` vertices merge
 //!    into the neighbouring segment they share most graph edges with,
 //!    smallest first.
@@ -205,9 +213,10 @@ pub(super) fn chain_splits(
 ///
 /// `initial` must be the literal segmentation of `bfg` (what
 /// `literal::literal` returns): only its part kinds and front → part map are
-/// read. Junctions end up inside body segments. The result numbers segments
-/// `0..k` in order of their smallest vertex; kinds are [`PartKind::Tip`] for
-/// the part of a tip chain before its cut (and pieces merged into it) and
+/// read. Junctions end up inside body segments, or in limb units. The result
+/// numbers segments `0..k` in order of their smallest vertex; kinds are
+/// [`PartKind::Tip`] for the part of a tip chain before its cut and for limb
+/// units (and pieces merged into either) and
 /// [`PartKind::Body`] for everything else; `front_segment` maps each front to
 /// the segment that holds its vertices. Unreached vertices keep [`NONE`].
 ///
@@ -264,7 +273,7 @@ pub(super) fn refine<G: Graph + ?Sized>(
     }
     // Limb units (refine_limb.rs): each unit's cluster is a tip part.
     let chains = chains(bfg);
-    let limbs = super::refine_limb::limbs(bfg, &chains, opts.limb_share, &is_tip);
+    let limbs = super::refine_limb::limbs(bfg, &chains, opts.limb_share, opts.limb_whole, &is_tip);
     let first_unit = kind.len() as u32;
     kind.extend(std::iter::repeat_n(PartKind::Tip, limbs.units));
     for (s, &u) in seg.iter_mut().zip(&limbs.front_unit) {
@@ -317,7 +326,9 @@ pub(super) fn refine<G: Graph + ?Sized>(
                 &mut scratch,
             );
             let thick = limb >= opts.thick_tip * bfg.core(anchor).len() as f64;
-            let from = if thick { 0 } else { cut };
+            // With `limb_whole`, a tip chain of a unit (a finger) joins it.
+            let whole = opts.limb_whole && !unit_chain && limbs.front_unit[anchor] != NONE;
+            let from = if thick || whole { 0 } else { cut };
             let body = seg[anchor];
             for &x in &fronts[from..] {
                 seg[x as usize] = body;

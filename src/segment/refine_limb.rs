@@ -52,10 +52,15 @@ pub(super) struct Limbs {
 /// Deterministic: leaves are taken in order of their cluster's smallest
 /// junction front, then in the order they become leaves.
 /// O(V + F + E_bfg) (α of union–find aside).
+///
+/// With `whole`, every unit nested in another (a finger unit in a hand
+/// unit) is reported as the outermost one, so the caller can make the whole
+/// far side one part.
 pub(super) fn limbs(
     bfg: &Bfg,
     chains: &[Chain],
     share: f64,
+    whole: bool,
     is_tip: &dyn Fn(usize) -> bool,
 ) -> Limbs {
     let f = bfg.front_count();
@@ -152,6 +157,7 @@ pub(super) fn limbs(
     // Prune from the leaves.
     let mut used = vec![false; edges.len()];
     let mut unit = vec![NONE; k];
+    let mut towards: Vec<usize> = Vec::new(); // per unit: the cluster M
     let mut queue: VecDeque<usize> = (0..k).filter(|&a| deg[a] == 1).collect();
     while let Some(n) = queue.pop_front() {
         if deg[n] != 1 {
@@ -174,6 +180,7 @@ pub(super) fn limbs(
         used[e as usize] = true;
         unit[n] = out.units as u32;
         out.units += 1;
+        towards.push(m);
         let c = &chains[ci as usize];
         out.chain_side[ci as usize] = if cluster(c.ends[0]) == n { 0 } else { 1 };
         acc[m] += far;
@@ -181,6 +188,20 @@ pub(super) fn limbs(
         deg[m] -= 1;
         if deg[m] == 1 {
             queue.push_back(m);
+        }
+    }
+    if whole {
+        // Units are numbered leaves first, so a unit's parent (the unit of
+        // the cluster it was pruned into) comes later: map from the last.
+        let mut root: Vec<u32> = (0..out.units as u32).collect();
+        for u in (0..out.units).rev() {
+            let p = unit[towards[u]];
+            if p != NONE {
+                root[u] = root[p as usize];
+            }
+        }
+        for u in unit.iter_mut().filter(|u| **u != NONE) {
+            *u = root[*u as usize];
         }
     }
     // The unit's fronts: its junctions and its loops.

@@ -52,7 +52,7 @@ fn star_with_hand() -> (Csr, usize, usize) {
 
 #[test]
 fn the_hand_is_a_junction_and_its_arm_a_unit() {
-    let (g, arm, hand) = star_with_hand();
+    let (g, _, hand) = star_with_hand();
     assert_eq!(g.vertex_count(), 59);
     let b = Bfg::new(&g, &SEEDS).unwrap();
     let s = literal(&b);
@@ -61,9 +61,9 @@ fn the_hand_is_a_junction_and_its_arm_a_unit() {
     let hand_front = b.owners()[hand] as usize;
     assert_eq!(b.kind(hand_front), FrontKind::Junction);
     // Far side: 9 arm + 1 hand + 6 finger vertices = 16 of 59 (0.27).
-    let off = limbs(&b, &c, 0.0, &tip);
+    let off = limbs(&b, &c, 0.0, false, &tip);
     assert_eq!(off.units, 0);
-    let l = limbs(&b, &c, 0.3, &tip);
+    let l = limbs(&b, &c, 0.3, false, &tip);
     assert_eq!(l.units, 1);
     assert_eq!(l.front_unit[hand_front], 0);
     assert_eq!(l.front_unit[b.owners()[0] as usize], NONE);
@@ -77,7 +77,7 @@ fn the_hand_is_a_junction_and_its_arm_a_unit() {
         hand_front
     );
     // Below the share: no unit.
-    assert_eq!(limbs(&b, &c, 0.25, &tip).units, 0);
+    assert_eq!(limbs(&b, &c, 0.25, false, &tip).units, 0);
 }
 
 #[test]
@@ -155,7 +155,7 @@ fn nested_units_from_the_leaves_to_the_trunk() {
     let c = chains(&b);
     // Fingers: 2 chain + 1 knuckle + 2 claws = 5 of 74 each; the hand's
     // far side: 9 arm + 1 hand + 10 = 20 of 74 (0.27).
-    let l = limbs(&b, &c, 0.3, &tip);
+    let l = limbs(&b, &c, 0.3, false, &tip);
     assert_eq!(l.units, 3);
     let unit = |v: usize| l.front_unit[b.owners()[v] as usize];
     // Fingers first (units 0 and 1), then the hand (2).
@@ -181,6 +181,18 @@ fn nested_units_from_the_leaves_to_the_trunk() {
     let r = refine(&g, &b, &s, None, &merged);
     assert!((arm..n).all(|v| r.labels[v] == r.labels[hand]));
     assert_ne!(r.labels[0], r.labels[hand]);
+    // So with limb_whole and no merging: the nested units report the
+    // outermost one, and the claws join too.
+    let w = limbs(&b, &c, 0.3, true, &tip);
+    let outer = |v: usize| w.front_unit[b.owners()[v] as usize];
+    assert_eq!((outer(tips[0]), outer(tips[1]), outer(hand)), (2, 2, 2));
+    let whole = RefineOptions {
+        limb_whole: true,
+        ..keep
+    };
+    let r = refine(&g, &b, &s, None, &whole);
+    assert_eq!(r.segment_count(), 6);
+    assert!((arm..n).all(|v| r.labels[v] == r.labels[hand]));
 }
 
 /// Two centres (a triangle and a vertex), each with three arms of 8, joined
@@ -204,11 +216,11 @@ fn a_chain_between_two_equal_halves_is_no_limb() {
     let tip = |x: usize| s.kinds[s.front_segment[x] as usize] == PartKind::Tip;
     let c = chains(&b);
     for share in [0.1, 0.3, 0.45] {
-        assert_eq!(limbs(&b, &c, share, &tip).units, 0, "share {share}");
+        assert_eq!(limbs(&b, &c, share, false, &tip).units, 0, "share {share}");
     }
     // A share of one takes the smaller side (by the vertices beyond the
     // chain's ends), never both.
-    assert!(limbs(&b, &c, 1.0, &tip).units <= 1);
+    assert!(limbs(&b, &c, 1.0, false, &tip).units <= 1);
     let o = RefineOptions {
         limb_share: 0.45,
         ..RefineOptions::default()
@@ -227,8 +239,8 @@ fn nan_or_negative_share_is_off() {
     let tip = |x: usize| s.kinds[s.front_segment[x] as usize] == PartKind::Tip;
     let c = chains(&b);
     for share in [f64::NAN, -1.0, 0.0] {
-        assert_eq!(limbs(&b, &c, share, &tip).units, 0);
+        assert_eq!(limbs(&b, &c, share, false, &tip).units, 0);
     }
     // An infinite share is on (everything small enough is a limb).
-    assert_eq!(limbs(&b, &c, f64::INFINITY, &tip).units, 1);
+    assert_eq!(limbs(&b, &c, f64::INFINITY, false, &tip).units, 1);
 }

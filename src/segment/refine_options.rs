@@ -6,8 +6,9 @@ use super::front_measure::FrontMeasure;
 
 /// Parameters of [`SegmentMethod::Refined`](crate::SegmentMethod::Refined)
 /// (the four steps are in the module documentation of `segment/refine.rs`,
-/// summarised at [`crate::segment`]). The defaults (decision D34,
-/// [`RefineOptions::front_size`]) count the windows in units of each
+/// summarised at [`crate::segment`]). The defaults
+/// ([`RefineOptions::limb_units`]: decision D34's
+/// [`RefineOptions::front_size`] with the limb units of D69/D70) count the windows in units of each
 /// chain's median front size ([`WindowScale::FrontSize`]`(14)`), so that the
 /// same surface meshed finer or coarser is cut in (nearly) the same places,
 /// with `tip_jump` 1.7, the thick-tip rule off and `split_ratio` 1.4; these
@@ -76,8 +77,14 @@ pub struct RefineOptions {
     /// towards the trunk, and the far side up to the cut becomes one tip
     /// part (a hand with its fingers and forearm). Found from the leaves
     /// towards the trunk, so nested limbs work. NaN or ≤ 0 is off (default
-    /// 0: off).
+    /// 0.25, [`RefineOptions::limb_units`]; 0 in
+    /// [`RefineOptions::front_size`] and [`RefineOptions::counted`]).
     pub limb_share: f64,
+    /// With limb units on: each unit's far side is one part whole — its
+    /// tip chains (fingers) and the units nested in it join it however
+    /// large they are (default `false`: they stay parts of their own when
+    /// they hold at least `min_fraction` of the vertices).
+    pub limb_whole: bool,
     /// What the size of a front is: its core count, or its perimeter read
     /// from positions ([`FrontMeasure`]; default `Core`). Only the size
     /// profile along a chain uses it; the windows of `scale` are always
@@ -114,10 +121,12 @@ pub enum WindowScale {
 }
 
 impl Default for RefineOptions {
-    /// [`RefineOptions::front_size`] (decision D34; D44 says why
-    /// `split_ratio` stays 1.4, docs/segmentation.md#how-the-default-was-chosen).
+    /// [`RefineOptions::limb_units`]: [`RefineOptions::front_size`]
+    /// (decision D34; D44 says why `split_ratio` stays 1.4,
+    /// docs/segmentation.md#how-the-default-was-chosen) with limb units on
+    /// (`limb_share` 0.25, decision D70).
     fn default() -> Self {
-        RefineOptions::front_size()
+        RefineOptions::limb_units()
     }
 }
 
@@ -139,8 +148,27 @@ impl RefineOptions {
             split_min_fronts: 4,
             min_fraction: 0.015,
             limb_share: 0.0,
+            limb_whole: false,
             scale: WindowScale::FrontSize(14.0),
             measure: FrontMeasure::Core,
+        }
+    }
+
+    /// The default (decisions D69, D70): [`RefineOptions::front_size`] with
+    /// limb units at `limb_share` 0.25, chosen on half the Princeton
+    /// benchmark's classes and reported on the other half
+    /// (docs/segmentation.md#limb-units).
+    ///
+    /// ```
+    /// use bfg::RefineOptions;
+    /// let o = RefineOptions::limb_units();
+    /// assert_eq!(o, RefineOptions::default());
+    /// assert_eq!(RefineOptions { limb_share: 0.0, ..o }, RefineOptions::front_size());
+    /// ```
+    pub fn limb_units() -> RefineOptions {
+        RefineOptions {
+            limb_share: 0.25,
+            ..RefineOptions::front_size()
         }
     }
 

@@ -5,6 +5,7 @@
 //! | `auto-<domain>[-<tips>][-absorb]` | AutoBFG on `primal` (vertex labels → faces by majority), `edge`, `fan` or `vertex` dual; tips `core` (default, no suffix), `vert`, `deepest`; `-absorb` = junction absorption |
 //! | `auto-<domain>-refine` | AutoBFG, the literal parts re-cut by front sizes (`bfg::SegmentMethod::Refined`, the default options) |
 //! | `auto-primal-refine-split13` | the same with `split_ratio` 1.3 (decision D44, measured and not adopted) |
+//! | `auto-primal-refine-front-size` | the same with `bfg::RefineOptions::front_size()`: the default of decision D34, before limb units (D69, D70) |
 //! | `auto-primal-refine-counted` | the same with `bfg::RefineOptions::counted()`: the refinement as tuned before issue 13, windows counted in fronts |
 //! | `topo-<group>-s<k>` | TopoBFG with SplitMix64 seed `k` ([`topo_groups`]: `topo-fan`, `topo-primal` literal, `topo-vertex-refine`) |
 //! | `topo-<group>` | the mean over the seeds (an aggregate row, not run) |
@@ -111,6 +112,8 @@ pub fn topo_groups() -> [TopoGroup; 3] {
 ///   fan and vertex duals (`auto-<domain>-refine`): 3;
 /// - `auto-primal-refine-split13`: the default with `split_ratio` 1.3
 ///   (decision D44, measured and not adopted), for comparison;
+/// - `auto-primal-refine-front-size`: the default without limb units
+///   ([`RefineOptions::front_size`], decision D34), for comparison;
 /// - `auto-primal-refine-counted`: the refinement as tuned before issue 13
 ///   ([`RefineOptions::counted`], windows counted in fronts), for comparison;
 /// - the [`topo_groups`] with seeds `0..topo_seeds`.
@@ -178,6 +181,13 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
         },
     });
     out.push(Variant {
+        name: "auto-primal-refine-front-size".into(),
+        options: AnalyseOptions {
+            segment: SegmentMethod::Refined(RefineOptions::front_size()),
+            ..AnalyseOptions::default()
+        },
+    });
+    out.push(Variant {
         name: "auto-primal-refine-counted".into(),
         options: AnalyseOptions {
             segment: SegmentMethod::Refined(RefineOptions::counted()),
@@ -212,7 +222,7 @@ mod tests {
         let mut names: Vec<&str> = v.iter().map(|x| x.name.as_str()).collect();
         names.sort();
         names.dedup();
-        assert_eq!(names.len(), 43);
+        assert_eq!(names.len(), 44);
         let plain = v.iter().find(|x| x.name == "auto-primal").unwrap();
         assert_eq!(plain.options.segment, SegmentMethod::Literal);
         let best = v.iter().find(|x| x.name == "auto-primal-refine").unwrap();
