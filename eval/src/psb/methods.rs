@@ -122,7 +122,7 @@ pub fn topo_groups() -> [TopoGroup; 3] {
 ///
 /// ```
 /// let v = bfg_eval::psb::methods::variants(6);
-/// assert_eq!(v.len(), 20 + 3 + 2 + 18);
+/// assert_eq!(v.len(), 20 + 3 + 3 + 18);
 /// assert_eq!(v[0].name, "auto-primal");
 /// assert!(v.iter().any(|x| x.name == "topo-fan-s5"));
 /// assert!(v.iter().any(|x| x.name == "auto-vertex-refine"));
