@@ -22,8 +22,8 @@ use crate::TriMesh;
 /// junctions*.
 ///
 /// `size` is the vertex budget as in [`figure`](super::figure): the vertex
-/// count is about `size` and never below the smoothed base shape's (about
-/// 6 000). Cost O(size) time and memory.
+/// count is about `size` and never below the smoothed base shape's
+/// (8 050). Cost O(size) time and memory.
 ///
 /// # Panics
 /// As [`figure`](super::figure), when vertex or face ids overflow `u32`.
@@ -103,5 +103,9 @@ mod tests {
         // The fingers reach 5.2 before smoothing, a little less after.
         assert!(lo[0] < -5.0 && hi[0] > 5.0, "{lo:?} {hi:?}");
         assert_eq!(detailed_figure(9_000), detailed_figure(9_000));
+        // The smoothed base shape: the least it gives.
+        let base = detailed_figure(0);
+        assert_eq!(base.vertex_count(), 8_050);
+        check(&base, 0);
     }
 }
