@@ -22,6 +22,14 @@
 //!    on one side differs by at least a factor `split_ratio` from the other
 //!    side, strongest first, no two cuts (nor a cut and a chain end) closer
 //!    than `split_min_fronts`.
+//!
+//! Between steps 1 and 2, **limb units** (`refine_limb.rs`, decision D69,
+//! `limb_share`): a chain between two junctions whose far side (the
+//! junction cluster at its end, everything beyond it and the chain) is a
+//! small share of the component becomes, with that far side, one tip part,
+//! its chain read from the far end as a tip chain (step 2) and not split
+//! (step 3), so a hand with fingers and its arm is a limb, not body.
+//!
 //! 4. **Small segments** with fewer than `min_fraction · n` vertices merge
 //!    into the neighbouring segment they share most graph edges with,
 //!    smallest first.
@@ -43,18 +51,19 @@ use super::refine_options::RefineOptions;
 
 /// A maximal path (or cycle) of non-junction fronts, in walking order, and
 /// the junction at each end ([`NONE`] where there is none).
-struct Chain {
-    fronts: Vec<u32>,
-    ends: [u32; 2],
+pub(super) struct Chain {
+    pub(super) fronts: Vec<u32>,
+    /// The junction next to `fronts[0]` and the one next to the last front.
+    pub(super) ends: [u32; 2],
     /// Starts at a cap (degree ≤ 1).
-    from_cap: bool,
+    pub(super) from_cap: bool,
 }
 
 /// Chains of non-junction fronts: first walked from caps and lone fronts,
 /// then from fronts next to a junction, then (cycles) from any front, each
 /// time in front-id order, each step to the smallest unvisited non-junction
 /// neighbour. O(F + E_bfg).
-fn chains(b: &Bfg) -> Vec<Chain> {
+pub(super) fn chains(b: &Bfg) -> Vec<Chain> {
     let f = b.front_count();
     let junc = |x: usize| b.kind(x) == FrontKind::Junction;
     let first_junction = |x: usize, not: u32| {
@@ -204,9 +213,10 @@ pub(super) fn chain_splits(
 ///
 /// `initial` must be the literal segmentation of `bfg` (what
 /// `literal::literal` returns): only its part kinds and front → part map are
-/// read. Junctions end up inside body segments. The result numbers segments
-/// `0..k` in order of their smallest vertex; kinds are [`PartKind::Tip`] for
-/// the part of a tip chain before its cut (and pieces merged into it) and
+/// read. Junctions end up inside body segments, or in limb units. The result
+/// numbers segments `0..k` in order of their smallest vertex; kinds are
+/// [`PartKind::Tip`] for the part of a tip chain before its cut and for limb
+/// units (and pieces merged into either) and
 /// [`PartKind::Body`] for everything else; `front_segment` maps each front to
 /// the segment that holds its vertices. Unreached vertices keep [`NONE`].
 ///
@@ -261,6 +271,16 @@ pub(super) fn refine<G: Graph + ?Sized>(
             }
         }
     }
+    // Limb units (refine_limb.rs): each unit's cluster is a tip part.
+    let chains = chains(bfg);
+    let limbs = super::refine_limb::limbs(bfg, &chains, opts.limb_share, opts.limb_whole, &is_tip);
+    let first_unit = kind.len() as u32;
+    kind.extend(std::iter::repeat_n(PartKind::Tip, limbs.units));
+    for (s, &u) in seg.iter_mut().zip(&limbs.front_unit) {
+        if u != NONE {
+            *s = first_unit + u;
+        }
+    }
     let mut part_seg = vec![NONE; initial.kinds.len()];
     for s in 0..f {
         if seg[s] == NONE {
@@ -277,27 +297,48 @@ pub(super) fn refine<G: Graph + ?Sized>(
     let mut scratch = Vec::new();
     let base = *opts;
     let measured = super::front_measure::front_sizes(graph, bfg, geometry, opts.measure);
-    for c in chains(bfg) {
+    for (ci, c) in chains.iter().enumerate() {
         let counts: Vec<usize> = c
             .fronts
             .iter()
             .map(|&x| bfg.core(x as usize).len())
             .collect();
         let opts = &base.for_chain(median(&counts, &mut scratch));
-        let sizes: Vec<usize> = c.fronts.iter().map(|&x| measured[x as usize]).collect();
-        let tip_chain = c.from_cap && c.ends[1] != NONE && is_tip(c.fronts[0] as usize);
+        let mut sizes: Vec<usize> = c.fronts.iter().map(|&x| measured[x as usize]).collect();
+        let mut fronts: &[u32] = &c.fronts;
+        let mut anchor = c.ends[1] as usize;
+        let reversed: Vec<u32>;
+        let side = limbs.chain_side[ci];
+        let unit_chain = side < 2;
+        if side == 1 {
+            // A unit's chain, walked from the unit towards the trunk.
+            sizes.reverse();
+            reversed = c.fronts.iter().rev().copied().collect();
+            fronts = &reversed;
+            anchor = c.ends[0] as usize;
+        }
+        let tip_chain =
+            unit_chain || (c.from_cap && c.ends[1] != NONE && is_tip(c.fronts[0] as usize));
         if tip_chain {
             let cut = tip_cut(&sizes, opts, &mut scratch).unwrap_or(sizes.len());
-            let anchor = c.ends[1] as usize;
             let limb = median(
                 &sizes[cut.saturating_sub(opts.behind.max(1))..cut],
                 &mut scratch,
             );
             let thick = limb >= opts.thick_tip * bfg.core(anchor).len() as f64;
-            let from = if thick { 0 } else { cut };
+            // With `limb_whole`, a tip chain of a unit (a finger) joins it.
+            let whole = opts.limb_whole && !unit_chain && limbs.front_unit[anchor] != NONE;
+            let from = if thick || whole { 0 } else { cut };
             let body = seg[anchor];
-            for &x in &c.fronts[from..] {
+            for &x in &fronts[from..] {
                 seg[x as usize] = body;
+            }
+            if unit_chain {
+                // The fronts before the cut belong to the unit.
+                let own = seg[c.ends[side as usize] as usize];
+                for &x in &fronts[..from] {
+                    seg[x as usize] = own;
+                }
             }
         } else {
             let mut cuts = chain_splits(
