@@ -208,25 +208,6 @@ fn cap_rule_flag() {
             .arg("-o")
             .arg(&out)
             .arg("--no-timing")
-/// `--faces` writes the corner majority as it is by default (decision
-/// D67); `--snap` writes the library's snapped labels, `--snap-width`
-/// another band; `--snap` with `--no-snap` is refused.
-#[test]
-fn faces_are_snapped_with_snap() {
-    use bfg_mesh::analyse::{analyse, AnalyseOptions, Domain};
-    let dir = scratch("snap-flags");
-    let mesh_path = dir.join("figure.off");
-    let mesh = bfg_mesh::shapes::figure(3_000);
-    write_off(&mesh_path, &mesh);
-    let mesh = bfg_mesh::read_mesh(&mesh_path, &Default::default()).unwrap();
-    let seg = |extra: &[&str]| -> Vec<u32> {
-        let out = dir.join(format!("out{}", extra.join("")));
-        let s = bfg()
-            .arg("segment")
-            .arg(&mesh_path)
-            .arg("-o")
-            .arg(&out)
-            .arg("--faces")
             .args(extra)
             .output()
             .unwrap();
@@ -250,6 +231,31 @@ fn faces_are_snapped_with_snap() {
         .unwrap();
     assert!(!s.status.success());
     assert!(String::from_utf8_lossy(&s.stderr).contains("geodesic:T"));
+}
+
+/// `--faces` writes the corner majority as it is by default (decision
+/// D67); `--snap` writes the library's snapped labels, `--snap-width`
+/// another band; `--snap` with `--no-snap` is refused.
+#[test]
+fn faces_are_snapped_with_snap() {
+    use bfg_mesh::analyse::{analyse, AnalyseOptions, Domain};
+    let dir = scratch("snap-flags");
+    let mesh_path = dir.join("figure.off");
+    let mesh = bfg_mesh::shapes::figure(3_000);
+    write_off(&mesh_path, &mesh);
+    let mesh = bfg_mesh::read_mesh(&mesh_path, &Default::default()).unwrap();
+    let seg = |extra: &[&str]| -> Vec<u32> {
+        let out = dir.join(format!("out{}", extra.join("")));
+        let s = bfg()
+            .arg("segment")
+            .arg(&mesh_path)
+            .arg("-o")
+            .arg(&out)
+            .arg("--faces")
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(s.status.success(), "{}", String::from_utf8_lossy(&s.stderr));
         std::fs::read_to_string(out.join("figure.seg"))
             .unwrap()
             .lines()

@@ -2,7 +2,9 @@
 //! with the CLI's names and values (`bfg segment --help`, `bfg align
 //! --help`), so a call reads like the command line it matches.
 
-use bfg::{NodePosition, SeedOptions, SegmentMethod, SkeletonOptions, TipRule};
+use bfg::{
+    CapRule, NodePosition, RefineOptions, SeedOptions, SegmentMethod, SkeletonOptions, TipRule,
+};
 use bfg_mesh::align::{AlignOptions, Refinement};
 use bfg_mesh::analyse::{AnalyseOptions, Domain, Method};
 use bfg_mesh::DualKind;
@@ -13,7 +15,7 @@ use pyo3::types::PyDict;
 use crate::errors::bad_option;
 
 /// The keyword arguments of the analysis, in the CLI's spelling.
-pub const ANALYSIS_KEYS: [&str; 9] = [
+pub const ANALYSIS_KEYS: [&str; 12] = [
     "dual",
     "method",
     "seed",
@@ -23,6 +25,9 @@ pub const ANALYSIS_KEYS: [&str; 9] = [
     "centroid",
     "smooth",
     "loop_bridges",
+    "cap_rule",
+    "limb_share",
+    "snap",
 ];
 
 /// The keyword arguments of the alignment, in the CLI's spelling.
@@ -138,19 +143,40 @@ pub fn analyse_options(
             "smooth={smooth}: at most 100000 smoothing iterations"
         )));
     }
+    // SPEC §4 for the literal segmentations, else the refined pipeline's
+    // seeding (as the command line does).
+    let base = if literal || absorb {
+        SeedOptions::default()
+    } else {
+        SeedOptions::refined()
+    };
+    let caps = match get::<String>(kwargs, "cap_rule")? {
+        None => base.caps,
+        Some(r) => r
+            .parse::<CapRule>()
+            .map_err(|e| bad_option(format!("cap_rule={r:?}: {e}")))?,
+    };
+    let limb_share: Option<f64> = get(kwargs, "limb_share")?;
+    if limb_share.is_some() && (literal || absorb) {
+        return Err(bad_option(
+            "limb_share refines the segmentation: not with literal or absorb_junctions",
+        ));
+    }
+    let snap: bool = get(kwargs, "snap")?.unwrap_or(false);
     Ok(AnalyseOptions {
         method: method(kwargs)?.unwrap_or(Method::Auto),
         domain,
-        seeding: SeedOptions {
-            tips,
-            ..Default::default()
-        },
+        seeding: SeedOptions { tips, caps, ..base },
         segment: if absorb {
             SegmentMethod::AbsorbJunctions
         } else if literal {
             SegmentMethod::Literal
         } else {
-            SegmentMethod::refined()
+            let d = RefineOptions::default();
+            SegmentMethod::Refined(RefineOptions {
+                limb_share: limb_share.unwrap_or(d.limb_share),
+                ..d
+            })
         },
         skeleton: SkeletonOptions {
             position,
@@ -158,7 +184,9 @@ pub fn analyse_options(
             ..SkeletonOptions::default()
         },
         loop_bridges,
-        snap: if literal || absorb {
+        snap: if snap {
+            Some(bfg_mesh::snap::SnapOptions::default())
+        } else if literal || absorb {
             None
         } else {
             bfg_mesh::analyse::DEFAULT_SNAP

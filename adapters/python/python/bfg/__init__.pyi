@@ -58,6 +58,9 @@ class _AnalysisOptions(TypedDict, total=False):
     centroid: _Centroid
     smooth: int
     loop_bridges: bool
+    cap_rule: str
+    limb_share: float
+    snap: bool
 
 class _AlignOptions(TypedDict, total=False):
     """The flags of ``bfg align`` as keywords (besides ``refine``)."""
