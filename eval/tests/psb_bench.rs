@@ -102,7 +102,7 @@ fn limit_one_on_three_classes() {
     assert_eq!(timing.lines().count(), 4);
     assert_eq!(
         fields(timing.lines().next().unwrap()).len(),
-        3 + 20 + 3 + 3 + 6
+        3 + 20 + 3 + 5 + 6
     );
     let loops = std::fs::read_to_string(out.join("loops.csv")).unwrap();
     assert_eq!(loops.lines().count(), 4);
@@ -143,7 +143,7 @@ fn resolution_on_one_mesh() {
         lines[0],
         "method,copy,CD,HD,Rm,Rf,RI,GCE,LCE,RI_vs_original"
     );
-    let variants = 20 + 3 + 3 + 3;
+    let variants = 20 + 3 + 5 + 3;
     assert_eq!(lines.len(), 1 + 3 * variants);
     // The original row of each variant equals its segmentation.csv ALL row.
     let seg = std::fs::read_to_string(out.join("segmentation.csv")).unwrap();
