@@ -3,7 +3,7 @@
 //! of detail a body scan has and the Princeton benchmark's smooth humans
 //! rarely show (issue 13, docs/segmentation.md#limb-units).
 
-use super::figures::cube_to_sphere;
+use super::figures::onto_ellipsoids;
 use super::quad::voxel_surface;
 use super::subdivision::subdivision_surface;
 use crate::TriMesh;
@@ -71,18 +71,14 @@ pub fn detailed_figure(size: usize) -> TriMesh {
     coarse.transform(|p| {
         // Round the torso and the head (their boxes' vertices, including
         // the rings where limbs attach, go to the inscribed ellipsoid).
-        for (lo, hi) in [
-            ([0.0, 0.0, 0.0], [10.0, 6.0, 14.0]),
-            ([2.0, 0.0, 19.0], [8.0, 6.0, 25.0]),
-        ] {
-            if (0..3).all(|k| lo[k] <= p[k] && p[k] <= hi[k]) {
-                let c: [f64; 3] = std::array::from_fn(|k| 0.5 * (lo[k] + hi[k]));
-                let h: [f64; 3] = std::array::from_fn(|k| 0.5 * (hi[k] - lo[k]));
-                let q = cube_to_sphere(std::array::from_fn(|k| (p[k] - c[k]) / h[k]));
-                return std::array::from_fn(|k| c[k] + h[k] * q[k]);
-            }
-        }
-        p
+        onto_ellipsoids(
+            p,
+            &[
+                ([0.0, 0.0, 0.0], [10.0, 6.0, 14.0]),
+                ([2.0, 0.0, 19.0], [8.0, 6.0, 25.0]),
+            ],
+        )
+        .unwrap_or(p)
     });
     coarse.transform(|p| [0.2 * (p[0] - 5.0), 0.2 * (p[1] - 3.0), 0.2 * (p[2] - 7.0)]);
     subdivision_surface(coarse, size)

@@ -56,16 +56,14 @@ pub fn figure(size: usize) -> TriMesh {
     coarse.transform(|p| {
         // Round the torso and the head: the vertices on their boxes go to
         // the inscribed ellipsoid (including the rings where limbs attach).
-        for (lo, hi) in [
-            ([0.0, 0.0, 0.0], [5.0, 3.0, 7.0]),
-            ([1.0, 0.0, 10.0], [4.0, 3.0, 13.0]),
-        ] {
-            if (0..3).all(|k| lo[k] <= p[k] && p[k] <= hi[k]) {
-                let c: [f64; 3] = std::array::from_fn(|k| 0.5 * (lo[k] + hi[k]));
-                let h: [f64; 3] = std::array::from_fn(|k| 0.5 * (hi[k] - lo[k]));
-                let q = cube_to_sphere(std::array::from_fn(|k| (p[k] - c[k]) / h[k]));
-                return std::array::from_fn(|k| c[k] + h[k] * q[k]);
-            }
+        if let Some(q) = onto_ellipsoids(
+            p,
+            &[
+                ([0.0, 0.0, 0.0], [5.0, 3.0, 7.0]),
+                ([1.0, 0.0, 10.0], [4.0, 3.0, 13.0]),
+            ],
+        ) {
+            return q;
         }
         // Narrow the very ends of the limbs so their tips come out round.
         let tip = |end: bool| if end { 0.5 } else { 1.0 };
@@ -178,6 +176,19 @@ pub fn double_torus(size: usize) -> TriMesh {
 
 /// Maps a point on the surface of the cube `[-1, 1]³` to the unit sphere,
 /// spreading the points more evenly than a central projection.
+/// `p` moved onto the ellipsoid inscribed in the first box `(lo, hi)` that
+/// holds it (by [`cube_to_sphere`] in the box's own coordinates), or `None`
+/// when no box holds it. Rounds a torso or head built of voxels.
+pub(super) fn onto_ellipsoids(p: [f64; 3], boxes: &[([f64; 3], [f64; 3])]) -> Option<[f64; 3]> {
+    let &(lo, hi) = boxes
+        .iter()
+        .find(|(lo, hi)| (0..3).all(|k| lo[k] <= p[k] && p[k] <= hi[k]))?;
+    let c: [f64; 3] = std::array::from_fn(|k| 0.5 * (lo[k] + hi[k]));
+    let h: [f64; 3] = std::array::from_fn(|k| 0.5 * (hi[k] - lo[k]));
+    let q = cube_to_sphere(std::array::from_fn(|k| (p[k] - c[k]) / h[k]));
+    Some(std::array::from_fn(|k| c[k] + h[k] * q[k]))
+}
+
 pub(super) fn cube_to_sphere([x, y, z]: [f64; 3]) -> [f64; 3] {
     let (x2, y2, z2) = (x * x, y * y, z * z);
     [
