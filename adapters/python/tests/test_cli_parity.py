@@ -15,7 +15,17 @@ VARIANTS = [
     ({"literal": True}, ["--literal"]),
     ({"method": "topo", "seed": 3}, ["--method", "topo", "--seed", "3"]),
     ({"tips": "deepest", "smooth": 0}, ["--tips", "deepest", "--smooth", "0"]),
+    ({"cap_rule": "sigma", "limb_share": 0.0}, ["--cap-rule", "sigma", "--limb-share", "0"]),
+    ({"cap_rule": "persist:0.15", "snap": True}, ["--cap-rule", "persist:0.15", "--snap"]),
 ]
+
+
+def test_bad_cap_rule_and_limb_share_are_refused():
+    mesh = bfg.shape("figure", size=2000)
+    with pytest.raises(ValueError, match="geodesic:T"):
+        mesh.analyse(cap_rule="geodesic")
+    with pytest.raises(ValueError, match="limb_share"):
+        mesh.analyse(literal=True, limb_share=0.2)
 
 
 def cli_segment(cli, path, out, faces, flags, dual=None):
