@@ -3,7 +3,7 @@
 //! of detail a body scan has and the Princeton benchmark's smooth humans
 //! rarely show (issue 13, docs/segmentation.md#limb-units).
 
-use super::figures::onto_ellipsoids;
+use super::figures::{onto_ellipsoids, push_block};
 use super::quad::voxel_surface;
 use super::subdivision::subdivision_surface;
 use crate::TriMesh;
@@ -37,15 +37,7 @@ use crate::TriMesh;
 /// ```
 pub fn detailed_figure(size: usize) -> TriMesh {
     let mut cells = Vec::new();
-    let mut block = |lo: [i32; 3], hi: [i32; 3]| {
-        for x in lo[0]..hi[0] {
-            for y in lo[1]..hi[1] {
-                for z in lo[2]..hi[2] {
-                    cells.push([x, y, z]);
-                }
-            }
-        }
-    };
+    let mut block = |lo: [i32; 3], hi: [i32; 3]| push_block(&mut cells, lo, hi);
     block([0, 0, 0], [10, 6, 14]); // torso
     block([4, 2, 14], [6, 4, 19]); // neck
     block([2, 0, 19], [8, 6, 25]); // head

@@ -36,15 +36,7 @@ use crate::TriMesh;
 /// ```
 pub fn figure(size: usize) -> TriMesh {
     let mut cells = Vec::new();
-    let mut block = |lo: [i32; 3], hi: [i32; 3]| {
-        for x in lo[0]..hi[0] {
-            for y in lo[1]..hi[1] {
-                for z in lo[2]..hi[2] {
-                    cells.push([x, y, z]);
-                }
-            }
-        }
-    };
+    let mut block = |lo: [i32; 3], hi: [i32; 3]| push_block(&mut cells, lo, hi);
     block([0, 0, 0], [5, 3, 7]); // torso
     block([2, 1, 7], [3, 2, 10]); // neck (long, so the head is an appendage as long as the limbs)
     block([1, 0, 10], [4, 3, 13]); // head
@@ -174,8 +166,17 @@ pub fn double_torus(size: usize) -> TriMesh {
     subdivision_surface(coarse, size)
 }
 
-/// Maps a point on the surface of the cube `[-1, 1]³` to the unit sphere,
-/// spreading the points more evenly than a central projection.
+/// Appends the unit cells of the box `lo..hi` (half-open in each axis).
+pub(super) fn push_block(cells: &mut Vec<[i32; 3]>, lo: [i32; 3], hi: [i32; 3]) {
+    for x in lo[0]..hi[0] {
+        for y in lo[1]..hi[1] {
+            for z in lo[2]..hi[2] {
+                cells.push([x, y, z]);
+            }
+        }
+    }
+}
+
 /// `p` moved onto the ellipsoid inscribed in the first box `(lo, hi)` that
 /// holds it (by [`cube_to_sphere`] in the box's own coordinates), or `None`
 /// when no box holds it. Rounds a torso or head built of voxels.
@@ -189,6 +190,8 @@ pub(super) fn onto_ellipsoids(p: [f64; 3], boxes: &[([f64; 3], [f64; 3])]) -> Op
     Some(std::array::from_fn(|k| c[k] + h[k] * q[k]))
 }
 
+/// Maps a point on the surface of the cube `[-1, 1]³` to the unit sphere,
+/// spreading the points more evenly than a central projection.
 pub(super) fn cube_to_sphere([x, y, z]: [f64; 3]) -> [f64; 3] {
     let (x2, y2, z2) = (x * x, y * y, z * z);
     [
