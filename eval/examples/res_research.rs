@@ -28,6 +28,16 @@
 //! snap ([`bfg_mesh::snap`], band half-width `w` in boundary radii, `0` or
 //! `off` = no snap; default `off`) applied to the face labels at every
 //! resolution. `DUMP=FILE` writes a per-mesh CSV of every row.
+//!
+//! The ¼-copy diagnosis (D80, docs/segmentation.md#where-the-quarter-copy-difference-comes-from):
+//! every row also has the floor columns `rt`, `slab`, `band`, `band4`,
+//! `gband`, the flag `sameq` and the edge-length spread `cv` (see
+//! [`NAMES`]); `SEEDXFER=1` fills `resx`, the ¼ difference when the ¼
+//! copy's BFG is seeded at the original's seeds; `AT=q` points `PERMESH`
+//! and `STRUCT` at the ¼ copy instead of the 4×; `NORM=T` (D81, not
+//! adopted) segments, at every resolution, a near-uniform simplification
+//! to `T` faces of each copy with more faces, the labels carried back by
+//! nearest face centroid.
 
 use bfg::{auto_bfg, segment, Bfg, Csr, RefineOptions, SeedOptions, SegmentMethod, WindowScale};
 use bfg_eval::metrics::{one_minus_rand_index, MeshEvaluator, Scores};
@@ -42,9 +52,17 @@ use bfg_mesh::TriMesh;
 use rayon::prelude::*;
 
 struct Res {
+    /// The mesh segmented: the input, or with `NORM=T` its near-uniform
+    /// simplification to `T` faces when it has more.
     mesh: TriMesh,
+    /// The mesh labels are reported on.
+    input: TriMesh,
+    /// With `NORM`: input face → nearest face of `mesh`.
+    map: Option<Vec<u32>>,
     graph: Csr,
     bfg: Bfg,
+    /// AutoBFG's final seeds.
+    seeds: Vec<u32>,
 }
 
 struct Item {
@@ -58,9 +76,24 @@ struct Item {
     simp: Res,
     /// original face → simplified face
     near: Vec<u32>,
+    /// simplified face → original face (the round trip of `FLOOR`)
+    back: Vec<u32>,
+    /// Env `SEEDXFER`: the ¼ copy's BFG seeded at the original's final
+    /// seeds (each moved to the nearest ¼-copy vertex), σ-distilled.
+    xfer: Option<Res>,
 }
 
-fn res(mesh: TriMesh) -> Res {
+fn res(input: TriMesh) -> Res {
+    // Env NORM=T: segment a near-uniform simplification to T faces.
+    let norm: Option<usize> = std::env::var("NORM").ok().map(|t| t.parse().unwrap());
+    let (mesh, map) = match norm {
+        Some(t) if input.face_count() > t => {
+            let w = coarsen(&input, t, Simplifier::Uniform);
+            let map = nearest_faces(&w, &input);
+            (w, Some(map))
+        }
+        _ => (input.clone(), None),
+    };
     let graph = mesh.graph();
     // Env TIPS (core, vert, deepest) picks AutoBFG's tip rule.
     let tips = std::env::var("TIPS").map_or(Default::default(), |t| t.parse().unwrap());
@@ -73,11 +106,177 @@ fn res(mesh: TriMesh) -> Res {
         caps,
         distill,
     };
-    let mut bfg = auto_bfg(&graph, mesh.positions(), &opts).bfg;
+    let a = auto_bfg(&graph, mesh.positions(), &opts);
+    let mut bfg = a.bfg;
     if std::env::var("CENTRE").is_ok() {
         bfg = centre_seeds(&graph, mesh.positions()).unwrap_or(bfg);
     }
-    Res { mesh, graph, bfg }
+    Res {
+        mesh,
+        input,
+        map,
+        graph,
+        bfg,
+        seeds: a.final_seeds,
+    }
+}
+
+/// Face labels of `r.mesh` carried to `r.input`.
+fn back(r: &Res, l: Vec<u32>) -> Vec<u32> {
+    match &r.map {
+        Some(m) => m.iter().map(|&g| l[g as usize]).collect(),
+        None => l,
+    }
+}
+
+/// `SEEDXFER`: the coarse copy's BFG seeded at `from`'s seeds moved to the
+/// nearest vertex of `to` (brute force: seeds are few).
+fn transferred(from: &Res, to: &TriMesh) -> Res {
+    let p = to.positions();
+    let mut seeds: Vec<u32> = from
+        .seeds
+        .iter()
+        .map(|&s| {
+            let q = from.mesh.positions()[s as usize];
+            let d = |v: usize| (0..3).map(|k| (p[v][k] - q[k]).powi(2)).sum::<f64>();
+            (0..p.len())
+                .min_by(|&a, &b| d(a).total_cmp(&d(b)).then(a.cmp(&b)))
+                .unwrap() as u32
+        })
+        .collect();
+    seeds.sort_unstable();
+    seeds.dedup();
+    let graph = to.graph();
+    let s: Vec<usize> = seeds.iter().map(|&v| v as usize).collect();
+    let bfg = Bfg::new(&graph, &s).unwrap().distill().bfg;
+    Res {
+        mesh: to.clone(),
+        input: to.clone(),
+        map: None,
+        graph,
+        bfg,
+        seeds,
+    }
+}
+
+/// `FLOOR`: face labels by four equal slabs along the longest side of the
+/// original's bounding box (`lo`, `hi` its corners), read at face centroids.
+fn slabs(m: &TriMesh, lo: [f64; 3], hi: [f64; 3]) -> Vec<u32> {
+    let k = (0..3)
+        .max_by(|&a, &b| (hi[a] - lo[a]).total_cmp(&(hi[b] - lo[b])))
+        .unwrap();
+    m.face_centroids()
+        .iter()
+        .map(|c| (((c[k] - lo[k]) / (hi[k] - lo[k]) * 4.0).floor() as i64).clamp(0, 3) as u32)
+        .collect()
+}
+
+/// `band`: face labels by five equal bands of BFS level (of the BFS depth)
+/// from the vertex nearest `centre`, and that vertex's position.
+fn bands(r: &Res, centre: [f64; 3]) -> (Vec<u32>, [f64; 3]) {
+    bands_by(r, centre, false)
+}
+
+/// [`bands`] by BFS level (`geodesic` false) or Dijkstra distance.
+fn bands_by(r: &Res, centre: [f64; 3], geodesic: bool) -> (Vec<u32>, [f64; 3]) {
+    let p = r.mesh.positions();
+    let d = |v: usize| (0..3).map(|k| (p[v][k] - centre[k]).powi(2)).sum::<f64>();
+    let s = (0..p.len())
+        .min_by(|&a, &b| d(a).total_cmp(&d(b)).then(a.cmp(&b)))
+        .unwrap();
+    let dist: Vec<f64> = if geodesic {
+        dijkstra(&r.graph, s, p)
+    } else {
+        let b = Bfg::new(&r.graph, &[s]).unwrap();
+        b.levels()
+            .iter()
+            .map(|&l| {
+                if l == u32::MAX {
+                    f64::INFINITY
+                } else {
+                    l as f64 + 0.5
+                }
+            })
+            .collect()
+    };
+    let far = dist
+        .iter()
+        .copied()
+        .filter(|d| d.is_finite())
+        .fold(0.0, f64::max);
+    let far = if geodesic { far } else { far + 0.5 };
+    let vl: Vec<u32> = dist
+        .iter()
+        .map(|&d| {
+            if d.is_finite() {
+                ((d * 5.0 / far) as u32).min(4)
+            } else {
+                5
+            }
+        })
+        .collect();
+    (back(r, face_labels_from_vertex_labels(&r.mesh, &vl)), p[s])
+}
+
+/// `cv`: standard deviation over mean of the graph's edge lengths.
+fn edge_cv(r: &Res) -> f64 {
+    let p = r.input.positions();
+    let g = r.input.graph();
+    let (mut n, mut s, mut s2) = (0.0, 0.0, 0.0);
+    for u in 0..p.len() {
+        for &v in g.neighbors_slice(u) {
+            if (v as usize) > u {
+                let l = (0..3)
+                    .map(|k| (p[u][k] - p[v as usize][k]).powi(2))
+                    .sum::<f64>()
+                    .sqrt();
+                n += 1.0;
+                s += l;
+                s2 += l * l;
+            }
+        }
+    }
+    let m = s / n;
+    (s2 / n - m * m).max(0.0).sqrt() / m
+}
+
+/// Dijkstra distance from `s` with Euclidean edge lengths (`gband`).
+fn dijkstra(g: &Csr, s: usize, p: &[[f64; 3]]) -> Vec<f64> {
+    use std::cmp::Reverse;
+    let mut d = vec![f64::INFINITY; p.len()];
+    let mut h = std::collections::BinaryHeap::new();
+    d[s] = 0.0;
+    h.push(Reverse((0u64, s as u32)));
+    while let Some(Reverse((b, u))) = h.pop() {
+        let u = u as usize;
+        if f64::from_bits(b) > d[u] {
+            continue;
+        }
+        for &v in g.neighbors_slice(u) {
+            let v = v as usize;
+            let l = (0..3)
+                .map(|k| (p[u][k] - p[v][k]).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            if d[u] + l < d[v] {
+                d[v] = d[u] + l;
+                h.push(Reverse((d[v].to_bits(), v as u32)));
+            }
+        }
+    }
+    d
+}
+
+fn bbox(m: &TriMesh) -> ([f64; 3], [f64; 3]) {
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for p in m.positions() {
+        for k in 0..3 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    (lo, hi)
 }
 
 /// Experiment: AutoBFG with one final seed per primer cap, the cap core's
@@ -175,10 +374,13 @@ fn parse(spec: &str) -> SegmentMethod {
 fn labels(r: &Res, m: &SegmentMethod, snap: Option<&SnapOptions>) -> Vec<u32> {
     let s = bfg::segment_with_geometry(&r.graph, &r.bfg, r.mesh.positions(), m);
     let l = face_labels_from_vertex_labels(&r.mesh, &s.labels);
-    match snap {
-        Some(o) => snap_boundaries(&r.mesh, &l, o),
-        None => l,
-    }
+    back(
+        r,
+        match snap {
+            Some(o) => snap_boundaries(&r.mesh, &l, o),
+            None => l,
+        },
+    )
 }
 
 /// `SNAP=w[:stay],…`: the snap settings to score (None = unsnapped).
@@ -209,12 +411,24 @@ fn snaps() -> Vec<(String, Option<SnapOptions>)> {
 
 /// Per mesh: the seven metrics at the original (CD as NaN when undefined),
 /// 1 − RI, GCE, LCE of the 4× and ¼ copies, the two between-resolution
-/// 1 − RI and the segment count at the original.
-const NAMES: [&str; 16] = [
+/// 1 − RI, the segment count at the original, and three `FLOOR`/`SEEDXFER`
+/// figures: `rt` 1 − RI between the original's labels and their round trip
+/// to the ¼ copy and back (nearest centroids both ways), `slab` the ¼
+/// difference of four geometric slabs, `resx` the ¼ difference when the ¼
+/// copy is seeded at the original's seeds (NaN without `SEEDXFER`), `band`
+/// the ¼ difference of five bands of BFS levels from the vertex nearest the
+/// bounding-box centre (a segmentation as coarse as the BFS metric), and
+/// `sameq` 1 when the literal tip and junction counts agree at 1× and ¼,
+/// `band4` the 4× difference of those bands, `gband` the ¼ difference of
+/// five bands of geodesic (Dijkstra, Euclidean edge lengths) distance from
+/// the same point, `cv` the coefficient of variation of the original's edge
+/// lengths (0 for a perfectly uniform mesh).
+const NAMES: [&str; 24] = [
     "CD", "HD", "Rm", "Rf", "RI", "GCE", "LCE", "RI4", "GCE4", "LCE4", "RIq", "GCEq", "LCEq",
-    "res4", "resq", "segs",
+    "res4", "resq", "segs", "rt", "slab", "resx", "band", "sameq", "band4", "gband", "cv",
 ];
-type Row = [f64; 16];
+const W: usize = NAMES.len();
+type Row = [f64; W];
 
 fn segs(l: &[u32]) -> f64 {
     let mut v = l.to_vec();
@@ -233,10 +447,10 @@ fn fmt(a: &Row) -> String {
 /// The benchmark's rule: mean over each class's meshes (CD over the meshes
 /// where it is defined), then over the classes.
 fn aggregate(items: &[Item], per: &[Row], classes: &[String], keep: &dyn Fn(&str) -> bool) -> Row {
-    let mut sum = [0.0; 16];
-    let mut nc = [0.0; 16];
+    let mut sum = [0.0; W];
+    let mut nc = [0.0; W];
     for c in classes.iter().filter(|c| keep(c)) {
-        for k in 0..16 {
+        for k in 0..W {
             let v: Vec<f64> = items
                 .iter()
                 .zip(per)
@@ -275,16 +489,24 @@ fn main() {
             let sub = subdivide_midpoint(&mesh).unwrap();
             let simp = coarsen(&mesh, mesh.face_count() / 4, coarse);
             let near = nearest_faces(&simp, &mesh);
+            let back = nearest_faces(&mesh, &simp);
+            let orig = res(mesh);
+            let eval = MeshEvaluator::with_humans(&orig.input, &humans);
+            let xfer = std::env::var("SEEDXFER")
+                .is_ok()
+                .then(|| transferred(&orig, &simp));
             Item {
                 id: e.id,
                 class: e.class.clone(),
-                eval: MeshEvaluator::with_humans(&mesh, &humans),
                 humans,
                 parent: sub.parent,
                 fine: res(sub.mesh),
                 near,
+                back,
+                xfer,
                 simp: res(simp),
-                orig: res(mesh),
+                eval,
+                orig,
             }
         })
         .collect();
@@ -292,8 +514,8 @@ fn main() {
         .iter()
         .filter(|i| {
             let (a, b) = (
-                bfg_mesh::report::report(&i.orig.mesh),
-                bfg_mesh::report::report(&i.simp.mesh),
+                bfg_mesh::report::report(&i.orig.input),
+                bfg_mesh::report::report(&i.simp.input),
             );
             b.is_closed_manifold() && a.genus == b.genus
         })
@@ -345,6 +567,38 @@ fn main() {
                 let lf = majority_to_parent(&labels(&it.fine, &m, snap), &it.parent, lo.len());
                 let ls_c = labels(&it.simp, &m, snap);
                 let ls: Vec<u32> = it.near.iter().map(|&g| ls_c[g as usize]).collect();
+                let rt: Vec<u32> = it
+                    .near
+                    .iter()
+                    .map(|&g| lo[it.back[g as usize] as usize])
+                    .collect();
+                let (blo, bhi) = bbox(&it.orig.input);
+                let sl_o = slabs(&it.orig.input, blo, bhi);
+                let sl_c = slabs(&it.simp.input, blo, bhi);
+                let sl_q: Vec<u32> = it.near.iter().map(|&g| sl_c[g as usize]).collect();
+                let resx = it.xfer.as_ref().map_or(f64::NAN, |x| {
+                    let lx = labels(x, &m, snap);
+                    let lx: Vec<u32> = it.near.iter().map(|&g| lx[g as usize]).collect();
+                    one_minus_rand_index(&lo, &lx)
+                });
+                let centre: [f64; 3] = std::array::from_fn(|k| (blo[k] + bhi[k]) / 2.0);
+                let (band_o, at) = bands(&it.orig, centre);
+                let (band_c, _) = bands(&it.simp, at);
+                let band_q: Vec<u32> = it.near.iter().map(|&g| band_c[g as usize]).collect();
+                let (band_f, _) = bands(&it.fine, at);
+                let band_f = majority_to_parent(&band_f, &it.parent, lo.len());
+                let (gband_o, _) = bands_by(&it.orig, at, true);
+                let (gband_c, _) = bands_by(&it.simp, at, true);
+                let gband_q: Vec<u32> = it.near.iter().map(|&g| gband_c[g as usize]).collect();
+                let kc = |r: &Res| {
+                    let c = segment(&r.graph, &r.bfg, &SegmentMethod::Literal).kind_counts();
+                    [c[0], c[1]]
+                };
+                let sameq = if kc(&it.orig) == kc(&it.simp) {
+                    1.0
+                } else {
+                    0.0
+                };
                 let so: Scores = it.eval.evaluate(&lo, &it.humans);
                 let sf = it.eval.evaluate(&lf, &it.humans);
                 let ss = it.eval.evaluate(&ls, &it.humans);
@@ -365,6 +619,14 @@ fn main() {
                     one_minus_rand_index(&lo, &lf),
                     one_minus_rand_index(&lo, &ls),
                     segs(&lo),
+                    one_minus_rand_index(&lo, &rt),
+                    one_minus_rand_index(&sl_o, &sl_q),
+                    resx,
+                    one_minus_rand_index(&band_o, &band_q),
+                    sameq,
+                    one_minus_rand_index(&band_o, &band_f),
+                    one_minus_rand_index(&gband_o, &gband_q),
+                    edge_cv(&it.orig),
                 ]
             })
             .collect();
@@ -377,28 +639,41 @@ fn main() {
             }
         }
         let agg = |keep: &dyn Fn(&str) -> bool| aggregate(&items, &per, &classes, keep);
+        // Env AT=q: PERMESH and STRUCT look at the ¼ copy instead of the 4×.
+        let quarter = std::env::var("AT").as_deref() == Ok("q");
+        let col = if quarter { 14 } else { 13 };
+        fn pick(it: &Item, quarter: bool) -> &Res {
+            if quarter {
+                &it.simp
+            } else {
+                &it.fine
+            }
+        }
+        let other = |it| pick(it, quarter);
         if let Ok(n) = std::env::var("PERMESH") {
             // The meshes whose 4× segmentation differs most, with the
             // literal part counts [tip, junction, body] at both resolutions
             // and the segment counts of this configuration.
             let mut order: Vec<usize> = (0..items.len()).collect();
-            order.sort_by(|&x, &y| per[y][13].total_cmp(&per[x][13]));
+            order.sort_by(|&x, &y| per[y][col].total_cmp(&per[x][col]));
             for &x in order.iter().take(n.parse().unwrap()) {
                 let it = &items[x];
                 let lit =
                     |r: &Res| segment(&r.graph, &r.bfg, &SegmentMethod::Literal).kind_counts();
                 let cnt = |r: &Res| segment(&r.graph, &r.bfg, &m).segment_count();
                 println!(
-                    "  mesh {} {}: res_f {:.3} ri_o {:.3} ri_f {:.3} literal {:?} -> {:?} segments {} -> {}",
+                    "  mesh {} {}: res {:.3} ri_o {:.3} ri_c {:.3} literal {:?} -> {:?} segments {} -> {} seeds {} -> {}",
                     it.id,
                     it.class,
-                    per[x][13],
+                    per[x][col],
                     per[x][4],
-                    per[x][7],
+                    per[x][if col == 13 { 7 } else { 10 }],
                     lit(&it.orig),
-                    lit(&it.fine),
+                    lit(other(it)),
                     cnt(&it.orig),
-                    cnt(&it.fine)
+                    cnt(other(it)),
+                    it.orig.seeds.len(),
+                    other(it).seeds.len()
                 );
             }
         }
@@ -412,7 +687,7 @@ fn main() {
                         let c = segment(&r.graph, &r.bfg, &SegmentMethod::Literal).kind_counts();
                         [c[0], c[1]]
                     };
-                    k(&it.orig) == k(&it.fine)
+                    k(&it.orig) == k(other(it))
                 })
                 .collect();
             let part = |want: bool| {
@@ -420,7 +695,7 @@ fn main() {
                     .iter()
                     .zip(&same)
                     .filter(|(_, &s)| s == want)
-                    .map(|(p, _)| p[13])
+                    .map(|(p, _)| p[col])
                     .collect();
                 (
                     v.len(),
@@ -434,20 +709,20 @@ fn main() {
                     let j = |r: &Res| {
                         segment(&r.graph, &r.bfg, &SegmentMethod::Literal).kind_counts()[1] == 0
                     };
-                    j(&it.orig) != j(&it.fine)
+                    j(&it.orig) != j(other(it))
                 })
                 .collect();
             let jsum: f64 = per
                 .iter()
                 .zip(&jf)
                 .filter(|(_, &x)| x)
-                .map(|(p, _)| p[13])
+                .map(|(p, _)| p[col])
                 .sum();
             println!(
                 "  junction-free at one resolution only: {} meshes, share of mesh mean res_f {:.3}; mesh mean {:.3}",
                 jf.iter().filter(|&&x| x).count(),
                 jsum / per.len() as f64,
-                per.iter().map(|p| p[13]).sum::<f64>() / per.len() as f64
+                per.iter().map(|p| p[col]).sum::<f64>() / per.len() as f64
             );
             let (ns, ms, cs) = part(true);
             let (nd, md, cd) = part(false);
