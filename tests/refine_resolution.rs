@@ -6,7 +6,9 @@
 use bfg::{
     auto_bfg, segment_with_geometry, FrontMeasure, RefineOptions, SeedOptions, SegmentMethod,
 };
-use bfg_mesh::resample::{majority_to_parent, subdivide_midpoint};
+use bfg_mesh::resample::{
+    majority_to_parent, nearest_faces, simplify_uniform, subdivide_midpoint, UniformOptions,
+};
 use bfg_mesh::write::face_labels_from_vertex_labels;
 use bfg_mesh::{shapes, TriMesh};
 
@@ -101,5 +103,50 @@ fn scaling_positions_does_not_change_the_perimeter_segmentation() {
         let (p, t) = mesh.clone().into_parts();
         let scaled = TriMesh::new(p.iter().map(|q| q.map(|c| c * k)).collect(), t).unwrap();
         assert_eq!(face_labels(&scaled, &m), base, "scale {k}");
+    }
+}
+
+/// Face labels of `mesh` by the product's default pipeline
+/// (`SeedOptions::refined()`, `SegmentMethod::refined()`).
+fn default_face_labels(mesh: &TriMesh) -> Vec<u32> {
+    let g = mesh.graph();
+    let a = auto_bfg(&g, mesh.positions(), &SeedOptions::refined());
+    let s = segment_with_geometry(&g, &a.bfg, mesh.positions(), &SegmentMethod::refined());
+    face_labels_from_vertex_labels(mesh, &s.labels)
+}
+
+/// The ¼-faces copy (D48, near uniform) against the original
+/// (docs/segmentation.md#where-the-quarter-copy-difference-comes-from):
+/// the floor of the measure — the original's default labels carried to
+/// the copy and back by nearest face centroid — and the default's own
+/// difference, the copy's labels carried to the original faces. Measured
+/// (round trip, ¼ vs original): figure 10k 0.0033, 0.0282; star 10k
+/// 0.0042, 0.0441. Not the detailed figure: its lattice triangulation
+/// gives a hop metric the near-uniform copy does not have, and at 20k and
+/// 80k its ¼ copy differs by 0.57 and 0.55 (a round trip of 0.008 and
+/// 0.004; both copies closed, genus 0; the D80 finding).
+#[test]
+fn quarter_copy_round_trip_and_default_on_built_in_shapes() {
+    for (name, mesh, tol) in [
+        ("figure", shapes::figure(10_000), 0.05),
+        ("star", shapes::star(5, 10_000), 0.05),
+    ] {
+        let lo = default_face_labels(&mesh);
+        let q = simplify_uniform(&mesh, mesh.face_count() / 4, &UniformOptions::default()).mesh;
+        let near = nearest_faces(&q, &mesh);
+        let back = nearest_faces(&mesh, &q);
+        let rt: Vec<u32> = near
+            .iter()
+            .map(|&g| lo[back[g as usize] as usize])
+            .collect();
+        let floor = one_minus_ri(&lo, &rt);
+        assert!(
+            floor <= 0.01,
+            "{name}: round trip through the ¼ copy {floor}"
+        );
+        let lq = default_face_labels(&q);
+        let lq: Vec<u32> = near.iter().map(|&g| lq[g as usize]).collect();
+        let d = one_minus_ri(&lo, &lq);
+        assert!(d <= tol, "{name}: 1 - RI {d} between 1x and the ¼ copy");
     }
 }
