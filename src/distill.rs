@@ -21,9 +21,10 @@ pub struct RoundTrace {
     pub lengths: Vec<u32>,
     /// Whether each of those was trimmed.
     pub trimmed: Vec<bool>,
-    /// The threshold: the population standard deviation of `lengths`, or
-    /// `τ × depth` under [`DistillRule::Relative`] (for round 0, 1.5, since
-    /// round 0 trims exactly the segments of length 1).
+    /// The threshold: the population standard deviation of `lengths`,
+    /// `τ × depth` under [`DistillRule::Relative`], `min(σ, τ × depth)`
+    /// under [`DistillRule::SigmaDepth`] (for round 0, 1.5, since round 0
+    /// trims exactly the segments of length 1).
     pub sigma: f64,
 }
 
@@ -122,6 +123,36 @@ pub enum DistillRule {
     /// group's depth (its deepest front level) is trimmed. A finer mesh
     /// stretches every segment and the depth alike.
     Relative(f64),
+    /// Beyond the SPEC (decision D87, docs/skeleton.md#part-consistency):
+    /// σ as in SPEC §3, but never more than `τ ×` the group's depth — the
+    /// threshold is `min(σ, τ · depth)`. A cap segment longer than that
+    /// share of the shape's depth is a part however spread the other
+    /// segments' lengths are: σ alone is a spread, and one or two long
+    /// segments among short ones raise it above every limb (a teddy whose
+    /// 48-front segments trim all four 9–13-front limbs). Scale-free like
+    /// σ and the depth, and like σ it never reads positions. From the same
+    /// state a round trims a subset of what a σ round would, so it never
+    /// trims the longest cap segment either; `τ = ∞` is σ. Measured and
+    /// not adopted: it raises J±1 on one half of the benchmark only and
+    /// costs Table 6.1 and R±1.
+    ///
+    /// ```
+    /// // A star seeded at its centre, arms of 12, 12, 3 and 3 vertices:
+    /// // σ of the lengths is 4.5 and trims both short arms; capped at
+    /// // 0.2 × depth 12 = 2.4 it keeps them, and the centre stays a junction.
+    /// let mut e = vec![];
+    /// let mut next = 1;
+    /// for len in [12, 12, 3, 3] {
+    ///     let mut prev = 0;
+    ///     for _ in 0..len { e.push((prev, next)); prev = next; next += 1; }
+    /// }
+    /// let b = bfg::Bfg::new(&bfg::Csr::from_edges(next, e).unwrap(), &[0]).unwrap();
+    /// let sigma = b.distill();
+    /// assert_eq!(sigma.bfg.kind_counts()[3], 0);
+    /// let capped = b.into_distilled_with(bfg::DistillRule::SigmaDepth(0.2));
+    /// assert_eq!(capped.bfg.kind_counts(), [0, 4, 26, 1]);
+    /// ```
+    SigmaDepth(f64),
 }
 
 impl DistillRule {
@@ -130,6 +161,7 @@ impl DistillRule {
         match self {
             DistillRule::Sigma => "sigma".into(),
             DistillRule::Relative(t) => format!("relative:{t}"),
+            DistillRule::SigmaDepth(t) => format!("sigma-depth:{t}"),
         }
     }
 }
@@ -148,17 +180,17 @@ impl std::str::FromStr for DistillRule {
             return Ok(DistillRule::Sigma);
         }
         let bad = || {
-            format!("unknown distillation rule {s:?} (expected sigma or relative:T with T a number >= 0)")
+            format!("unknown distillation rule {s:?} (expected sigma, relative:T or sigma-depth:T with T a number >= 0)")
         };
-        let t: f64 = s
-            .strip_prefix("relative:")
-            .ok_or_else(bad)?
-            .parse()
-            .map_err(|_| bad())?;
-        if t.is_finite() && t >= 0.0 {
-            Ok(DistillRule::Relative(t))
-        } else {
-            Err(bad())
+        let (k, t) = s.split_once(':').ok_or_else(bad)?;
+        let t: f64 = t.parse().map_err(|_| bad())?;
+        if !(t.is_finite() && t >= 0.0) {
+            return Err(bad());
+        }
+        match k {
+            "relative" => Ok(DistillRule::Relative(t)),
+            "sigma-depth" => Ok(DistillRule::SigmaDepth(t)),
+            _ => Err(bad()),
         }
     }
 }
@@ -285,7 +317,7 @@ impl State {
 fn distill(bfg: Bfg, rule: DistillRule) -> Distilled {
     let groups = bfg.group_count().max(1) as usize;
     let mut depth = vec![0.0f64; groups];
-    if let DistillRule::Relative(_) = rule {
+    if let DistillRule::Relative(_) | DistillRule::SigmaDepth(_) = rule {
         for f in 0..bfg.front_count() {
             let g = bfg.front_group(f) as usize;
             depth[g] = depth[g].max(bfg.front_level(f) as f64);
@@ -333,6 +365,11 @@ fn distill(bfg: Bfg, rule: DistillRule) -> Distilled {
         let sigma: Vec<f64> = match rule {
             DistillRule::Sigma => lengths.iter().map(|x| population_sd(x)).collect(),
             DistillRule::Relative(t) => depth.iter().map(|d| t * d).collect(),
+            DistillRule::SigmaDepth(t) => lengths
+                .iter()
+                .zip(&depth)
+                .map(|(x, d)| population_sd(x).min(t * d))
+                .collect(),
         };
         let mut trimmed: Vec<Vec<bool>> = lengths.iter().map(|x| vec![false; x.len()]).collect();
         let mut idx = vec![0usize; groups];

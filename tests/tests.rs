@@ -2,6 +2,7 @@
 //! ripgrep does).
 
 mod cap_rules;
+mod distill_rules;
 mod invariants;
 mod junction_regions;
 mod mesh;
