@@ -26,8 +26,8 @@ use bfg::{auto_bfg, Analysis, DistillRule, SeedOptions};
 use bfg_eval::inside::InsideTester;
 use bfg_eval::psb::dataset::Dataset;
 use bfg_eval::psb::skeleton_measures::{inside_count, BfgCounts};
-use bfg_eval::psb::skeleton_tables::inside_table;
 use bfg_eval::psb::skeleton_tables::part_table;
+use bfg_eval::psb::skeleton_tables::{halves, inside_table};
 use bfg_mesh::analyse::{analyse, AnalyseOptions};
 use rayon::prelude::*;
 
@@ -164,15 +164,7 @@ fn main() {
                 r.class, r.avg_j, r.j_pm1, r.avg_c, r.c_pm1, r.avg_r, r.r_pm1, r.rounds
             );
         }
-        let body = &t[..t.len() - 1];
-        let mean_of = |a: bool, f: fn(&bfg_eval::psb::skeleton_tables::PartRow) -> f64| {
-            let v: Vec<f64> = body
-                .iter()
-                .filter(|r| half_a(&r.class) == a)
-                .map(f)
-                .collect();
-            v.iter().sum::<f64>() / v.len().max(1) as f64
-        };
+        let (ha, hb) = halves(&t);
         let known = rows.iter().filter(|r| r.genus.is_some()).count();
         let agree = |f: fn(&BfgCounts) -> usize| {
             rows.iter()
@@ -183,11 +175,11 @@ fn main() {
         println!(
             "\n{}: J±1 A {:.1} B {:.1} ALL {:.1}; C±1 A {:.1} B {:.1} ALL {:.1}; BFG loops = genus {}/{known}",
             rule.name(),
-            mean_of(true, |r| r.j_pm1),
-            mean_of(false, |r| r.j_pm1),
+            ha.j_pm1,
+            hb.j_pm1,
             all.j_pm1,
-            mean_of(true, |r| r.c_pm1),
-            mean_of(false, |r| r.c_pm1),
+            ha.c_pm1,
+            hb.c_pm1,
             all.c_pm1,
             agree(|c| c.bfg_loops),
         );
@@ -195,8 +187,8 @@ fn main() {
             println!(
                 "{}: R±1 A {:.1} B {:.1} ALL {:.1}; skeleton loops = genus {}/{known}; % inside ALL {:.2}",
                 rule.name(),
-                mean_of(true, |r| r.r_pm1),
-                mean_of(false, |r| r.r_pm1),
+                ha.r_pm1,
+                hb.r_pm1,
                 all.r_pm1,
                 agree(|c| c.loops),
                 ins[ins.len() - 1].pct_inside

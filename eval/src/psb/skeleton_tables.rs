@@ -162,6 +162,50 @@ pub fn part_table(per_mesh: &[(&str, BfgCounts)]) -> Vec<PartRow> {
     rows
 }
 
+/// The two halves of the classes that parameters are chosen on and
+/// reported on (docs/skeleton.md#part-consistency): of `rows` (a
+/// [`part_table`], class rows sorted by name, then `ALL`), half A is the
+/// classes at even positions (Airplane, Armadillo, Bird, … on the
+/// benchmark, as `eval/examples/res_research.rs` splits them) and half B
+/// the odd ones; each returned row, named `A` or `B`, is the mean of its
+/// class rows (its `meshes` the sum). An `ALL` row is left out; with no
+/// class row a half has NaN means. Cost O(classes).
+///
+/// ```
+/// use bfg_eval::psb::{skeleton_measures::BfgCounts, skeleton_tables::{part_table, halves}};
+/// let c = |junctions| BfgCounts { junctions, ..Default::default() };
+/// // Classes P (0, 1: both within 1 of 0.5), Q (0, 4: neither), R (2, 2).
+/// let t = part_table(&[("P", c(0)), ("P", c(1)), ("Q", c(0)), ("Q", c(4)), ("R", c(2)), ("R", c(2))]);
+/// let (a, b) = halves(&t);
+/// assert_eq!((a.class.as_str(), a.meshes, a.j_pm1), ("A", 4, 100.0)); // P and R
+/// assert_eq!((b.class.as_str(), b.meshes, b.j_pm1), ("B", 2, 0.0)); // Q
+/// ```
+pub fn halves(rows: &[PartRow]) -> (PartRow, PartRow) {
+    let classes: Vec<&PartRow> = rows.iter().filter(|r| r.class != "ALL").collect();
+    let half = |name: &str, parity: usize| {
+        let v: Vec<&PartRow> = classes
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| i % 2 == parity)
+            .map(|(_, r)| *r)
+            .collect();
+        let m = |f: fn(&PartRow) -> f64| mean(v.iter().map(|r| f(r)));
+        PartRow {
+            class: name.into(),
+            meshes: v.iter().map(|r| r.meshes).sum(),
+            avg_f: m(|r| r.avg_f),
+            avg_j: m(|r| r.avg_j),
+            avg_c: m(|r| r.avg_c),
+            j_pm1: m(|r| r.j_pm1),
+            c_pm1: m(|r| r.c_pm1),
+            avg_r: m(|r| r.avg_r),
+            r_pm1: m(|r| r.r_pm1),
+            rounds: m(|r| r.rounds),
+        }
+    };
+    (half("A", 0), half("B", 1))
+}
+
 /// The skeleton tables of a run (Tables 6.1, 6.2, 6.3, 4.1 and loops vs
 /// genus), from its per-mesh results.
 #[derive(Clone, Debug, PartialEq)]
@@ -328,5 +372,11 @@ mod tests {
         assert_eq!(t[2].rounds, 1.5);
         assert_eq!(t[2].j_pm1, 50.0);
         assert!(pearson(&[1.0, 1.0], &[1.0, 2.0]).is_nan());
+        // Classes A (J±1 0), B (100): half A is class A, half B class B;
+        // rounds 2 and 1, meshes 2 and 1.
+        let (ha, hb) = halves(&t);
+        assert_eq!((ha.j_pm1, ha.rounds, ha.meshes), (0.0, 2.0, 2));
+        assert_eq!((hb.j_pm1, hb.rounds, hb.meshes), (100.0, 1.0, 1));
+        assert!(halves(&t[2..]).0.j_pm1.is_nan());
     }
 }

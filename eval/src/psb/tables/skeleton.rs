@@ -9,7 +9,7 @@ use std::fmt::Write;
 use super::format::{markdown_table, num, opt};
 use crate::psb::dissertation::{dissertation, dissertation_mean, Dissertation};
 use crate::psb::run::MeshResult;
-use crate::psb::skeleton_tables::{pearson, InsideRow, LoopsSummary, PartRow};
+use crate::psb::skeleton_tables::{halves, pearson, InsideRow, LoopsSummary, PartRow};
 
 /// `table6_1.csv`: `class,meshes,mean_samples,pct_inside,dissertation_pct_inside`
 /// (3 decimals; the dissertation's figure empty for a class it lacks).
@@ -238,6 +238,21 @@ pub fn skeleton_md(
             ],
             &body,
         ));
+        if rows.len() > 1 {
+            let (a, b) = halves(rows);
+            let _ = writeln!(
+                s,
+                "\nHalves of the classes (alternately in name order; parameters are chosen on one \
+                 and reported on the other, docs/skeleton.md#part-consistency): \
+                 J±1 A {} / B {}, C±1 A {} / B {}, R±1 A {} / B {}.",
+                num(a.j_pm1, 1),
+                num(b.j_pm1, 1),
+                num(a.c_pm1, 1),
+                num(b.c_pm1, 1),
+                num(a.r_pm1, 1),
+                num(b.r_pm1, 1),
+            );
+        }
         s.push('\n');
     }
     s.push_str("## Table 4.1: distillation rounds of the final AutoBFG\n\n");
@@ -337,6 +352,8 @@ mod tests {
         assert!(md.contains("| Cup | 1 | 100.0 | 40.00 | 39.58 |"));
         assert!(md.contains("(with loop bridges) 0 of 1 (0.0%)"));
         assert!(md.contains("TopoBFG seed 0 skeleton 1 of 1 (100.0%)"));
+        // One class: it is half A; half B is empty.
+        assert!(md.contains("J±1 A 100.0 / B "), "{md}");
         assert_eq!(pct(59, 380), 100.0 * 59.0 / 380.0);
         assert!(pct(1, 0).is_nan());
     }
