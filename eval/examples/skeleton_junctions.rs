@@ -158,10 +158,18 @@ fn main() {
             } else {
                 "B"
             };
-            let pct = ins.get(i).map_or(f64::NAN, |x| x.pct_inside);
+            // Regions and the inside test need the skeleton (--full).
+            let (avg_r, r_pm1, pct) = match ins.get(i) {
+                Some(x) => (
+                    format!("{:.2}", r.avg_r),
+                    format!("{:.1}", r.r_pm1),
+                    format!("{:.2}", x.pct_inside),
+                ),
+                None => ("–".into(), "–".into(), "–".into()),
+            };
             println!(
-                "| {} | {h} | {:.2} | {:.1} | {:.2} | {:.1} | {:.2} | {:.1} | {:.2} | {pct:.2} |",
-                r.class, r.avg_j, r.j_pm1, r.avg_c, r.c_pm1, r.avg_r, r.r_pm1, r.rounds
+                "| {} | {h} | {:.2} | {:.1} | {:.2} | {:.1} | {avg_r} | {r_pm1} | {:.2} | {pct} |",
+                r.class, r.avg_j, r.j_pm1, r.avg_c, r.c_pm1, r.rounds
             );
         }
         let (ha, hb) = halves(&t);
