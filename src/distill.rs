@@ -156,7 +156,7 @@ pub enum DistillRule {
 }
 
 impl DistillRule {
-    /// `sigma` or `relative:τ`.
+    /// `sigma`, `relative:τ` or `sigma-depth:τ`.
     pub fn name(self) -> String {
         match self {
             DistillRule::Sigma => "sigma".into(),
@@ -176,23 +176,28 @@ impl std::str::FromStr for DistillRule {
     /// assert!("relative".parse::<DistillRule>().is_err());
     /// ```
     fn from_str(s: &str) -> Result<Self, String> {
-        if s == "sigma" {
-            return Ok(DistillRule::Sigma);
-        }
-        let bad = || {
-            format!("unknown distillation rule {s:?} (expected sigma, relative:T or sigma-depth:T with T a number >= 0)")
-        };
-        let (k, t) = s.split_once(':').ok_or_else(bad)?;
-        let t: f64 = t.parse().map_err(|_| bad())?;
-        if !(t.is_finite() && t >= 0.0) {
-            return Err(bad());
-        }
-        match k {
-            "relative" => Ok(DistillRule::Relative(t)),
-            "sigma-depth" => Ok(DistillRule::SigmaDepth(t)),
-            _ => Err(bad()),
+        match parse_rule(s, &["relative", "sigma-depth"]) {
+            Some((None, _)) => Ok(DistillRule::Sigma),
+            Some((Some(0), t)) => Ok(DistillRule::Relative(t)),
+            Some((Some(_), t)) => Ok(DistillRule::SigmaDepth(t)),
+            None => Err(format!(
+                "unknown distillation rule {s:?} (expected sigma, relative:T or sigma-depth:T with T a number >= 0)"
+            )),
         }
     }
+}
+
+/// Reads the `sigma` | `name:τ` form shared by [`DistillRule`] and
+/// `CapRule`: `Some((None, 0.0))` for `sigma`, `Some((Some(i), τ))` for
+/// `names[i]:τ` with `τ` a finite number ≥ 0, `None` for anything else.
+pub(crate) fn parse_rule(s: &str, names: &[&str]) -> Option<(Option<usize>, f64)> {
+    if s == "sigma" {
+        return Some((None, 0.0));
+    }
+    let (k, t) = s.split_once(':')?;
+    let t: f64 = t.parse().ok()?;
+    let i = names.iter().position(|n| *n == k)?;
+    (t.is_finite() && t >= 0.0).then_some((Some(i), t))
 }
 
 struct State {

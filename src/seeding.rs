@@ -114,24 +114,14 @@ impl std::str::FromStr for CapRule {
     /// assert!("geodesic:-1".parse::<CapRule>().is_err());
     /// ```
     fn from_str(s: &str) -> Result<Self, String> {
-        if s == "sigma" {
-            return Ok(CapRule::Sigma);
-        }
-        let bad = || {
-            format!(
+        match crate::distill::parse_rule(s, &["persist", "sigma-persist", "geodesic"]) {
+            Some((None, _)) => Ok(CapRule::Sigma),
+            Some((Some(0), t)) => Ok(CapRule::Persistence(t)),
+            Some((Some(1), t)) => Ok(CapRule::SigmaPersistence(t)),
+            Some((Some(_), t)) => Ok(CapRule::Geodesic(t)),
+            None => Err(format!(
                 "unknown cap rule {s:?} (expected sigma, persist:T, sigma-persist:T or geodesic:T with T a number >= 0)"
-            )
-        };
-        let (k, t) = s.split_once(':').ok_or_else(bad)?;
-        let t: f64 = t.parse().map_err(|_| bad())?;
-        if !(t.is_finite() && t >= 0.0) {
-            return Err(bad());
-        }
-        match k {
-            "persist" => Ok(CapRule::Persistence(t)),
-            "sigma-persist" => Ok(CapRule::SigmaPersistence(t)),
-            "geodesic" => Ok(CapRule::Geodesic(t)),
-            _ => Err(bad()),
+            )),
         }
     }
 }
