@@ -27,7 +27,8 @@
 //! `SNAP=w[:stay[:c]],…` (`c`: `SnapOptions::curvature`) scores every configuration once per listed boundary
 //! snap ([`bfg_mesh::snap`], band half-width `w` in boundary radii, `0` or
 //! `off` = no snap; default `off`) applied to the face labels at every
-//! resolution. `DUMP=FILE` writes a per-mesh CSV of every row.
+//! resolution; `SNAPSELF=1` adds the column `self4`, the snap's own
+//! 4×-vs-original difference on the same labels (see [`self4`]). `DUMP=FILE` writes a per-mesh CSV of every row.
 
 use bfg::{auto_bfg, segment, Bfg, Csr, RefineOptions, SeedOptions, SegmentMethod, WindowScale};
 use bfg_eval::metrics::{one_minus_rand_index, MeshEvaluator, Scores};
@@ -181,6 +182,21 @@ fn labels(r: &Res, m: &SegmentMethod, snap: Option<&SnapOptions>) -> Vec<u32> {
     }
 }
 
+/// `SNAPSELF=1`: the snap's own resolution dependence, 1 − RI between the
+/// snapped original (`lo`) and the unsnapped original's labels carried to
+/// the 4× faces, snapped there and carried back (NaN without the env or a
+/// snap). Zero when the snap makes the same cut of the same labels at both
+/// resolutions, whatever the BFG does.
+fn self4(it: &Item, m: &SegmentMethod, snap: Option<&SnapOptions>, lo: &[u32]) -> f64 {
+    let (Some(o), true) = (snap, std::env::var("SNAPSELF").is_ok()) else {
+        return f64::NAN;
+    };
+    let raw = labels(&it.orig, m, None);
+    let lifted: Vec<u32> = it.parent.iter().map(|&f| raw[f as usize]).collect();
+    let fine = snap_boundaries(&it.fine.mesh, &lifted, o);
+    one_minus_rand_index(lo, &majority_to_parent(&fine, &it.parent, lo.len()))
+}
+
 /// `SNAP=w[:stay],…`: the snap settings to score (None = unsnapped).
 fn snaps() -> Vec<(String, Option<SnapOptions>)> {
     let v = std::env::var("SNAP").unwrap_or_else(|_| "off".into());
@@ -210,11 +226,11 @@ fn snaps() -> Vec<(String, Option<SnapOptions>)> {
 /// Per mesh: the seven metrics at the original (CD as NaN when undefined),
 /// 1 − RI, GCE, LCE of the 4× and ¼ copies, the two between-resolution
 /// 1 − RI and the segment count at the original.
-const NAMES: [&str; 16] = [
+const NAMES: [&str; 17] = [
     "CD", "HD", "Rm", "Rf", "RI", "GCE", "LCE", "RI4", "GCE4", "LCE4", "RIq", "GCEq", "LCEq",
-    "res4", "resq", "segs",
+    "res4", "resq", "segs", "self4",
 ];
-type Row = [f64; 16];
+type Row = [f64; 17];
 
 fn segs(l: &[u32]) -> f64 {
     let mut v = l.to_vec();
@@ -233,10 +249,10 @@ fn fmt(a: &Row) -> String {
 /// The benchmark's rule: mean over each class's meshes (CD over the meshes
 /// where it is defined), then over the classes.
 fn aggregate(items: &[Item], per: &[Row], classes: &[String], keep: &dyn Fn(&str) -> bool) -> Row {
-    let mut sum = [0.0; 16];
-    let mut nc = [0.0; 16];
+    let mut sum = [0.0; 17];
+    let mut nc = [0.0; 17];
     for c in classes.iter().filter(|c| keep(c)) {
-        for k in 0..16 {
+        for k in 0..17 {
             let v: Vec<f64> = items
                 .iter()
                 .zip(per)
@@ -365,6 +381,7 @@ fn main() {
                     one_minus_rand_index(&lo, &lf),
                     one_minus_rand_index(&lo, &ls),
                     segs(&lo),
+                    self4(it, &m, snap, &lo),
                 ]
             })
             .collect();

@@ -51,6 +51,26 @@ impl Network {
         self.sink[u] += clean(c);
     }
 
+    /// The number of nodes (without the terminals).
+    pub(crate) fn nodes(&self) -> usize {
+        self.n
+    }
+
+    /// The undirected edges `(u, v, capacity)` in insertion order.
+    pub(crate) fn edges(&self) -> &[(u32, u32, f64)] {
+        &self.edges
+    }
+
+    /// The capacity source → `u`.
+    pub(crate) fn source(&self, u: usize) -> f64 {
+        self.source[u]
+    }
+
+    /// The capacity `u` → sink.
+    pub(crate) fn sink(&self, u: usize) -> f64 {
+        self.sink[u]
+    }
+
     /// The minimum cut: `true` for the nodes on the source side (reachable
     /// from the source in the final residual graph, so the smallest source
     /// side among the minimum cuts). Dinic's algorithm: O(n² m) in the worst
@@ -218,11 +238,11 @@ fn clean(c: f64) -> f64 {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     /// Brute force over every source side: the minimum cut value.
-    fn brute(net: &Network) -> f64 {
+    pub(crate) fn brute(net: &Network) -> f64 {
         let n = net.n;
         let mut best = f64::INFINITY;
         for mask in 0u32..(1 << n) {
@@ -232,7 +252,7 @@ mod tests {
         best
     }
 
-    fn cut_value(net: &Network, side: &[bool]) -> f64 {
+    pub(crate) fn cut_value(net: &Network, side: &[bool]) -> f64 {
         let mut c = 0.0;
         for &(u, v, w) in &net.edges {
             if side[u as usize] != side[v as usize] {

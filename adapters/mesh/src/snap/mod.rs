@@ -17,6 +17,7 @@
 //! This reads positions (edge lengths, face normals, centroids, areas); the
 //! literal BFG and its distillation never do.
 
+mod bk;
 mod maxflow;
 
 use std::cmp::Reverse;
@@ -53,6 +54,23 @@ pub struct SnapOptions {
     /// distance) gives the same costs, where the raw angle would make
     /// every edge of a finer mesh look flatter. Default `false` (D66).
     pub curvature: bool,
+    /// The max-flow that finds each band's minimum cut. Both give the same
+    /// cut (the smallest source side of the minimum cuts, up to float
+    /// round-off); Boykov–Kolmogorov is the default because it is much
+    /// faster on bands of thousands of faces (decision D73).
+    pub solver: MaxFlow,
+}
+
+/// The max-flow algorithm of [`SnapOptions::solver`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum MaxFlow {
+    /// Boykov and Kolmogorov's augmenting paths on two persistent search
+    /// trees (`snap/bk.rs`, decision D73): the default.
+    #[default]
+    BoykovKolmogorov,
+    /// Dinic's blocking flows (`snap/maxflow.rs`, decision D68): the
+    /// reference the benchmark and tests compare with.
+    Dinic,
 }
 
 impl SnapOptions {
@@ -63,6 +81,7 @@ impl SnapOptions {
         convex_factor: 0.08,
         stay: 0.5,
         curvature: false,
+        solver: MaxFlow::BoykovKolmogorov,
     };
 }
 
@@ -456,7 +475,10 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
         if !(outside_a && outside_b) {
             continue;
         }
-        let side = net.min_cut();
+        let side = match opts.solver {
+            MaxFlow::BoykovKolmogorov => bk::min_cut(&net),
+            MaxFlow::Dinic => net.min_cut(),
+        };
         for (x, &f) in band.iter().enumerate() {
             out[f as usize] = if side[x] { a } else { b };
         }

@@ -245,7 +245,7 @@ proptest! {
     ) {
         let m = crate::shapes::torus(48, 12, 3.0, 1.0);
         let labels = bfs_labels(&m, &seeds);
-        let o = SnapOptions { width, stay, convex_factor: convex, curvature };
+        let o = SnapOptions { width, stay, convex_factor: convex, curvature, ..SnapOptions::default() };
         let got = snap_boundaries(&m, &labels, &o);
         prop_assert_eq!(&got, &snap_boundaries(&m, &labels, &o));
         let mut before: Vec<u32> = labels.clone();
