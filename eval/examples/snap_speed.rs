@@ -1,8 +1,9 @@
 //! Time of the boundary snap (`bfg_mesh::snap`) next to the analysis, on
 //! every PSB mesh at its original resolution (one thread, the default
-//! options): median and total of each, and the largest snap times, with
-//! the Boykov–Kolmogorov max-flow (the default, D73) and with the Dinic
-//! (D68); the two must give the same labels (counted when they do not).
+//! options) with each max-flow ([`MaxFlow`]: Boykov–Kolmogorov,
+//! push–relabel, Dinic; decisions D68, D73): median and total of each, the
+//! meshes where a solver's labels differ from the Dinic's, and the largest
+//! snap times.
 //!
 //! ```sh
 //! cargo run --release -p bfg-eval --example snap_speed
@@ -12,6 +13,12 @@ use bfg_mesh::analyse::{analyse, AnalyseOptions, Domain};
 use bfg_mesh::read::{read_mesh, ReadOptions};
 use bfg_mesh::snap::{snap_boundaries, MaxFlow, SnapOptions};
 
+const SOLVERS: [(MaxFlow, &str); 3] = [
+    (MaxFlow::BoykovKolmogorov, "Boykov–Kolmogorov"),
+    (MaxFlow::PushRelabel, "push–relabel"),
+    (MaxFlow::Dinic, "Dinic"),
+];
+
 fn main() {
     let root = bfg_eval::data::locate_psb(None).expect("PSB data");
     let data = Dataset::open(&root).expect("dataset");
@@ -19,46 +26,54 @@ fn main() {
         snap: None,
         ..AnalyseOptions::default()
     };
-    let mut rows: Vec<(f64, f64, u32, usize, f64)> = Vec::new();
-    let mut differ = 0;
+    // Per mesh: analysis seconds, each solver's seconds, id, faces.
+    let mut rows: Vec<(f64, [f64; 3], u32, usize)> = Vec::new();
+    let mut differ = [0usize; 3];
     for e in &data.meshes {
         let mesh = read_mesh(&data.mesh_path(e.id), &ReadOptions::default()).unwrap();
         let a = analyse(&mesh, &opts);
         let labels = a.face_labels(&mesh, Domain::Vertices);
-        let t = std::time::Instant::now();
-        let s = snap_boundaries(&mesh, &labels, &SnapOptions::default());
-        let snap = t.elapsed().as_secs_f64();
-        let dinic = SnapOptions {
-            solver: MaxFlow::Dinic,
-            ..SnapOptions::default()
-        };
-        let t = std::time::Instant::now();
-        let d = snap_boundaries(&mesh, &labels, &dinic);
-        let slow = t.elapsed().as_secs_f64();
-        differ += usize::from(d != s);
-        rows.push((a.seconds, snap, e.id, mesh.face_count(), slow));
+        let mut secs = [0.0; 3];
+        let mut out = Vec::new();
+        for (k, &(solver, _)) in SOLVERS.iter().enumerate() {
+            let o = SnapOptions {
+                solver,
+                ..SnapOptions::default()
+            };
+            let t = std::time::Instant::now();
+            out.push(snap_boundaries(&mesh, &labels, &o));
+            secs[k] = t.elapsed().as_secs_f64();
+        }
+        for k in 0..3 {
+            differ[k] += usize::from(out[k] != out[2]);
+        }
+        rows.push((a.seconds, secs, e.id, mesh.face_count()));
     }
-    let med = |k: usize| {
-        let mut v: Vec<f64> = rows.iter().map(|r| [r.0, r.1, r.4][k]).collect();
+    let med = |v: &mut Vec<f64>| {
         v.sort_by(f64::total_cmp);
-        (v[v.len() / 2], v.iter().sum::<f64>())
+        (v[v.len() / 2] * 1e3, v.iter().sum::<f64>())
     };
-    let ((ma, sa), (ms, ss), (md, sd)) = (med(0), med(1), med(2));
+    let (ma, sa) = med(&mut rows.iter().map(|r| r.0).collect());
     println!(
-        "{} meshes: analysis median {:.1} ms (sum {sa:.1} s), snap median {:.1} ms (sum {ss:.1} s), with Dinic {:.1} ms (sum {sd:.1} s); labels differ on {differ}",
-        rows.len(),
-        ma * 1e3,
-        ms * 1e3,
-        md * 1e3
+        "{} meshes: analysis median {ma:.1} ms (sum {sa:.1} s)",
+        rows.len()
     );
-    rows.sort_by(|x, y| y.4.total_cmp(&x.4));
+    for (k, (_, name)) in SOLVERS.iter().enumerate() {
+        let (m, s) = med(&mut rows.iter().map(|r| r.1[k]).collect());
+        println!(
+            "  snap with {name}: median {m:.1} ms (sum {s:.1} s); labels differ from the Dinic's on {} meshes",
+            differ[k]
+        );
+    }
+    rows.sort_by(|x, y| y.1[2].total_cmp(&x.1[2]));
     for r in rows.iter().take(5) {
         println!(
-            "  mesh {} ({} faces): snap {:.0} ms, with Dinic {:.0} ms",
+            "  mesh {} ({} faces): {:.0} / {:.0} / {:.0} ms",
             r.2,
             r.3,
-            r.1 * 1e3,
-            r.4 * 1e3
+            r.1[0] * 1e3,
+            r.1[1] * 1e3,
+            r.1[2] * 1e3
         );
     }
 }

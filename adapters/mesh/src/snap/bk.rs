@@ -299,7 +299,7 @@ pub(crate) fn min_cut(net: &Network) -> Vec<bool> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::super::maxflow::tests::{brute, cut_value};
     use super::*;
     use proptest::prelude::*;
@@ -343,7 +343,7 @@ mod tests {
     /// A random network of up to 8 nodes: capacities in halves (exact in
     /// floats) so that the minimum cuts of the two algorithms can be
     /// compared exactly, and some real-valued ones.
-    fn network(n: usize, bits: &[u64], real: bool) -> Network {
+    pub(crate) fn network(n: usize, bits: &[u64], real: bool) -> Network {
         let mut net = Network::new(n);
         let mut k = 0;
         let mut next = || {
@@ -392,12 +392,11 @@ mod tests {
         }
     }
 
-    /// A 60 × 60 grid with random capacities (too large for brute force):
-    /// the same cut value as the Dinic's.
-    #[test]
-    fn grid_matches_dinic() {
+    /// A `w` × `w` grid with random capacities (too large for brute
+    /// force), the left column tied to the source, the right to the sink,
+    /// weak random ties everywhere.
+    pub(crate) fn grid(w: usize) -> Network {
         let mut rng = bfg::SplitMix64::new(11);
-        let w = 60;
         let mut net = Network::new(w * w);
         for y in 0..w {
             for x in 0..w {
@@ -418,13 +417,20 @@ mod tests {
                     net.link_sink(u, 50.0);
                 }
                 let c = r() * 0.1;
-                if u % 2 == 0 {
+                if u.is_multiple_of(2) {
                     net.link_source(u, c);
                 } else {
                     net.link_sink(u, c);
                 }
             }
         }
+        net
+    }
+
+    /// The 60 × 60 grid: the same cut as the Dinic's.
+    #[test]
+    fn grid_matches_dinic() {
+        let net = grid(60);
         let (b, d) = (min_cut(&net), net.min_cut());
         let (vb, vd) = (cut_value(&net, &b), cut_value(&net, &d));
         assert!((vb - vd).abs() <= 1e-9 * vd, "{vb} vs {vd}");

@@ -19,6 +19,7 @@
 
 mod bk;
 mod maxflow;
+mod push_relabel;
 
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
@@ -54,10 +55,10 @@ pub struct SnapOptions {
     /// distance) gives the same costs, where the raw angle would make
     /// every edge of a finer mesh look flatter. Default `false` (D66).
     pub curvature: bool,
-    /// The max-flow that finds each band's minimum cut. Both give the same
-    /// cut (the smallest source side of the minimum cuts, up to float
-    /// round-off); Boykov–Kolmogorov is the default because it is much
-    /// faster on bands of thousands of faces (decision D73).
+    /// The max-flow that finds each band's minimum cut. All three give the
+    /// same cut (the smallest source side of the minimum cuts, up to float
+    /// round-off); push–relabel is the default because it is the fastest
+    /// on bands of thousands of faces (decision D73).
     pub solver: MaxFlow,
 }
 
@@ -65,23 +66,26 @@ pub struct SnapOptions {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum MaxFlow {
     /// Boykov and Kolmogorov's augmenting paths on two persistent search
-    /// trees (`snap/bk.rs`, decision D73): the default.
-    #[default]
+    /// trees (`snap/bk.rs`, decision D73).
     BoykovKolmogorov,
     /// Dinic's blocking flows (`snap/maxflow.rs`, decision D68): the
     /// reference the benchmark and tests compare with.
     Dinic,
+    /// Push–relabel, highest label first with global relabels and gaps
+    /// (`snap/push_relabel.rs`, decision D73): the default.
+    #[default]
+    PushRelabel,
 }
 
 impl SnapOptions {
-    /// The defaults (decisions D65, D66): width 0.5, convex factor 0.08,
-    /// stay 0.5, raw angles.
+    /// The defaults (decisions D65, D66, D73): width 0.5, convex factor
+    /// 0.08, stay 0.5, raw angles, push–relabel.
     pub const DEFAULT: SnapOptions = SnapOptions {
         width: 0.5,
         convex_factor: 0.08,
         stay: 0.5,
         curvature: false,
-        solver: MaxFlow::BoykovKolmogorov,
+        solver: MaxFlow::PushRelabel,
     };
 }
 
@@ -310,8 +314,8 @@ fn pieces(d: &Dual, labels: &[u32]) -> Vec<Piece> {
 ///    faces labelled `a` or `b` within `h` of the boundary, measured along
 ///    the dual graph (Dijkstra, centroid to centroid, from the faces on the
 ///    boundary).
-/// 2. The band is re-cut by a **minimum s–t cut** (Dinic's algorithm,
-///    `maxflow.rs`): each dual edge costs its mesh edge's length times
+/// 2. The band is re-cut by a **minimum s–t cut** ([`SnapOptions::solver`],
+///    push–relabel by default): each dual edge costs its mesh edge's length times
 ///    [`crease_cost`] of its dihedral angle; band faces next to an `a` face
 ///    outside the band are tied to the source by that edge's cost, next to a
 ///    `b` face to the sink; and each band face pays `stay · area / h` for
@@ -329,8 +333,10 @@ fn pieces(d: &Dual, labels: &[u32]) -> Vec<Piece> {
 /// Dijkstra ties by face id, arcs in insertion order.
 ///
 /// Cost: O(F log F) to build the dual graph, then per piece O(B log B) for
-/// the band of `B` faces plus the cut (Dinic, O(B² · edges) worst case, a
-/// few BFS phases in practice).
+/// the band of `B` faces plus the cut (push–relabel, O(B² √B) worst
+/// case, a few pushes per face in practice; on the PSB meshes' bands about
+/// 3× faster than Boykov–Kolmogorov or Dinic in total, up to 10× on the
+/// largest bands).
 ///
 /// # Panics
 /// If `labels.len()` differs from `mesh.face_count()`.
@@ -478,6 +484,7 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
         let side = match opts.solver {
             MaxFlow::BoykovKolmogorov => bk::min_cut(&net),
             MaxFlow::Dinic => net.min_cut(),
+            MaxFlow::PushRelabel => push_relabel::min_cut(&net),
         };
         for (x, &f) in band.iter().enumerate() {
             out[f as usize] = if side[x] { a } else { b };
