@@ -3,8 +3,8 @@
 //! Boykov–Kolmogorov (D73) and
 //! with the Dinic it replaced (D68), in one run, on the default analysis's
 //! face labels of the built-in detailed figure at about 20k vertices (a
-//! large PSB mesh) and, when the PSB data is present, on PSB mesh 349 (a
-//! Bearing whose bands are among the largest of the benchmark).
+//! large PSB mesh) and, when the PSB data is present, on PSB mesh 289 (an
+//! Armadillo of 50,418 faces, the slowest snap of the benchmark).
 //!
 //! `cargo bench --bench snap` (about a minute).
 
@@ -51,9 +51,9 @@ fn snap(c: &mut Criterion) {
     );
     match bfg_eval::data::locate_psb(None) {
         Ok(root) => {
-            let path = root.join("off").join("349.off");
-            let mesh = bfg_mesh::read::read_mesh(&path, &Default::default()).expect("PSB mesh 349");
-            case(c, "psb_349", &mesh);
+            let path = root.join("off").join("289.off");
+            let mesh = bfg_mesh::read::read_mesh(&path, &Default::default()).expect("PSB mesh 289");
+            case(c, "psb_289", &mesh);
         }
         Err(e) => eprintln!("snap bench: no PSB data ({e}); the figure only"),
     }
