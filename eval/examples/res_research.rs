@@ -27,7 +27,8 @@
 //! `SNAP=w[:stay[:c]],…` (`c`: `SnapOptions::curvature`) scores every configuration once per listed boundary
 //! snap ([`bfg_mesh::snap`], band half-width `w` in boundary radii, `0` or
 //! `off` = no snap; default `off`) applied to the face labels at every
-//! resolution. `DUMP=FILE` writes a per-mesh CSV of every row.
+//! resolution; `SNAPSELF=1` adds the column `self4`, the snap's own
+//! 4×-vs-original difference on the same labels (see [`self4`]). `DUMP=FILE` writes a per-mesh CSV of every row.
 //!
 //! The ¼-copy diagnosis (D80, docs/segmentation.md#where-the-quarter-copy-difference-comes-from):
 //! every row also has the floor columns `rt`, `slab`, `band`, `band4`,
@@ -383,6 +384,21 @@ fn labels(r: &Res, m: &SegmentMethod, snap: Option<&SnapOptions>) -> Vec<u32> {
     )
 }
 
+/// `SNAPSELF=1`: the snap's own resolution dependence, 1 − RI between the
+/// snapped original (`lo`) and the unsnapped original's labels carried to
+/// the 4× faces, snapped there and carried back (NaN without the env or a
+/// snap). Zero when the snap makes the same cut of the same labels at both
+/// resolutions, whatever the BFG does.
+fn self4(it: &Item, m: &SegmentMethod, snap: Option<&SnapOptions>, lo: &[u32]) -> f64 {
+    let (Some(o), true) = (snap, std::env::var("SNAPSELF").is_ok()) else {
+        return f64::NAN;
+    };
+    let raw = labels(&it.orig, m, None);
+    let lifted: Vec<u32> = it.parent.iter().map(|&f| raw[f as usize]).collect();
+    let fine = snap_boundaries(&it.fine.mesh, &lifted, o);
+    one_minus_rand_index(lo, &majority_to_parent(&fine, &it.parent, lo.len()))
+}
+
 /// `SNAP=w[:stay],…`: the snap settings to score (None = unsnapped).
 fn snaps() -> Vec<(String, Option<SnapOptions>)> {
     let v = std::env::var("SNAP").unwrap_or_else(|_| "off".into());
@@ -422,10 +438,11 @@ fn snaps() -> Vec<(String, Option<SnapOptions>)> {
 /// `band4` the 4× difference of those bands, `gband` the ¼ difference of
 /// five bands of geodesic (Dijkstra, Euclidean edge lengths) distance from
 /// the same point, `cv` the coefficient of variation of the original's edge
-/// lengths (0 for a perfectly uniform mesh).
-const NAMES: [&str; 24] = [
+/// lengths (0 for a perfectly uniform mesh), and `self4` the snap's own
+/// 4×-vs-original difference (`SNAPSELF`).
+const NAMES: [&str; 25] = [
     "CD", "HD", "Rm", "Rf", "RI", "GCE", "LCE", "RI4", "GCE4", "LCE4", "RIq", "GCEq", "LCEq",
-    "res4", "resq", "segs", "rt", "slab", "resx", "band", "sameq", "band4", "gband", "cv",
+    "res4", "resq", "segs", "rt", "slab", "resx", "band", "sameq", "band4", "gband", "cv", "self4",
 ];
 const W: usize = NAMES.len();
 type Row = [f64; W];
@@ -627,6 +644,7 @@ fn main() {
                     one_minus_rand_index(&band_o, &band_f),
                     one_minus_rand_index(&gband_o, &gband_q),
                     edge_cv(&it.orig),
+                    self4(it, &m, snap, &lo),
                 ]
             })
             .collect();

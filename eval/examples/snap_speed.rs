@@ -1,6 +1,9 @@
 //! Time of the boundary snap (`bfg_mesh::snap`) next to the analysis, on
 //! every PSB mesh at its original resolution (one thread, the default
-//! options): median and total of each, and the largest snap times.
+//! options) with each max-flow ([`MaxFlow`]: Boykov–Kolmogorov,
+//! push–relabel, Dinic; decisions D68, D73): median and total of each, the
+//! meshes where a solver's labels differ from the Dinic's, and the largest
+//! snap times.
 //!
 //! ```sh
 //! cargo run --release -p bfg-eval --example snap_speed
@@ -8,7 +11,13 @@
 use bfg_eval::psb::dataset::Dataset;
 use bfg_mesh::analyse::{analyse, AnalyseOptions, Domain};
 use bfg_mesh::read::{read_mesh, ReadOptions};
-use bfg_mesh::snap::{snap_boundaries, SnapOptions};
+use bfg_mesh::snap::{snap_boundaries, MaxFlow, SnapOptions};
+
+const SOLVERS: [(MaxFlow, &str); 3] = [
+    (MaxFlow::BoykovKolmogorov, "Boykov–Kolmogorov"),
+    (MaxFlow::PushRelabel, "push–relabel"),
+    (MaxFlow::Dinic, "Dinic"),
+];
 
 fn main() {
     let root = bfg_eval::data::locate_psb(None).expect("PSB data");
@@ -17,34 +26,54 @@ fn main() {
         snap: None,
         ..AnalyseOptions::default()
     };
-    let mut rows: Vec<(f64, f64, u32, usize)> = Vec::new();
+    // Per mesh: analysis seconds, each solver's seconds, id, faces.
+    let mut rows: Vec<(f64, [f64; 3], u32, usize)> = Vec::new();
+    let mut differ = [0usize; 3];
     for e in &data.meshes {
         let mesh = read_mesh(&data.mesh_path(e.id), &ReadOptions::default()).unwrap();
         let a = analyse(&mesh, &opts);
         let labels = a.face_labels(&mesh, Domain::Vertices);
-        let t = std::time::Instant::now();
-        let s = snap_boundaries(&mesh, &labels, &SnapOptions::default());
-        let snap = t.elapsed().as_secs_f64();
-        std::hint::black_box(s);
-        rows.push((a.seconds, snap, e.id, mesh.face_count()));
+        let mut secs = [0.0; 3];
+        let mut out = Vec::new();
+        for (k, &(solver, _)) in SOLVERS.iter().enumerate() {
+            let o = SnapOptions {
+                solver,
+                ..SnapOptions::default()
+            };
+            let t = std::time::Instant::now();
+            out.push(snap_boundaries(&mesh, &labels, &o));
+            secs[k] = t.elapsed().as_secs_f64();
+        }
+        for k in 0..3 {
+            differ[k] += usize::from(out[k] != out[2]);
+        }
+        rows.push((a.seconds, secs, e.id, mesh.face_count()));
     }
-    let med = |k: usize| {
-        let mut v: Vec<f64> = rows
-            .iter()
-            .map(|r| if k == 0 { r.0 } else { r.1 })
-            .collect();
+    let med = |v: &mut Vec<f64>| {
         v.sort_by(f64::total_cmp);
-        (v[v.len() / 2], v.iter().sum::<f64>())
+        (v[v.len() / 2] * 1e3, v.iter().sum::<f64>())
     };
-    let ((ma, sa), (ms, ss)) = (med(0), med(1));
+    let (ma, sa) = med(&mut rows.iter().map(|r| r.0).collect());
     println!(
-        "{} meshes: analysis median {:.1} ms (sum {sa:.1} s), snap median {:.1} ms (sum {ss:.1} s)",
-        rows.len(),
-        ma * 1e3,
-        ms * 1e3
+        "{} meshes: analysis median {ma:.1} ms (sum {sa:.1} s)",
+        rows.len()
     );
-    rows.sort_by(|x, y| y.1.total_cmp(&x.1));
+    for (k, (_, name)) in SOLVERS.iter().enumerate() {
+        let (m, s) = med(&mut rows.iter().map(|r| r.1[k]).collect());
+        println!(
+            "  snap with {name}: median {m:.1} ms (sum {s:.1} s); labels differ from the Dinic's on {} meshes",
+            differ[k]
+        );
+    }
+    rows.sort_by(|x, y| y.1[2].total_cmp(&x.1[2]));
     for r in rows.iter().take(5) {
-        println!("  mesh {} ({} faces): snap {:.0} ms", r.2, r.3, r.1 * 1e3);
+        println!(
+            "  mesh {} ({} faces): {:.0} / {:.0} / {:.0} ms",
+            r.2,
+            r.3,
+            r.1[0] * 1e3,
+            r.1[1] * 1e3,
+            r.1[2] * 1e3
+        );
     }
 }
