@@ -253,29 +253,20 @@ pub(crate) fn min_cut(net: &Network) -> Vec<bool> {
             );
         }
     }
-    // The smallest source side: the nodes that can still reach the drain.
-    let mut side = vec![false; n];
-    queue.clear();
-    for u in 0..n {
-        if up[u] > tol {
-            side[u] = true;
-            queue.push(u as u32);
-        }
-    }
-    let mut h = 0;
-    while h < queue.len() {
-        let w = queue[h] as usize;
-        h += 1;
-        for &a in &out[start[w] as usize..start[w + 1] as usize] {
-            let a = a as usize;
-            let v = head[a] as usize;
-            if !side[v] && cap[a ^ 1] > tol {
-                side[v] = true;
-                queue.push(v as u32);
-            }
-        }
-    }
-    side
+    // The smallest source side: the nodes that can still reach the drain,
+    // which is what a last global relabel finds (height below `dead`).
+    global(
+        &mut height,
+        &mut count,
+        &mut bucket,
+        &mut next,
+        &mut current,
+        &mut queue,
+        &cap,
+        &up,
+        &excess,
+    );
+    height.iter().map(|&x| x < dead).collect()
 }
 
 #[cfg(test)]
