@@ -550,5 +550,6 @@ fn compact(bfg: Bfg, st: &mut State) -> Bfg {
         absorbed,
         edges,
         unreached: p.unreached,
+        band_width: p.band_width,
     })
 }

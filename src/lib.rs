@@ -40,6 +40,7 @@ mod distill;
 mod graph;
 mod grouping;
 mod junction_regions;
+mod levels;
 mod persistence;
 mod rng;
 mod seeding;
@@ -53,6 +54,7 @@ pub use bfs::bfs_levels;
 pub use components::Components;
 pub use distill::{DistillRule, Distilled, RoundTrace};
 pub use graph::{Csr, Geometry, Graph, GraphError, NONE};
+pub use levels::LevelRule;
 pub use rng::SplitMix64;
 pub use seeding::{auto_bfg, topo_bfg, Analysis, CapRule, ComponentRun, SeedOptions, TipRule};
 pub use segment::{

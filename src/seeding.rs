@@ -9,6 +9,7 @@ use crate::bfg::{Bfg, FrontKind};
 use crate::components::Components;
 use crate::distill::{DistillRule, RoundTrace};
 use crate::graph::{Csr, Geometry, Graph};
+use crate::levels::{banded_levels, LevelRule};
 use crate::persistence::{dijkstra, maxima_persistence};
 use crate::rng::SplitMix64;
 
@@ -136,6 +137,9 @@ pub struct SeedOptions {
     /// How the final BFG is distilled ([`DistillRule::Sigma`], SPEC §3, by
     /// default). The primer, where a [`CapRule`] distils it, always uses σ.
     pub distill: DistillRule,
+    /// How the final BFG's levels are measured ([`LevelRule::Hops`], SPEC
+    /// §1, by default). The primer always counts hops.
+    pub levels: LevelRule,
 }
 
 impl SeedOptions {
@@ -154,6 +158,26 @@ impl SeedOptions {
         SeedOptions {
             caps: CapRule::Geodesic(0.2),
             ..SeedOptions::default()
+        }
+    }
+
+    /// [`SeedOptions::refined`] with the final BFG on geodesic levels,
+    /// [`LevelRule::Geodesic`]`(12)` (decision D89,
+    /// docs/segmentation.md#geodesic-levels): 12 bands across the
+    /// largest edge-length distance from the seeds, chosen on half A of the
+    /// Princeton benchmark's classes and reported on half B. An option, not
+    /// the default; pair it with
+    /// [`RefineOptions::geodesic_levels`](crate::RefineOptions::geodesic_levels).
+    ///
+    /// ```
+    /// use bfg::{LevelRule, SeedOptions};
+    /// assert_eq!(SeedOptions::geodesic_levels().levels, LevelRule::Geodesic(12.0));
+    /// assert_eq!(SeedOptions::refined().levels, LevelRule::Hops);
+    /// ```
+    pub fn geodesic_levels() -> SeedOptions {
+        SeedOptions {
+            levels: LevelRule::Geodesic(12.0),
+            ..SeedOptions::refined()
         }
     }
 }
@@ -385,7 +409,22 @@ fn run(
     final_seeds.sort_unstable();
     final_seeds.dedup();
 
-    let fin = build(g, &final_seeds, grouped.then_some(&comps)).into_distilled_with(opts.distill);
+    let group = grouped.then_some(&comps);
+    let fin = match (opts.levels, positions) {
+        (LevelRule::Geodesic(k), Some(p)) => {
+            let dist = dijkstra(g, &final_seeds, |u, v| distance(p(u), p(v)));
+            let far = dist
+                .iter()
+                .filter(|d| d.is_finite())
+                .fold(0.0f64, |a, &d| a.max(d));
+            let width = far / k;
+            let levels = banded_levels(g, &dist, width);
+            drop(dist);
+            build_on_levels(g, &final_seeds, &levels, width, group)
+        }
+        _ => build(g, &final_seeds, group),
+    }
+    .into_distilled_with(opts.distill);
     let components = (0..comps.count())
         .map(|c| ComponentRun {
             first_vertex: comps.vertices_of(c)[0],
@@ -476,6 +515,18 @@ fn build(g: &Csr, seeds: &[u32], comps: Option<&Components>) -> Bfg {
     let seeds: Vec<usize> = seeds.iter().map(|&s| s as usize).collect();
     let group = comps.map(|c| (&c.of[..], c.count() as u32));
     Bfg::build(g, &seeds, group).expect("seeds are in range and non-empty")
+}
+
+fn build_on_levels(
+    g: &Csr,
+    seeds: &[u32],
+    levels: &[u32],
+    width: f64,
+    comps: Option<&Components>,
+) -> Bfg {
+    let seeds: Vec<usize> = seeds.iter().map(|&s| s as usize).collect();
+    let group = comps.map(|c| (&c.of[..], c.count() as u32));
+    Bfg::build_on_levels(g, &seeds, levels, width, group).expect("seeds are in range and non-empty")
 }
 
 #[cfg(test)]

@@ -2,10 +2,13 @@
 
 use std::collections::BTreeSet;
 
-use bfg::{auto_bfg, topo_bfg, Bfg, Csr, SeedOptions, TipRule};
+use bfg::{auto_bfg, topo_bfg, Bfg, Csr, LevelRule, SeedOptions, TipRule};
 use proptest::prelude::*;
 
-use crate::reference::{adjacency, as_reference, reference_bfg, reference_distill};
+use crate::reference::{
+    adjacency, as_reference, reference_bfg, reference_distill, reference_fronts,
+    reference_geodesic_levels,
+};
 
 /// A random multigraph with self-loops and repeated edges, and a seed set.
 fn graph_and_seeds() -> impl Strategy<Value = (usize, Vec<(usize, usize)>, Vec<usize>)> {
@@ -241,6 +244,46 @@ proptest! {
             }
         }
         prop_assert_eq!(&r, &bfg::segment(&g, &b, &m));
+    }
+
+    /// Geodesic levels (D89): on a connected graph, AutoBFG's final BFG on
+    /// `LevelRule::Geodesic(k)` has the fronts, numbering, levels and edges
+    /// of the reference built on the levels' definition (Bellman–Ford
+    /// bands, least band plus hops) and σ-distilled by the reference (so
+    /// I1 and I2 hold on the levels, which the reference's fronts and
+    /// edges are by definition); every graph edge joins equal or
+    /// consecutive levels, the BFG is connected (I3), its loops are the
+    /// undistilled BFG's cycle rank (I5), and a band width is positive.
+    #[test]
+    fn geodesic_levels_match_the_reference(
+        (n, e, _s) in graph_and_seeds(),
+        k in prop_oneof![Just(1.0), Just(1e9), 0.3f64..30.0],
+    ) {
+        let mut e = e;
+        e.extend((1..n).map(|i| (i - 1, i)));
+        let g = Csr::from_edges(n, e.iter().copied()).unwrap();
+        let pos: Vec<[f64; 3]> = (0..n)
+            .map(|i| [((i * 7) % 5) as f64, ((i * 3) % 4) as f64 * 0.7, i as f64 * 0.25])
+            .collect();
+        let opts = SeedOptions {
+            levels: LevelRule::Geodesic(k),
+            ..SeedOptions::refined()
+        };
+        let a = auto_bfg(&g, &pos, &opts);
+        let adj = adjacency(n, &e);
+        let levels = reference_geodesic_levels(&adj, &pos, &a.final_seeds, k);
+        let raw = reference_fronts(&adj, &levels);
+        let (r, _) = reference_distill(&raw, &vec![0; raw.fronts.len()]);
+        prop_assert_eq!(&as_reference(&a.bfg), &r);
+        for (u, w) in g.edges() {
+            let (lu, lw) = (a.bfg.level(u).unwrap(), a.bfg.level(w).unwrap());
+            prop_assert!(lu.abs_diff(lw) <= 1);
+        }
+        prop_assert_eq!(a.bfg.component_count(), 1);
+        let rank = |b: &crate::reference::RefBfg| crate::invariants::cycle_rank(b.fronts.len(), &b.edges);
+        prop_assert_eq!(a.bfg.loops(), rank(&raw));
+        prop_assert_eq!(rank(&r), rank(&raw));
+        prop_assert!(a.bfg.band_width().is_none_or(|h| h > 0.0));
     }
 
     /// Distillation never reads positions: AutoBFG with two geometries that

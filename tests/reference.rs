@@ -49,6 +49,14 @@ pub fn reference_bfg(adj: &[BTreeSet<usize>], seeds: &[usize]) -> RefBfg {
         visited.extend(next.iter().copied());
         level = next;
     }
+    reference_fronts(adj, &levels)
+}
+
+/// The fronts and front edges of given level sets (`levels[i]` = the
+/// vertices at level `i`): components of each level's induced subgraph,
+/// numbered by level and then by smallest vertex; an edge between fronts
+/// of consecutive levels wherever a graph edge joins them.
+pub fn reference_fronts(adj: &[BTreeSet<usize>], levels: &[BTreeSet<usize>]) -> RefBfg {
     let mut fronts = Vec::new();
     let mut front_of: BTreeMap<usize, u32> = BTreeMap::new();
     for (i, l) in levels.iter().enumerate() {
@@ -89,6 +97,81 @@ pub fn reference_bfg(adj: &[BTreeSet<usize>], seeds: &[usize]) -> RefBfg {
         }
     }
     RefBfg { fronts, edges }
+}
+
+/// Geodesic levels (D89) by their definition: Bellman–Ford distances `d`
+/// from `seeds` over Euclidean edge lengths, bands `⌊d / h⌋` (at most `n`)
+/// of width `h = max d / k`, and the level of `v` the least
+/// `band(u) + hops(u, v)` over all vertices `u` (a BFS from each) — as
+/// level sets for [`reference_fronts`].
+pub fn reference_geodesic_levels(
+    adj: &[BTreeSet<usize>],
+    pos: &[[f64; 3]],
+    seeds: &[u32],
+    k: f64,
+) -> Vec<BTreeSet<usize>> {
+    let n = adj.len();
+    let len = |a: [f64; 3], b: [f64; 3]| {
+        ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+    };
+    let mut d = vec![f64::INFINITY; n];
+    for &s in seeds {
+        d[s as usize] = 0.0;
+    }
+    for _ in 0..n {
+        for u in 0..n {
+            for &w in &adj[u] {
+                let x = d[u] + len(pos[u], pos[w]);
+                if x < d[w] {
+                    d[w] = x;
+                }
+            }
+        }
+    }
+    let far = d
+        .iter()
+        .filter(|x| x.is_finite())
+        .fold(0.0f64, |a, &x| a.max(x));
+    let h = far / k;
+    let band = |x: f64| -> Option<usize> {
+        x.is_finite().then(|| {
+            if h > 0.0 && h.is_finite() {
+                ((x / h).floor() as usize).min(n)
+            } else {
+                0
+            }
+        })
+    };
+    let mut level: Vec<Option<usize>> = vec![None; n];
+    for u in 0..n {
+        let Some(b) = band(d[u]) else { continue };
+        // BFS from u.
+        let mut hops = vec![usize::MAX; n];
+        hops[u] = 0;
+        let mut queue = std::collections::VecDeque::from([u]);
+        while let Some(x) = queue.pop_front() {
+            for &y in &adj[x] {
+                if hops[y] == usize::MAX {
+                    hops[y] = hops[x] + 1;
+                    queue.push_back(y);
+                }
+            }
+        }
+        for v in 0..n {
+            if hops[v] != usize::MAX {
+                let l = b + hops[v];
+                level[v] = Some(level[v].map_or(l, |m| m.min(l)));
+            }
+        }
+    }
+    let top = level.iter().flatten().max().copied().map_or(0, |m| m + 1);
+    let mut sets = vec![BTreeSet::new(); top];
+    for (v, l) in level.iter().enumerate() {
+        if let Some(l) = l {
+            sets[*l].insert(v);
+        }
+    }
+    sets
 }
 
 /// Algorithm 2 on the reference BFG, literally: recompute everything from

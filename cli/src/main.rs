@@ -11,7 +11,7 @@ use std::process::ExitCode;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use anyhow::{bail, Context, Result};
-use bfg::{CapRule, NodePosition, SeedOptions, SegmentMethod, SkeletonOptions, TipRule};
+use bfg::{CapRule, LevelRule, NodePosition, SeedOptions, SegmentMethod, SkeletonOptions, TipRule};
 use bfg_mesh::analyse::{analyse, AnalyseOptions, Domain, Method};
 use bfg_mesh::dual::DualKind;
 use bfg_mesh::read::{read_mesh, ReadOptions};
@@ -175,6 +175,8 @@ enum FrontMeasureArg {
     Core,
     /// The length of the front's core edges, in mean edge lengths.
     Perimeter,
+    /// The area of the front's core (docs/segmentation.md#front-measure).
+    Area,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -222,6 +224,15 @@ struct AnalysisArgs {
     /// sigma with --literal or --absorb-junctions.
     #[arg(long, value_name = "RULE", value_parser = parse_cap_rule)]
     cap_rule: Option<CapRule>,
+    /// How the final BFG's levels are measured: hops (BFS levels, the
+    /// dissertation's and the default) or geodesic:K (K bands of the
+    /// edge-length distance from the seeds; docs/segmentation.md#geodesic-levels).
+    /// With geodesic levels the refinement measures fronts by area and
+    /// reads its windows in levels of girth (RefineOptions::geodesic_levels)
+    /// unless --front-measure says otherwise. An option: it measured
+    /// steadier across resolutions but below the default on the benchmark.
+    #[arg(long, value_name = "RULE", value_parser = parse_level_rule)]
+    levels: Option<LevelRule>,
     /// The dissertation's segmentation, literally: no re-cutting of the
     /// parts by front sizes (the default re-cuts them; it measured better).
     #[arg(long)]
@@ -239,10 +250,12 @@ struct AnalysisArgs {
     /// between two (default 1.4; docs/segmentation.md#chain-split).
     #[arg(long, value_name = "RATIO", conflicts_with_all = ["literal", "absorb_junctions"])]
     split_ratio: Option<f64>,
-    /// Refinement: what a front's size is, its core vertex count or its
-    /// perimeter read from vertex positions (docs/segmentation.md#front-measure).
-    #[arg(long, value_enum, default_value = "core", conflicts_with_all = ["literal", "absorb_junctions"])]
-    front_measure: FrontMeasureArg,
+    /// Refinement: what a front's size is, its core vertex count, its
+    /// perimeter or its area read from vertex positions
+    /// (docs/segmentation.md#front-measure). Default: core; area with
+    /// --levels geodesic:K.
+    #[arg(long, value_enum, conflicts_with_all = ["literal", "absorb_junctions"])]
+    front_measure: Option<FrontMeasureArg>,
     /// Refinement: cut a junction-free chain once at its strongest size
     /// change when no change reaches the split ratio but this one does
     /// (off by default; docs/segmentation.md#free-chain-fallback).
@@ -330,6 +343,10 @@ fn parse_cap_rule(s: &str) -> std::result::Result<CapRule, String> {
     s.parse()
 }
 
+fn parse_level_rule(s: &str) -> std::result::Result<LevelRule, String> {
+    s.parse()
+}
+
 impl AnalysisArgs {
     /// SPEC §4 for the literal segmentations, else the refined pipeline's.
     fn base_seeding(&self) -> SeedOptions {
@@ -359,6 +376,7 @@ impl AnalysisArgs {
                     TipsArg::Deepest => TipRule::Deepest,
                 },
                 caps: self.cap_rule.unwrap_or(self.base_seeding().caps),
+                levels: self.levels.unwrap_or_default(),
                 ..self.base_seeding()
             },
             segment: if self.absorb_junctions {
@@ -368,13 +386,17 @@ impl AnalysisArgs {
             } else {
                 let base = if self.counted_refine {
                     bfg::RefineOptions::counted()
+                } else if matches!(self.levels, Some(LevelRule::Geodesic(_))) {
+                    bfg::RefineOptions::geodesic_levels()
                 } else {
                     bfg::RefineOptions::default()
                 };
                 SegmentMethod::Refined(bfg::RefineOptions {
                     measure: match self.front_measure {
-                        FrontMeasureArg::Core => bfg::FrontMeasure::Core,
-                        FrontMeasureArg::Perimeter => bfg::FrontMeasure::Perimeter,
+                        None => base.measure,
+                        Some(FrontMeasureArg::Core) => bfg::FrontMeasure::Core,
+                        Some(FrontMeasureArg::Perimeter) => bfg::FrontMeasure::Perimeter,
+                        Some(FrontMeasureArg::Area) => bfg::FrontMeasure::Area,
                     },
                     free_split_ratio: self.free_split_ratio.unwrap_or(base.free_split_ratio),
                     split_ratio: self.split_ratio.unwrap_or(base.split_ratio),

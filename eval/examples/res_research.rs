@@ -13,7 +13,7 @@
 //! Keys: `depth` (WindowScale::Depth reference; absent = Fronts), `tip_jump`,
 //! `tip_min`, `behind`, `ahead`, `thick`, `split_ratio`, `split_window`,
 //! `split_min`, `min_fraction`, `free_split` (free_split_ratio), `perimeter`
-//! (1: FrontMeasure::Perimeter), `limb` (limb_share, D69; 0 = off), `limb_whole` (1: limb_whole). `literal` is the literal segmentation,
+//! (1: FrontMeasure::Perimeter), `area` (1: FrontMeasure::Area, D90), `limb` (limb_share, D69; 0 = off), `limb_whole` (1: limb_whole). `literal` is the literal segmentation,
 //! `counted` RefineOptions::counted(), `front_size` RefineOptions::front_size()
 //! (the default of D34), `default` RefineOptions::default(); inside a list,
 //! `default`, `counted` or `front_size` first sets the base the keys change
@@ -22,7 +22,8 @@
 //! segmentation differs most, with their literal part counts; `STRUCT` splits
 //! the 4×-vs-original difference by whether the literal structure (tip and
 //! junction counts) is the same at both resolutions; `TIPS` picks AutoBFG's
-//! tip rule; `CENTRE=1` seeds one vertex per primer cap (nearest the cap's
+//! tip rule, `LEVELS` the final BFG's levels (`bfg::LevelRule`: `hops`,
+//! `geodesic:K`, D89); `CENTRE=1` seeds one vertex per primer cap (nearest the cap's
 //! centroid) and `CENTRE=deepest` only the deepest cap's (experiments).
 //! `SNAP=w[:stay[:c]],…` (`c`: `SnapOptions::curvature`) scores every configuration once per listed boundary
 //! snap ([`bfg_mesh::snap`], band half-width `w` in boundary radii, `0` or
@@ -102,10 +103,13 @@ fn res(input: TriMesh) -> Res {
     let caps = std::env::var("SEEDRULE").map_or(Default::default(), |t| t.parse().unwrap());
     // Env FINALRULE picks the final BFG's distillation (bfg::DistillRule).
     let distill = std::env::var("FINALRULE").map_or(Default::default(), |t| t.parse().unwrap());
+    // Env LEVELS picks the final BFG's levels (bfg::LevelRule: hops, geodesic:K).
+    let levels = std::env::var("LEVELS").map_or(Default::default(), |t| t.parse().unwrap());
     let opts = SeedOptions {
         tips,
         caps,
         distill,
+        levels,
     };
     let a = auto_bfg(&graph, mesh.positions(), &opts);
     let mut bfg = a.bfg;
@@ -356,6 +360,13 @@ fn parse(spec: &str) -> SegmentMethod {
             "perimeter" => {
                 o.measure = if f > 0.0 {
                     bfg::FrontMeasure::Perimeter
+                } else {
+                    bfg::FrontMeasure::Core
+                }
+            }
+            "area" => {
+                o.measure = if f > 0.0 {
+                    bfg::FrontMeasure::Area
                 } else {
                     bfg::FrontMeasure::Core
                 }

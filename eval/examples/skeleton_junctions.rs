@@ -20,7 +20,8 @@
 //! distillation) instead of the BFG alone, and adds R±1 (junction regions),
 //! skeleton loops with loop bridges and Table 6.1's % inside, as
 //! `bfg psb-bench` measures them (about 4× slower). Env `LIMIT` = meshes
-//! per class. Without the data the example says so and exits.
+//! per class; `LEVELS` the final BFG's levels (`bfg::LevelRule`, D89).
+//! Without the data the example says so and exits.
 
 use bfg::{auto_bfg, Analysis, DistillRule, SeedOptions};
 use bfg_eval::inside::InsideTester;
@@ -77,6 +78,10 @@ fn main() {
         data.limit_per_class(n.parse().expect("LIMIT is a number"));
     }
     let classes = data.classes();
+    // Env LEVELS: the final BFG's levels (bfg::LevelRule; `hops` by default).
+    let levels: bfg::LevelRule = std::env::var("LEVELS").map_or(Default::default(), |t| {
+        t.parse().unwrap_or_else(|e| panic!("LEVELS: {e}"))
+    });
     let rows: Vec<Row> = data
         .meshes
         .par_iter()
@@ -92,6 +97,7 @@ fn main() {
             for &rule in &rules {
                 let opts = SeedOptions {
                     distill: rule,
+                    levels,
                     ..SeedOptions::refined()
                 };
                 let a = if let Some(tester) = &tester {

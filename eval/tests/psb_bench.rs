@@ -65,9 +65,9 @@ fn limit_one_on_three_classes() {
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines[0], "method,class,CD,HD,Rm,Rf,RI,GCE,LCE");
     // 20 literal AutoBFG + 3 refined + refine-split13 + refine-front-size
-    // + refine-counted + refine-sigma + refine-snap + 3×2 TopoBFG seeds
+    // + refine-counted + refine-sigma + refine-snap + refine-geodesic + 3×2 TopoBFG seeds
     // + 3 TopoBFG means + None, Every, Human, each with 3 classes and ALL.
-    assert_eq!(lines.len(), 1 + (20 + 3 + 5 + 6 + 3 + 3) * 4);
+    assert_eq!(lines.len(), 1 + (20 + 3 + 6 + 6 + 3 + 3) * 4);
     let rows = |m: &str| -> Vec<Vec<&str>> {
         lines
             .iter()
@@ -102,7 +102,7 @@ fn limit_one_on_three_classes() {
     assert_eq!(timing.lines().count(), 4);
     assert_eq!(
         fields(timing.lines().next().unwrap()).len(),
-        3 + 20 + 3 + 5 + 6
+        3 + 20 + 3 + 6 + 6
     );
     let loops = std::fs::read_to_string(out.join("loops.csv")).unwrap();
     assert_eq!(loops.lines().count(), 4);
@@ -143,7 +143,7 @@ fn resolution_on_one_mesh() {
         lines[0],
         "method,copy,CD,HD,Rm,Rf,RI,GCE,LCE,RI_vs_original"
     );
-    let variants = 20 + 3 + 5 + 3;
+    let variants = 20 + 3 + 6 + 3;
     assert_eq!(lines.len(), 1 + 3 * variants);
     // The original row of each variant equals its segmentation.csv ALL row.
     let seg = std::fs::read_to_string(out.join("segmentation.csv")).unwrap();

@@ -46,12 +46,44 @@ impl Bfg {
         }
     }
 
+    /// [`Bfg::build`] on the given levels instead of BFS levels
+    /// (`crate::levels::banded_levels`, D89): `levels[v]` is [`NONE`] for
+    /// unreached vertices, and every edge must join equal or consecutive
+    /// levels with every vertex above level 0 connected within its level to
+    /// one with a lower neighbour (what `banded_levels` guarantees). The
+    /// fronts are numbered as [`Bfg::build`] numbers them; `band_width` is
+    /// recorded ([`Bfg::band_width`]).
+    pub(crate) fn build_on_levels(
+        g: &Csr,
+        seeds: &[usize],
+        levels: &[u32],
+        band_width: f64,
+        group: Option<(&[u32], u32)>,
+    ) -> Result<Bfg, BfgError> {
+        debug_assert_eq!(levels.len(), g.vertex_count());
+        let mut b = Self::traverse(g, seeds, Some(levels), group)?;
+        b.set_band_width(band_width);
+        Ok(b)
+    }
+
     /// Builds the BFG with fronts numbered per group first: `group[v]` must
     /// be constant on each connected component, and groups are numbered in
     /// the order the fronts should come.
     pub(crate) fn build(
         g: &Csr,
         seeds: &[usize],
+        group: Option<(&[u32], u32)>,
+    ) -> Result<Bfg, BfgError> {
+        Self::traverse(g, seeds, None, group)
+    }
+
+    /// The traversal of [`Bfg::build`]; with `preset` levels the queue is
+    /// the reached vertices sorted by level (ties: ascending id) and no
+    /// level is assigned on the way.
+    fn traverse(
+        g: &Csr,
+        seeds: &[usize],
+        preset: Option<&[u32]>,
         group: Option<(&[u32], u32)>,
     ) -> Result<Bfg, BfgError> {
         let n = g.vertex_count();
@@ -80,6 +112,16 @@ impl Bfg {
             }
         }
         seed_list.sort_unstable();
+        if let Some(levels) = preset {
+            queue.clear();
+            let reached: Vec<u32> = (0..n as u32)
+                .filter(|&v| levels[v as usize] != NONE)
+                .collect();
+            queue = counting_sort_by(&reached, |v| levels[v as usize]);
+            for (s, &l) in st.iter_mut().zip(levels) {
+                s[0] = l;
+            }
+        }
 
         // The front of the first lower-level neighbour of each vertex, and the
         // further distinct ones (rare) as (front, vertex).
@@ -213,6 +255,7 @@ impl Bfg {
             absorbed: Vec::new(),
             edges,
             unreached,
+            band_width: 0,
         }))
     }
 }

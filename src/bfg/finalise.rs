@@ -78,6 +78,9 @@ impl Finaliser {
             let pairs = verts
                 .iter()
                 .map(|&u| (parent_front[u as usize], uf[u as usize][1]))
+                // On preset levels (`Bfg::build_on_levels`) a vertex may
+                // have no neighbour a level lower; BFS levels always do.
+                .filter(|&(a, _)| a != NONE)
                 .chain(extra.iter().map(|&(a, u)| (a, uf[u as usize][1])));
             if na * nb <= BITMAP_BITS {
                 for (a, b) in pairs {

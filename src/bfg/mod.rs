@@ -127,6 +127,8 @@ pub struct Bfg {
     adj_offsets: Vec<usize>,
     adj: Vec<u32>,
     unreached: Vec<u32>,
+    /// `f64` bits of the band width of geodesic levels; 0 for BFS levels.
+    band_width: u64,
 }
 
 impl Bfg {
@@ -150,6 +152,7 @@ impl Bfg {
             absorbed: Vec::new(),
             edges: Vec::new(),
             unreached: Vec::new(),
+            band_width: 0,
         })
     }
 
@@ -174,6 +177,7 @@ impl Bfg {
             adj_offsets: Vec::new(),
             adj: Vec::new(),
             unreached: p.unreached,
+            band_width: p.band_width,
         };
         bfg.rebuild_adjacency();
         bfg
@@ -404,7 +408,30 @@ impl Bfg {
             absorbed: self.absorbed,
             edges: self.edges,
             unreached: self.unreached,
+            band_width: self.band_width,
         }
+    }
+
+    /// The width of one level when the levels are bands of edge-length
+    /// distance ([`crate::LevelRule::Geodesic`], decision D89,
+    /// docs/segmentation.md#geodesic-levels); `None` for BFS levels, one
+    /// hop each. Distillation keeps it. O(1).
+    ///
+    /// ```
+    /// let g = bfg::Csr::from_edges(3, [(0, 1), (1, 2)]).unwrap();
+    /// assert_eq!(bfg::Bfg::new(&g, &[0]).unwrap().band_width(), None);
+    /// ```
+    pub fn band_width(&self) -> Option<f64> {
+        (self.band_width != 0).then(|| f64::from_bits(self.band_width))
+    }
+
+    /// Records a positive, finite band width (anything else: BFS levels).
+    pub(crate) fn set_band_width(&mut self, w: f64) {
+        self.band_width = if w > 0.0 && w.is_finite() {
+            w.to_bits()
+        } else {
+            0
+        };
     }
 
     /// Heap memory held, in bytes (capacities, not lengths). O(1).
@@ -454,6 +481,8 @@ pub(crate) struct BfgParts {
     pub edges: Vec<[u32; 2]>,
     /// Unreached graph vertices, ascending.
     pub unreached: Vec<u32>,
+    /// See [`Bfg::band_width`] (`f64` bits, 0 for BFS levels).
+    pub band_width: u64,
 }
 
 /// The fronts of a [`Bfg`] as a [`Graph`]: vertex `f` is front `f`, its

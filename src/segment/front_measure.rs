@@ -1,6 +1,7 @@
-//! How refinement measures the size of a front ([`FrontMeasure`], decision
-//! D42; docs/segmentation.md#front-measure): its number of core vertices, or
-//! the geometric length of its core (read from vertex positions).
+//! How refinement measures the size of a front ([`FrontMeasure`], decisions
+//! D42 and D90; docs/segmentation.md#front-measure): its number of core
+//! vertices, the geometric length of its core, or its area (both read from
+//! vertex positions).
 //!
 //! The literal distillation never reads positions; only this optional
 //! measure of the refinement does.
@@ -25,6 +26,18 @@ pub enum FrontMeasure {
     /// positions; without them (plain [`segment`](crate::segment)) it is
     /// [`FrontMeasure::Core`].
     Perimeter,
+    /// The *area* of the front's core (decision D90): each vertex stands
+    /// for `√3/12` times the summed squared lengths of its edges (a third
+    /// of its triangles on an equilateral mesh), so the measure counts
+    /// surface, not vertices. The size profile is the area in units of
+    /// the mean vertex area (≈ the core count on a uniform mesh); the
+    /// windows of [`WindowScale::FrontSize`](crate::WindowScale::FrontSize)
+    /// are read in units of a level's own square — `(√3/2) h²` for bands
+    /// of width `h` ([`Bfg::band_width`]), the mean vertex area for BFS
+    /// levels — so a chain's median front size is its girth in levels on
+    /// geodesic levels too. Without positions it is
+    /// [`FrontMeasure::Core`].
+    Area,
 }
 
 impl FrontMeasure {
@@ -33,6 +46,7 @@ impl FrontMeasure {
         match self {
             FrontMeasure::Core => "core",
             FrontMeasure::Perimeter => "perimeter",
+            FrontMeasure::Area => "area",
         }
     }
 }
@@ -43,8 +57,9 @@ impl std::str::FromStr for FrontMeasure {
         match s {
             "core" => Ok(FrontMeasure::Core),
             "perimeter" => Ok(FrontMeasure::Perimeter),
+            "area" => Ok(FrontMeasure::Area),
             _ => Err(format!(
-                "unknown front measure {s:?} (expected core or perimeter)"
+                "unknown front measure {s:?} (expected core, perimeter or area)"
             )),
         }
     }
@@ -62,6 +77,15 @@ pub(super) fn front_sizes<G: Graph + ?Sized>(
 ) -> Vec<usize> {
     let f = bfg.front_count();
     let counts = || (0..f).map(|x| bfg.core(x).len()).collect();
+    if let (FrontMeasure::Area, Some(p)) = (measure, geometry) {
+        return match front_areas(graph, bfg, p) {
+            Some((area, mean)) => area
+                .iter()
+                .map(|&a| ((a / mean).round() as usize).max(1))
+                .collect(),
+            None => counts(),
+        };
+    }
     let (FrontMeasure::Perimeter, Some(p)) = (measure, geometry) else {
         return counts();
     };
@@ -101,6 +125,59 @@ pub(super) fn front_sizes<G: Graph + ?Sized>(
         .iter()
         .map(|&l| ((l / unit).round() as usize).max(1))
         .collect()
+}
+
+/// Under [`FrontMeasure::Area`] with positions: every front's area in units
+/// of a level's square (see [`FrontMeasure::Area`]), the unit the windows
+/// are converted with; `None` otherwise (the windows use core counts).
+/// O(V + E).
+pub(super) fn window_sizes<G: Graph + ?Sized>(
+    graph: &G,
+    bfg: &Bfg,
+    geometry: Option<&dyn Geometry>,
+    measure: FrontMeasure,
+) -> Option<Vec<f64>> {
+    let (FrontMeasure::Area, Some(p)) = (measure, geometry) else {
+        return None;
+    };
+    let (area, mean) = front_areas(graph, bfg, p)?;
+    let unit = match bfg.band_width() {
+        Some(h) if (h * h).is_normal() => 3f64.sqrt() / 2.0 * h * h,
+        _ => mean,
+    };
+    Some(area.iter().map(|&a| a / unit).collect())
+}
+
+/// Per front, the summed vertex areas of its core (`√3/12 · Σ e²` over each
+/// vertex's edges of finite length), and the mean vertex area over all
+/// vertices; `None` when that mean is 0 or not finite.
+fn front_areas<G: Graph + ?Sized>(
+    graph: &G,
+    bfg: &Bfg,
+    p: &dyn Geometry,
+) -> Option<(Vec<f64>, f64)> {
+    let n = graph.vertex_count();
+    let k = 3f64.sqrt() / 12.0;
+    let vertex_area: Vec<f64> = (0..n)
+        .map(|v| {
+            let pv = p.position(v);
+            let sq: f64 = graph
+                .neighbors(v)
+                .map(|w| {
+                    let pw = p.position(w);
+                    (pv[0] - pw[0]).powi(2) + (pv[1] - pw[1]).powi(2) + (pv[2] - pw[2]).powi(2)
+                })
+                .filter(|d2| d2.is_finite())
+                .sum();
+            k * sq
+        })
+        .collect();
+    let total: f64 = vertex_area.iter().sum();
+    let area = (0..bfg.front_count())
+        .map(|x| bfg.core(x).iter().map(|&v| vertex_area[v as usize]).sum())
+        .collect();
+    let mean = total / n.max(1) as f64;
+    (mean > 0.0 && mean.is_finite()).then_some((area, mean))
 }
 
 #[cfg(test)]
@@ -166,9 +243,13 @@ mod tests {
 
     #[test]
     fn names_round_trip() {
-        for m in [FrontMeasure::Core, FrontMeasure::Perimeter] {
+        for m in [
+            FrontMeasure::Core,
+            FrontMeasure::Perimeter,
+            FrontMeasure::Area,
+        ] {
             assert_eq!(m.name().parse::<FrontMeasure>(), Ok(m));
         }
-        assert!("area".parse::<FrontMeasure>().is_err());
+        assert!("volume".parse::<FrontMeasure>().is_err());
     }
 }

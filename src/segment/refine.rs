@@ -128,6 +128,14 @@ pub(super) fn median(v: &[usize], scratch: &mut Vec<usize>) -> f64 {
     scratch[scratch.len() / 2].max(1) as f64
 }
 
+/// The median of non-empty `v` (the upper one of an even count), at least
+/// a tenth of a level (a chain of vanishing girth keeps windows of one).
+fn median_f64(v: impl Iterator<Item = f64>) -> f64 {
+    let mut s: Vec<f64> = v.collect();
+    s.sort_unstable_by(f64::total_cmp);
+    s.get(s.len() / 2).copied().unwrap_or(1.0).max(0.1)
+}
+
 /// The first tip-cut position of a size profile (cap first), if any.
 fn tip_cut(s: &[usize], o: &RefineOptions, scratch: &mut Vec<usize>) -> Option<usize> {
     let n = s.len();
@@ -297,13 +305,20 @@ pub(super) fn refine<G: Graph + ?Sized>(
     let mut scratch = Vec::new();
     let base = *opts;
     let measured = super::front_measure::front_sizes(graph, bfg, geometry, opts.measure);
+    let girth = super::front_measure::window_sizes(graph, bfg, geometry, opts.measure);
     for (ci, c) in chains.iter().enumerate() {
-        let counts: Vec<usize> = c
-            .fronts
-            .iter()
-            .map(|&x| bfg.core(x as usize).len())
-            .collect();
-        let opts = &base.for_chain(median(&counts, &mut scratch));
+        let m = match &girth {
+            Some(g) => median_f64(c.fronts.iter().map(|&x| g[x as usize])),
+            None => {
+                let counts: Vec<usize> = c
+                    .fronts
+                    .iter()
+                    .map(|&x| bfg.core(x as usize).len())
+                    .collect();
+                median(&counts, &mut scratch)
+            }
+        };
+        let opts = &base.for_chain(m);
         let mut sizes: Vec<usize> = c.fronts.iter().map(|&x| measured[x as usize]).collect();
         let mut fronts: &[u32] = &c.fronts;
         let mut anchor = c.ends[1] as usize;

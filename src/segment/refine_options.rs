@@ -172,6 +172,29 @@ impl RefineOptions {
         }
     }
 
+    /// The refinement measured on geodesic levels (decision D90,
+    /// docs/segmentation.md#geodesic-levels; with
+    /// [`SeedOptions::geodesic_levels`](crate::SeedOptions::geodesic_levels)):
+    /// [`RefineOptions::limb_units`] with the [`FrontMeasure::Area`]
+    /// measure, windows in units of 7 levels of girth
+    /// ([`WindowScale::FrontSize`]`(7)`) and `tip_jump` 2.0, chosen on half
+    /// A of the Princeton benchmark's classes together with the 12 bands
+    /// and reported on half B. An option, not the default.
+    ///
+    /// ```
+    /// use bfg::{FrontMeasure, RefineOptions};
+    /// let o = RefineOptions::geodesic_levels();
+    /// assert_eq!((o.measure, o.tip_jump), (FrontMeasure::Area, 2.0));
+    /// ```
+    pub fn geodesic_levels() -> RefineOptions {
+        RefineOptions {
+            tip_jump: 2.0,
+            scale: WindowScale::FrontSize(7.0),
+            measure: FrontMeasure::Area,
+            ..RefineOptions::limb_units()
+        }
+    }
+
     /// The refinement of decision D13 as it was tuned (on the whole
     /// benchmark): every window counted in fronts
     /// ([`WindowScale::Fronts`]). Kept so that comparisons with it stay

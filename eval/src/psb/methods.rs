@@ -126,13 +126,16 @@ pub fn topo_groups() -> [TopoGroup; 3] {
 /// - `auto-primal-refine-snap`: the default with boundary snapping of its
 ///   face labels (`bfg_mesh::snap`, decision D67, measured and not the
 ///   default), for comparison;
+/// - `auto-primal-refine-geodesic`: the default on geodesic levels
+///   ([`SeedOptions::geodesic_levels`], [`RefineOptions::geodesic_levels`],
+///   decisions D89–D90, measured and not the default), for comparison;
 /// - the [`topo_groups`] with seeds `0..topo_seeds`.
 ///
 /// Skeleton options are the defaults throughout.
 ///
 /// ```
 /// let v = bfg_eval::psb::methods::variants(6);
-/// assert_eq!(v.len(), 20 + 3 + 5 + 18);
+/// assert_eq!(v.len(), 20 + 3 + 6 + 18);
 /// assert_eq!(v[0].name, "auto-primal");
 /// assert!(v.iter().any(|x| x.name == "topo-fan-s5"));
 /// assert!(v.iter().any(|x| x.name == "auto-vertex-refine"));
@@ -218,6 +221,14 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
         },
     });
     out.push(Variant {
+        name: "auto-primal-refine-geodesic".into(),
+        options: AnalyseOptions {
+            seeding: SeedOptions::geodesic_levels(),
+            segment: SegmentMethod::Refined(RefineOptions::geodesic_levels()),
+            ..AnalyseOptions::default()
+        },
+    });
+    out.push(Variant {
         name: "auto-primal-refine-sigma".into(),
         options: AnalyseOptions {
             seeding: SeedOptions::default(),
@@ -253,7 +264,7 @@ mod tests {
         let mut names: Vec<&str> = v.iter().map(|x| x.name.as_str()).collect();
         names.sort();
         names.dedup();
-        assert_eq!(names.len(), 46);
+        assert_eq!(names.len(), 47);
         let plain = v.iter().find(|x| x.name == "auto-primal").unwrap();
         assert_eq!(plain.options.segment, SegmentMethod::Literal);
         // The literal variants keep SPEC §4's seeding (D62).
