@@ -231,7 +231,10 @@ pub struct Analysis {
 /// on near-ties). A graph without vertices gives an empty BFG.
 ///
 /// Cost: two BFG traversals, O(V + E); a third traversal (component
-/// labelling) only when the graph is not connected.
+/// labelling) only when the graph is not connected. [`CapRule::Geodesic`]
+/// replaces the primer BFG by a Dijkstra from the primer seed (O(E log V)),
+/// and [`LevelRule::Geodesic`] adds one from the final seeds before the
+/// final BFG.
 ///
 /// ```
 /// use bfg::{auto_bfg, Csr, SeedOptions};
@@ -319,6 +322,14 @@ fn nearest_to_mean<P: Geometry + ?Sized>(vs: &[u32], geometry: &P) -> u32 {
 
 type Positions<'a> = Option<&'a dyn Fn(usize) -> [f64; 3]>;
 
+/// What the first traversal left for the cap rule: the primer BFG, or for
+/// [`CapRule::Geodesic`]`(τ)` the Dijkstra distances from the primer seeds
+/// and `τ`.
+enum Primer {
+    Bfg(Bfg),
+    Distances(Vec<f64>, f64),
+}
+
 fn run(
     g: &Csr,
     opts: &SeedOptions,
@@ -335,19 +346,40 @@ fn run(
             trace: Vec::new(),
         };
     }
-    // Assume the graph is connected: then one primer traversal tells, and a
-    // connected graph pays no component labelling.
+    // Assume the graph is connected: then one primer traversal (or, for the
+    // geodesic rule, the Dijkstra it needs anyway) tells, and a connected
+    // graph pays no component labelling.
     let single = Components::single(n);
     let seeds = primer_seeds(&single);
-    let primer = build(g, &seeds, None);
-    let (comps, seeds, primer) = if primer.unreached().is_empty() {
-        (single, seeds, primer)
-    } else {
-        drop(primer);
-        let comps = Components::new(g);
-        let seeds = primer_seeds(&comps);
-        let primer = build(g, &seeds, Some(&comps));
-        (comps, seeds, primer)
+    let length = |u: usize, v: usize| positions.map_or(1.0, |p| distance(p(u), p(v)));
+    let (comps, seeds, primer) = match opts.caps {
+        CapRule::Geodesic(tau) => {
+            // No primer BFG: the distances alone say whether the graph is
+            // connected (an infinite edge length can hide that; then the
+            // component labelling below finds one component all the same).
+            let dist = dijkstra(g, &seeds, length);
+            if dist.iter().all(|d| d.is_finite()) {
+                (single, seeds, Primer::Distances(dist, tau))
+            } else {
+                drop(dist);
+                let comps = Components::new(g);
+                let seeds = primer_seeds(&comps);
+                let dist = dijkstra(g, &seeds, length);
+                (comps, seeds, Primer::Distances(dist, tau))
+            }
+        }
+        _ => {
+            let primer = build(g, &seeds, None);
+            if primer.unreached().is_empty() {
+                (single, seeds, Primer::Bfg(primer))
+            } else {
+                drop(primer);
+                let comps = Components::new(g);
+                let seeds = primer_seeds(&comps);
+                let primer = build(g, &seeds, Some(&comps));
+                (comps, seeds, Primer::Bfg(primer))
+            }
+        }
     };
     let grouped = comps.count() > 1;
 
@@ -355,13 +387,8 @@ fn run(
     let mut tips: Vec<u32> = Vec::new();
     let mut tip_count = vec![0usize; comps.count()];
     let mut primer_rounds = vec![0u32; comps.count()];
-    match opts.caps {
-        CapRule::Geodesic(tau) => {
-            drop(primer);
-            let dist = match positions {
-                Some(p) => dijkstra(g, &seeds, |u, v| distance(p(u), p(v))),
-                None => dijkstra(g, &seeds, |_, _| 1.0),
-            };
+    match primer {
+        Primer::Distances(dist, tau) => {
             let mut far = vec![0.0f64; comps.count()];
             for (v, &d) in dist.iter().enumerate() {
                 let c = comps.of[v] as usize;
@@ -377,7 +404,8 @@ fn run(
                 }
             }
         }
-        rule => {
+        Primer::Bfg(primer) => {
+            let rule = opts.caps;
             let primer = match rule {
                 CapRule::Persistence(_) => primer,
                 _ => {

@@ -1,6 +1,6 @@
 //! Research harness for resolution-independent refinement (issue 13): runs
 //! AutoBFG once per PSB mesh on the original, its midpoint subdivision and
-//! a ¼-faces simplification (env `COARSE`: `uniform`, the default, or
+//! a ¼-faces simplification (env `QDIV=k` for 1/k of the faces; env `COARSE`: `uniform`, the default, or
 //! `meshopt`; [`bfg_mesh::resample::coarsen`]), caches the graphs and BFGs, then scores each
 //! segmentation configuration given on the command line with the
 //! benchmark's seven metrics (`bfg_eval::metrics`, the per-class-mean rule)
@@ -506,7 +506,9 @@ fn main() {
         Ok("uniform") | Err(_) => Simplifier::Uniform,
         Ok(other) => panic!("COARSE={other}: expected uniform or meshopt"),
     };
-    eprintln!("¼ copy by {}", coarse.name());
+    // Env QDIV: the coarse copy has 1/QDIV of the faces (default 4).
+    let qdiv: usize = std::env::var("QDIV").map_or(4, |q| q.parse().unwrap());
+    eprintln!("1/{qdiv} copy by {}", coarse.name());
     let t = std::time::Instant::now();
     let items: Vec<Item> = data
         .meshes
@@ -515,7 +517,7 @@ fn main() {
             let mesh = read_mesh(&data.mesh_path(e.id), &ReadOptions::default()).unwrap();
             let humans = data.read_humans(e.id, mesh.face_count()).unwrap();
             let sub = subdivide_midpoint(&mesh).unwrap();
-            let simp = coarsen(&mesh, mesh.face_count() / 4, coarse);
+            let simp = coarsen(&mesh, mesh.face_count() / qdiv, coarse);
             let near = nearest_faces(&simp, &mesh);
             let back = nearest_faces(&mesh, &simp);
             let orig = res(mesh);
