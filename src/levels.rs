@@ -4,8 +4,9 @@
 //!
 //! A BFS level counts edges, so the same surface meshed coarser or finer —
 //! or just triangulated differently — has other level sets. Bands of the
-//! edge-length distance `d` are a property of the surface (up to the
-//! polyline's detour), but two neighbours may lie more than one band apart
+//! distance `d` along the surface (a Dijkstra over edges and two-hop
+//! chords, `persistence::dijkstra_two_ring`) are a property of the surface
+//! up to the path's detour, but two neighbours may lie more than one band apart
 //! where an edge is longer than the band. The levels used are therefore
 //! the largest function below `⌊d / h⌋` that changes by at most one along
 //! every edge,
@@ -34,8 +35,10 @@ pub enum LevelRule {
     /// BFS levels, one hop each (SPEC §1; the default).
     #[default]
     Hops,
-    /// Bands of the edge-length distance from the final seeds (a
-    /// multi-source Dijkstra on Euclidean edge lengths): `k` bands across
+    /// Bands of the distance from the final seeds (a multi-source Dijkstra
+    /// on Euclidean edge lengths and the chords to each vertex's second
+    /// ring of neighbours, which the seeding's Dijkstra then uses too):
+    /// `k` bands across
     /// the largest distance of the graph, so a band's width is a share of
     /// the shape, not of its edges; where an edge is longer than a band the
     /// levels count hops instead (see the module `levels.rs`). `k ≤ 0` or

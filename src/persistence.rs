@@ -93,6 +93,31 @@ pub(crate) fn maxima_persistence(
 /// leaves the edge unused (a vertex reached only through such edges keeps
 /// `+∞`, and the persistence sweep then sees it as the farthest).
 pub(crate) fn dijkstra(g: &Csr, sources: &[u32], length: impl Fn(usize, usize) -> f64) -> Vec<f64> {
+    dijkstra_on(g, sources, length, false)
+}
+
+/// [`dijkstra`] that also relaxes, from every vertex `u`, the chord to each
+/// neighbour of a neighbour (`length(u, w)` for `w` two hops away): the
+/// distance along the graph with a second ring of directions, closer to
+/// the surface's geodesic distance than the edge path (whose detour
+/// depends on how the surface is triangulated) and never longer. A chord
+/// can cut across a fold two edges wide (it is shorter than the surface
+/// path there). Used by geodesic levels (decision D89,
+/// docs/segmentation.md#geodesic-levels). Cost: O(Σ deg² log V).
+pub(crate) fn dijkstra_two_ring(
+    g: &Csr,
+    sources: &[u32],
+    length: impl Fn(usize, usize) -> f64,
+) -> Vec<f64> {
+    dijkstra_on(g, sources, length, true)
+}
+
+fn dijkstra_on(
+    g: &Csr,
+    sources: &[u32],
+    length: impl Fn(usize, usize) -> f64,
+    two_ring: bool,
+) -> Vec<f64> {
     let n = g.vertex_count();
     let mut dist = vec![f64::INFINITY; n];
     // Non-negative finite f64s order like their bit patterns.
@@ -107,7 +132,7 @@ pub(crate) fn dijkstra(g: &Csr, sources: &[u32], length: impl Fn(usize, usize) -
         if d > dist[u] {
             continue;
         }
-        for &v in g.neighbors_slice(u) {
+        let mut relax = |v: u32| {
             let l = length(u, v as usize);
             // NaN and negative lengths count as 0; +∞ (coordinates so
             // large their squared difference overflows) keeps v unreached
@@ -117,6 +142,16 @@ pub(crate) fn dijkstra(g: &Csr, sources: &[u32], length: impl Fn(usize, usize) -
             if nd < dist[v as usize] {
                 dist[v as usize] = nd;
                 heap.push(Reverse((nd.to_bits(), v)));
+            }
+        };
+        for &v in g.neighbors_slice(u) {
+            relax(v);
+            if two_ring {
+                for &w in g.neighbors_slice(v as usize) {
+                    if w as usize != u {
+                        relax(w);
+                    }
+                }
             }
         }
     }
@@ -172,5 +207,27 @@ mod tests {
             _ => 5.0,
         });
         assert_eq!(d, vec![0.0, 1.0, 2.0]);
+    }
+
+    #[test]
+    fn two_ring_takes_the_chord() {
+        // A path 0-1-2 bent at a right angle: unit edges, chord √2.
+        let g = Csr::from_edges(3, [(0, 1), (1, 2)]).unwrap();
+        let p = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0f64]];
+        let len = |u: usize, v: usize| -> f64 {
+            (0..3)
+                .map(|k| (p[u][k] - p[v][k]).powi(2))
+                .sum::<f64>()
+                .sqrt()
+        };
+        assert_eq!(dijkstra(&g, &[0], len), vec![0.0, 1.0, 2.0]);
+        assert_eq!(
+            dijkstra_two_ring(&g, &[0], len),
+            vec![0.0, 1.0, 2f64.sqrt()]
+        );
+        // Nothing beyond two hops: a path of four unit edges in a line.
+        let g = Csr::from_edges(4, [(0, 1), (1, 2), (2, 3)]).unwrap();
+        let unit = |u: usize, v: usize| (u as f64 - v as f64).abs();
+        assert_eq!(dijkstra_two_ring(&g, &[0], unit), vec![0.0, 1.0, 2.0, 3.0]);
     }
 }

@@ -10,7 +10,7 @@ use crate::components::Components;
 use crate::distill::{DistillRule, RoundTrace};
 use crate::graph::{Csr, Geometry, Graph};
 use crate::levels::{banded_levels, LevelRule};
-use crate::persistence::{dijkstra, maxima_persistence};
+use crate::persistence::{dijkstra, dijkstra_two_ring, maxima_persistence};
 use crate::rng::SplitMix64;
 
 /// Which vertices of each primer cap seed the final BFG (docs/algorithms.md#tip-rules).
@@ -162,8 +162,8 @@ impl SeedOptions {
     }
 
     /// [`SeedOptions::refined`] with the final BFG on geodesic levels,
-    /// [`LevelRule::Geodesic`]`(12)` (decision D89,
-    /// docs/segmentation.md#geodesic-levels): 12 bands across the
+    /// [`LevelRule::Geodesic`]`(10)` (decision D89,
+    /// docs/segmentation.md#geodesic-levels): 10 bands across the
     /// largest edge-length distance from the seeds, chosen on half A of the
     /// Princeton benchmark's classes and reported on half B. An option, not
     /// the default; pair it with
@@ -171,12 +171,12 @@ impl SeedOptions {
     ///
     /// ```
     /// use bfg::{LevelRule, SeedOptions};
-    /// assert_eq!(SeedOptions::geodesic_levels().levels, LevelRule::Geodesic(12.0));
+    /// assert_eq!(SeedOptions::geodesic_levels().levels, LevelRule::Geodesic(10.0));
     /// assert_eq!(SeedOptions::refined().levels, LevelRule::Hops);
     /// ```
     pub fn geodesic_levels() -> SeedOptions {
         SeedOptions {
-            levels: LevelRule::Geodesic(12.0),
+            levels: LevelRule::Geodesic(10.0),
             ..SeedOptions::refined()
         }
     }
@@ -351,20 +351,37 @@ fn run(
     // graph pays no component labelling.
     let single = Components::single(n);
     let seeds = primer_seeds(&single);
-    let length = |u: usize, v: usize| positions.map_or(1.0, |p| distance(p(u), p(v)));
+    // The positions, copied once where a Dijkstra will read them (one
+    // indexed load per relaxation instead of a dynamic call).
+    let needs_distances =
+        matches!(opts.caps, CapRule::Geodesic(_)) || matches!(opts.levels, LevelRule::Geodesic(_));
+    let points: Option<Vec<[f64; 3]>> = positions
+        .filter(|_| needs_distances)
+        .map(|p| (0..n).map(p).collect());
+    let length = |u: usize, v: usize| points.as_ref().map_or(1.0, |q| distance(q[u], q[v]));
+    // Geodesic levels read distances with the two-ring chords (D89), the
+    // seeding's included; the default (BFS levels) uses the edge path.
+    let two_ring = matches!(opts.levels, LevelRule::Geodesic(_)) && points.is_some();
+    let distances = |seeds: &[u32]| {
+        if two_ring {
+            dijkstra_two_ring(g, seeds, length)
+        } else {
+            dijkstra(g, seeds, length)
+        }
+    };
     let (comps, seeds, primer) = match opts.caps {
         CapRule::Geodesic(tau) => {
             // No primer BFG: the distances alone say whether the graph is
             // connected (an infinite edge length can hide that; then the
             // component labelling below finds one component all the same).
-            let dist = dijkstra(g, &seeds, length);
+            let dist = distances(&seeds);
             if dist.iter().all(|d| d.is_finite()) {
                 (single, seeds, Primer::Distances(dist, tau))
             } else {
                 drop(dist);
                 let comps = Components::new(g);
                 let seeds = primer_seeds(&comps);
-                let dist = dijkstra(g, &seeds, length);
+                let dist = distances(&seeds);
                 (comps, seeds, Primer::Distances(dist, tau))
             }
         }
@@ -439,8 +456,8 @@ fn run(
 
     let group = grouped.then_some(&comps);
     let fin = match (opts.levels, positions) {
-        (LevelRule::Geodesic(k), Some(p)) => {
-            let dist = dijkstra(g, &final_seeds, |u, v| distance(p(u), p(v)));
+        (LevelRule::Geodesic(k), Some(_)) => {
+            let dist = distances(&final_seeds);
             let far = dist
                 .iter()
                 .filter(|d| d.is_finite())

@@ -100,7 +100,7 @@ pub fn reference_fronts(adj: &[BTreeSet<usize>], levels: &[BTreeSet<usize>]) -> 
 }
 
 /// Geodesic levels (D89) by their definition: Bellman–Ford distances `d`
-/// from `seeds` over Euclidean edge lengths, bands `⌊d / h⌋` (at most `n`)
+/// from `seeds` over Euclidean edge lengths and two-hop chords, bands `⌊d / h⌋` (at most `n`)
 /// of width `h = max d / k`, and the level of `v` the least
 /// `band(u) + hops(u, v)` over all vertices `u` (a BFS from each) — as
 /// level sets for [`reference_fronts`].
@@ -118,12 +118,16 @@ pub fn reference_geodesic_levels(
     for &s in seeds {
         d[s as usize] = 0.0;
     }
+    // Edges and the chords to every neighbour of a neighbour (D89).
     for _ in 0..n {
         for u in 0..n {
             for &w in &adj[u] {
-                let x = d[u] + len(pos[u], pos[w]);
-                if x < d[w] {
-                    d[w] = x;
+                let two: Vec<usize> = adj[w].iter().copied().filter(|&x| x != u).collect();
+                for x in std::iter::once(w).chain(two) {
+                    let y = d[u] + len(pos[u], pos[x]);
+                    if y < d[x] {
+                        d[x] = y;
+                    }
                 }
             }
         }

@@ -178,7 +178,7 @@ impl RefineOptions {
     /// [`RefineOptions::limb_units`] with the [`FrontMeasure::Area`]
     /// measure, windows in units of 7 levels of girth
     /// ([`WindowScale::FrontSize`]`(7)`) and `tip_jump` 2.0, chosen on half
-    /// A of the Princeton benchmark's classes together with the 12 bands
+    /// A of the Princeton benchmark's classes together with the 10 bands
     /// and reported on half B. An option, not the default.
     ///
     /// ```
