@@ -1,6 +1,5 @@
 //! Boundary snapping (`bfg_mesh::snap`, docs/segmentation.md#boundary-snapping):
-//! the same snap with the push–relabel max-flow (the default, D73), the
-//! Boykov–Kolmogorov (D73) and
+//! the same snap with the push–relabel max-flow (the default, D73) and
 //! with the Dinic it replaced (D68), in one run, on the default analysis's
 //! face labels of the built-in detailed figure at about 20k vertices (a
 //! large PSB mesh) and, when the PSB data is present, on PSB mesh 289 (an
@@ -29,7 +28,6 @@ fn case(c: &mut Criterion, name: &str, mesh: &TriMesh) {
         .measurement_time(Duration::from_secs(3));
     for (solver, id) in [
         (MaxFlow::PushRelabel, "push_relabel"),
-        (MaxFlow::BoykovKolmogorov, "boykov_kolmogorov"),
         (MaxFlow::Dinic, "dinic"),
     ] {
         let o = SnapOptions {

@@ -1,9 +1,9 @@
 //! Time of the boundary snap (`bfg_mesh::snap`) next to the analysis, on
 //! every PSB mesh at its original resolution (one thread, the default
-//! options) with each max-flow ([`MaxFlow`]: Boykov–Kolmogorov,
-//! push–relabel, Dinic; decisions D68, D73): median and total of each, the
-//! meshes where a solver's labels differ from the Dinic's, and the largest
-//! snap times.
+//! options) with each max-flow ([`MaxFlow`]: push–relabel, Dinic;
+//! decisions D68, D73): median and total of each, the meshes where
+//! push–relabel's labels differ from the Dinic's, and the largest snap
+//! times.
 //!
 //! ```sh
 //! cargo run --release -p bfg-eval --example snap_speed
@@ -13,11 +13,12 @@ use bfg_mesh::analyse::{analyse, AnalyseOptions, Domain};
 use bfg_mesh::read::{read_mesh, ReadOptions};
 use bfg_mesh::snap::{snap_boundaries, MaxFlow, SnapOptions};
 
-const SOLVERS: [(MaxFlow, &str); 3] = [
-    (MaxFlow::BoykovKolmogorov, "Boykov–Kolmogorov"),
+/// The solvers timed; the last is the Dinic, the reference.
+const SOLVERS: [(MaxFlow, &str); 2] = [
     (MaxFlow::PushRelabel, "push–relabel"),
     (MaxFlow::Dinic, "Dinic"),
 ];
+const DINIC: usize = SOLVERS.len() - 1;
 
 fn main() {
     let root = bfg_eval::data::locate_psb(None).expect("PSB data");
@@ -27,13 +28,13 @@ fn main() {
         ..AnalyseOptions::default()
     };
     // Per mesh: analysis seconds, each solver's seconds, id, faces.
-    let mut rows: Vec<(f64, [f64; 3], u32, usize)> = Vec::new();
-    let mut differ = [0usize; 3];
+    let mut rows: Vec<(f64, [f64; SOLVERS.len()], u32, usize)> = Vec::new();
+    let mut differ = [0usize; SOLVERS.len()];
     for e in &data.meshes {
         let mesh = read_mesh(&data.mesh_path(e.id), &ReadOptions::default()).unwrap();
         let a = analyse(&mesh, &opts);
         let labels = a.face_labels(&mesh, Domain::Vertices);
-        let mut secs = [0.0; 3];
+        let mut secs = [0.0; SOLVERS.len()];
         let mut out = Vec::new();
         for (k, &(solver, _)) in SOLVERS.iter().enumerate() {
             let o = SnapOptions {
@@ -44,8 +45,8 @@ fn main() {
             out.push(snap_boundaries(&mesh, &labels, &o));
             secs[k] = t.elapsed().as_secs_f64();
         }
-        for k in 0..3 {
-            differ[k] += usize::from(out[k] != out[2]);
+        for (d, o) in differ.iter_mut().zip(&out) {
+            *d += usize::from(*o != out[DINIC]);
         }
         rows.push((a.seconds, secs, e.id, mesh.face_count()));
     }
@@ -60,20 +61,19 @@ fn main() {
     );
     for (k, (_, name)) in SOLVERS.iter().enumerate() {
         let (m, s) = med(&mut rows.iter().map(|r| r.1[k]).collect());
-        println!(
-            "  snap with {name}: median {m:.1} ms (sum {s:.1} s); labels differ from the Dinic's on {} meshes",
-            differ[k]
-        );
+        if k == DINIC {
+            println!("  snap with {name}: median {m:.1} ms (sum {s:.1} s)");
+        } else {
+            println!(
+                "  snap with {name}: median {m:.1} ms (sum {s:.1} s); labels differ from the Dinic's on {} meshes",
+                differ[k]
+            );
+        }
     }
-    rows.sort_by(|x, y| y.1[2].total_cmp(&x.1[2]));
+    // The meshes the Dinic took longest on, each solver's time.
+    rows.sort_by(|x, y| y.1[DINIC].total_cmp(&x.1[DINIC]));
     for r in rows.iter().take(5) {
-        println!(
-            "  mesh {} ({} faces): {:.0} / {:.0} / {:.0} ms",
-            r.2,
-            r.3,
-            r.1[0] * 1e3,
-            r.1[1] * 1e3,
-            r.1[2] * 1e3
-        );
+        let ms: Vec<String> = r.1.iter().map(|s| format!("{:.0}", s * 1e3)).collect();
+        println!("  mesh {} ({} faces): {} ms", r.2, r.3, ms.join(" / "));
     }
 }

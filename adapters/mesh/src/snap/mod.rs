@@ -17,7 +17,6 @@
 //! This reads positions (edge lengths, face normals, centroids, areas); the
 //! literal BFG and its distillation never do.
 
-mod bk;
 mod maxflow;
 mod push_relabel;
 
@@ -55,19 +54,18 @@ pub struct SnapOptions {
     /// distance) gives the same costs, where the raw angle would make
     /// every edge of a finer mesh look flatter. Default `false` (D66).
     pub curvature: bool,
-    /// The max-flow that finds each band's minimum cut. All three give the
-    /// same cut (the smallest source side of the minimum cuts, up to float
-    /// round-off); push–relabel is the default because it is the fastest
+    /// The max-flow that finds each band's minimum cut. Both give the same
+    /// cut (the smallest source side of the minimum cuts, up to float
+    /// round-off); push–relabel is the default because it is the faster
     /// on bands of thousands of faces (decision D73).
     pub solver: MaxFlow,
 }
 
-/// The max-flow algorithm of [`SnapOptions::solver`].
+/// The max-flow algorithm of [`SnapOptions::solver`]. (A third,
+/// Boykov–Kolmogorov, was measured and removed: it was never faster than
+/// push–relabel; decision D73.)
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum MaxFlow {
-    /// Boykov and Kolmogorov's augmenting paths on two persistent search
-    /// trees (`snap/bk.rs`, decision D73).
-    BoykovKolmogorov,
     /// Dinic's blocking flows (`snap/maxflow.rs`, decision D68): the
     /// reference the benchmark and tests compare with.
     Dinic,
@@ -335,7 +333,7 @@ fn pieces(d: &Dual, labels: &[u32]) -> Vec<Piece> {
 /// Cost: O(F log F) to build the dual graph, then per piece O(B log B) for
 /// the band of `B` faces plus the cut (push–relabel, O(B² √B) worst
 /// case, a few pushes per face in practice; on the PSB meshes' bands about
-/// 3× faster than Boykov–Kolmogorov or Dinic in total, up to 10× on the
+/// 3× faster than the Dinic in total, up to 10× on the
 /// largest bands).
 ///
 /// # Panics
@@ -482,7 +480,6 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
             continue;
         }
         let side = match opts.solver {
-            MaxFlow::BoykovKolmogorov => bk::min_cut(&net),
             MaxFlow::Dinic => net.min_cut(),
             MaxFlow::PushRelabel => push_relabel::min_cut(&net),
         };
@@ -493,5 +490,7 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
     out
 }
 
+#[cfg(test)]
+mod solver_tests;
 #[cfg(test)]
 mod tests;

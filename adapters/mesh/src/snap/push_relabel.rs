@@ -3,14 +3,15 @@
 //! first with the global-relabel and gap heuristics (B. V. Cherkassky,
 //! A. V. Goldberg, *On Implementing the Push–Relabel Method for the Maximum
 //! Flow Problem*, Algorithmica 19, 1997), on the same [`Network`] as the
-//! Dinic of `maxflow.rs` and the Boykov–Kolmogorov of `bk.rs` (decision
-//! D73).
+//! Dinic of `maxflow.rs` (decision D73).
 //!
-//! Why a third: on a band of faces every unit of flow travels from the
-//! band's outer ring on one side to the outer ring on the other, a path as
-//! long as the band is deep, and an augmenting-path method walks that path
-//! once per saturated arc; push–relabel moves the excess a layer at a time,
-//! merged, so its work grows with the band's size, not size × depth.
+//! Why not an augmenting-path method (the Dinic, or Boykov–Kolmogorov,
+//! which was measured and removed, D73): on a band of faces every unit of
+//! flow travels from the band's outer ring on one side to the outer ring on
+//! the other, a path as long as the band is deep, and an augmenting-path
+//! method walks that path once per saturated arc; push–relabel moves the
+//! excess a layer at a time, merged, so its work grows with the band's
+//! size, not size × depth. Tested with the Dinic in `solver_tests.rs`.
 //!
 //! Only the first phase runs (a maximum preflow), on the network with the
 //! terminals swapped (excess starts at the sink's ties and drains to the
@@ -267,96 +268,4 @@ pub(crate) fn min_cut(net: &Network) -> Vec<bool> {
         &excess,
     );
     height.iter().map(|&x| x < dead).collect()
-}
-
-#[cfg(test)]
-mod tests {
-    use super::super::bk::tests::{grid, network};
-    use super::super::maxflow::tests::{brute, cut_value};
-    use super::*;
-    use proptest::prelude::*;
-
-    /// The path s – 0 – 1 – 2 – 3 – t of the Dinic's test: cut at 1–2.
-    #[test]
-    fn path_is_cut_at_its_cheapest_edge() {
-        let mut net = Network::new(4);
-        net.link_source(0, 10.0);
-        net.edge(0, 1, 5.0);
-        net.edge(1, 2, 1.0);
-        net.edge(2, 3, 5.0);
-        net.link_sink(3, 10.0);
-        assert_eq!(min_cut(&net), vec![true, true, false, false]);
-        assert!(min_cut(&Network::new(0)).is_empty());
-    }
-
-    proptest! {
-        #![proptest_config(ProptestConfig::with_cases(400))]
-        /// The push–relabel cut has the brute-force minimum value and, with
-        /// exact capacities, is the Dinic's smallest source side.
-        #[test]
-        fn matches_dinic_and_brute_force(
-            n in 1usize..9,
-            bits in proptest::collection::vec(any::<u64>(), 1..40),
-            real in any::<bool>(),
-        ) {
-            let net = network(n, &bits, real);
-            let side = min_cut(&net);
-            let best = brute(&net);
-            prop_assert!((cut_value(&net, &side) - best).abs() <= 1e-9 * (1.0 + best));
-            if !real {
-                prop_assert_eq!(side, net.min_cut());
-            }
-        }
-    }
-
-    proptest! {
-        #![proptest_config(ProptestConfig::with_cases(300))]
-        /// Sparse random networks of up to 80 nodes (too many for brute
-        /// force) with strong and weak terminal ties, as in a band: the
-        /// push–relabel and the Boykov–Kolmogorov cuts have the Dinic's
-        /// value.
-        #[test]
-        fn sparse_networks_match_dinic(seed in any::<u64>(), n in 5usize..80) {
-            let net = sparse(seed, n);
-            let d = cut_value(&net, &net.min_cut());
-            for side in [min_cut(&net), super::super::bk::min_cut(&net)] {
-                let v = cut_value(&net, &side);
-                prop_assert!((v - d).abs() <= 1e-9 * (1.0 + d), "{} vs {}", v, d);
-            }
-        }
-    }
-
-    /// `n` nodes, two random edges each, a strong tie to one terminal on a
-    /// fifth of them and weak ties on the rest.
-    fn sparse(seed: u64, n: usize) -> Network {
-        let mut rng = bfg::SplitMix64::new(seed);
-        let mut net = Network::new(n);
-        for u in 0..n {
-            for _ in 0..2 {
-                let v = (rng.next_u64() % n as u64) as usize;
-                if v != u {
-                    let c = (rng.next_u64() % 1000) as f64 / 77.0;
-                    net.edge(u, v, c);
-                }
-            }
-            let c = (rng.next_u64() % 1000) as f64 / 300.0;
-            match rng.next_u64() % 10 {
-                0 => net.link_source(u, 10.0 * c),
-                1 => net.link_sink(u, 10.0 * c),
-                2..=5 => net.link_source(u, 0.1 * c),
-                _ => net.link_sink(u, 0.1 * c),
-            }
-        }
-        net
-    }
-
-    /// The 60 × 60 grid of the Boykov–Kolmogorov test: the Dinic's cut.
-    #[test]
-    fn grid_matches_dinic() {
-        let net = grid(60);
-        let (p, d) = (min_cut(&net), net.min_cut());
-        let (vp, vd) = (cut_value(&net, &p), cut_value(&net, &d));
-        assert!((vp - vd).abs() <= 1e-9 * vd, "{vp} vs {vd}");
-        assert_eq!(p, d);
-    }
 }
