@@ -137,17 +137,23 @@ pub(crate) fn min_cut(net: &Network) -> Vec<bool> {
         }
         top
     };
-    let mut top = global(
-        &mut height,
-        &mut count,
-        &mut bucket,
-        &mut next,
-        &mut current,
-        &mut queue,
-        &cap,
-        &up,
-        &excess,
-    );
+    // Every global relabel reads and rebuilds the same state.
+    macro_rules! global_relabel {
+        () => {
+            global(
+                &mut height,
+                &mut count,
+                &mut bucket,
+                &mut next,
+                &mut current,
+                &mut queue,
+                &cap,
+                &up,
+                &excess,
+            )
+        };
+    }
+    let mut top = global_relabel!();
     loop {
         while top > 0 && bucket[top as usize] == u32::MAX {
             top -= 1;
@@ -241,31 +247,11 @@ pub(crate) fn min_cut(net: &Network) -> Vec<bool> {
         }
         if work > relabel_every {
             work = 0;
-            top = global(
-                &mut height,
-                &mut count,
-                &mut bucket,
-                &mut next,
-                &mut current,
-                &mut queue,
-                &cap,
-                &up,
-                &excess,
-            );
+            top = global_relabel!();
         }
     }
     // The smallest source side: the nodes that can still reach the drain,
     // which is what a last global relabel finds (height below `dead`).
-    global(
-        &mut height,
-        &mut count,
-        &mut bucket,
-        &mut next,
-        &mut current,
-        &mut queue,
-        &cap,
-        &up,
-        &excess,
-    );
+    global_relabel!();
     height.iter().map(|&x| x < dead).collect()
 }
