@@ -326,7 +326,7 @@ type Positions<'a> = Option<&'a dyn Fn(usize) -> [f64; 3]>;
 /// [`CapRule::Geodesic`]`(τ)` the Dijkstra distances from the primer seeds
 /// and `τ`.
 enum Primer {
-    Bfg(Bfg),
+    Bfg(Box<Bfg>),
     Distances(Vec<f64>, f64),
 }
 
@@ -388,13 +388,13 @@ fn run(
         _ => {
             let primer = build(g, &seeds, None);
             if primer.unreached().is_empty() {
-                (single, seeds, Primer::Bfg(primer))
+                (single, seeds, Primer::Bfg(Box::new(primer)))
             } else {
                 drop(primer);
                 let comps = Components::new(g);
                 let seeds = primer_seeds(&comps);
                 let primer = build(g, &seeds, Some(&comps));
-                (comps, seeds, Primer::Bfg(primer))
+                (comps, seeds, Primer::Bfg(Box::new(primer)))
             }
         }
     };
@@ -422,6 +422,7 @@ fn run(
             }
         }
         Primer::Bfg(primer) => {
+            let primer = *primer;
             let rule = opts.caps;
             let primer = match rule {
                 CapRule::Persistence(_) => primer,

@@ -150,3 +150,47 @@ fn quarter_copy_round_trip_and_default_on_built_in_shapes() {
         assert!(d <= tol, "{name}: 1 - RI {d} between 1x and the ¼ copy");
     }
 }
+
+/// Face labels of `mesh` on geodesic levels (D89–D90,
+/// `SeedOptions::geodesic_levels()`, `RefineOptions::geodesic_levels()`).
+fn geodesic_face_labels(mesh: &TriMesh) -> Vec<u32> {
+    let g = mesh.graph();
+    let a = auto_bfg(&g, mesh.positions(), &SeedOptions::geodesic_levels());
+    let m = SegmentMethod::Refined(RefineOptions::geodesic_levels());
+    let s = segment_with_geometry(&g, &a.bfg, mesh.positions(), &m);
+    face_labels_from_vertex_labels(mesh, &s.labels)
+}
+
+/// Geodesic levels (docs/segmentation.md#geodesic-levels) on the shapes
+/// of the ¼-copy test above, and on the lattice-built detailed figure,
+/// whose default segmentation differs from its ¼ copy's by 0.569 because
+/// its hop metric is not the copy's: the bands follow the surface, not the
+/// triangulation. Measured 1 − RI against the original (¼ copy, 4×):
+/// detailed figure 20k 0.0051, 0.0119; figure 10k 0.0136, 0.0477 (the
+/// default: 0.0282 at ¼); star 10k 0.0480, 0.0033 (default 0.0441).
+#[test]
+fn geodesic_levels_hold_on_the_quarter_copy() {
+    for (name, mesh, tol_q, tol_4) in [
+        (
+            "detailed figure",
+            shapes::detailed_figure(20_000),
+            0.02,
+            0.03,
+        ),
+        ("figure", shapes::figure(10_000), 0.03, 0.06),
+        ("star", shapes::star(5, 10_000), 0.06, 0.01),
+    ] {
+        let lo = geodesic_face_labels(&mesh);
+        let q = simplify_uniform(&mesh, mesh.face_count() / 4, &UniformOptions::default()).mesh;
+        let near = nearest_faces(&q, &mesh);
+        let lq = geodesic_face_labels(&q);
+        let lq: Vec<u32> = near.iter().map(|&g| lq[g as usize]).collect();
+        let dq = one_minus_ri(&lo, &lq);
+        assert!(dq <= tol_q, "{name}: 1 - RI {dq} between 1x and the ¼ copy");
+        let fine = subdivide_midpoint(&mesh).unwrap();
+        let l4 = geodesic_face_labels(&fine.mesh);
+        let l4 = majority_to_parent(&l4, &fine.parent, mesh.face_count());
+        let d4 = one_minus_ri(&lo, &l4);
+        assert!(d4 <= tol_4, "{name}: 1 - RI {d4} between 1x and 4x");
+    }
+}
