@@ -3,7 +3,8 @@
 //! --help`), so a call reads like the command line it matches.
 
 use bfg::{
-    CapRule, NodePosition, RefineOptions, SeedOptions, SegmentMethod, SkeletonOptions, TipRule,
+    CapRule, LevelRule, NodePosition, RefineOptions, SeedOptions, SegmentMethod, SkeletonOptions,
+    TipRule,
 };
 use bfg_mesh::align::{AlignOptions, Refinement};
 use bfg_mesh::analyse::{AnalyseOptions, Domain, Method};
@@ -15,7 +16,7 @@ use pyo3::types::PyDict;
 use crate::errors::bad_option;
 
 /// The keyword arguments of the analysis, in the CLI's spelling.
-pub const ANALYSIS_KEYS: [&str; 12] = [
+pub const ANALYSIS_KEYS: [&str; 13] = [
     "dual",
     "method",
     "seed",
@@ -26,6 +27,7 @@ pub const ANALYSIS_KEYS: [&str; 12] = [
     "smooth",
     "loop_bridges",
     "cap_rule",
+    "levels",
     "limb_share",
     "snap",
 ];
@@ -156,6 +158,12 @@ pub fn analyse_options(
             .parse::<CapRule>()
             .map_err(|e| bad_option(format!("cap_rule={r:?}: {e}")))?,
     };
+    let levels = match get::<String>(kwargs, "levels")? {
+        None => LevelRule::Hops,
+        Some(r) => r
+            .parse::<LevelRule>()
+            .map_err(|e| bad_option(format!("levels={r:?}: {e}")))?,
+    };
     let limb_share: Option<f64> = get(kwargs, "limb_share")?;
     if limb_share.is_some() && (literal || absorb) {
         return Err(bad_option(
@@ -166,13 +174,22 @@ pub fn analyse_options(
     Ok(AnalyseOptions {
         method: method(kwargs)?.unwrap_or(Method::Auto),
         domain,
-        seeding: SeedOptions { tips, caps, ..base },
+        seeding: SeedOptions {
+            tips,
+            caps,
+            levels,
+            ..base
+        },
         segment: if absorb {
             SegmentMethod::AbsorbJunctions
         } else if literal {
             SegmentMethod::Literal
         } else {
-            let d = RefineOptions::default();
+            // As the CLI: geodesic levels come with their refinement (D90).
+            let d = match levels {
+                LevelRule::Geodesic(_) => RefineOptions::geodesic_levels(),
+                LevelRule::Hops => RefineOptions::default(),
+            };
             SegmentMethod::Refined(RefineOptions {
                 limb_share: limb_share.unwrap_or(d.limb_share),
                 ..d

@@ -17,6 +17,7 @@ VARIANTS = [
     ({"tips": "deepest", "smooth": 0}, ["--tips", "deepest", "--smooth", "0"]),
     ({"cap_rule": "sigma", "limb_share": 0.0}, ["--cap-rule", "sigma", "--limb-share", "0"]),
     ({"cap_rule": "persist:0.15", "snap": True}, ["--cap-rule", "persist:0.15", "--snap"]),
+    ({"levels": "geodesic:10"}, ["--levels", "geodesic:10"]),
 ]
 
 
@@ -26,6 +27,8 @@ def test_bad_cap_rule_and_limb_share_are_refused():
         mesh.analyse(cap_rule="geodesic")
     with pytest.raises(ValueError, match="limb_share"):
         mesh.analyse(literal=True, limb_share=0.2)
+    with pytest.raises(ValueError, match="geodesic:K"):
+        mesh.analyse(levels="geodesic:0")
 
 
 def cli_segment(cli, path, out, faces, flags, dual=None):

@@ -59,6 +59,7 @@ class _AnalysisOptions(TypedDict, total=False):
     smooth: int
     loop_bridges: bool
     cap_rule: str
+    levels: str
     limb_share: float
     snap: bool
 
