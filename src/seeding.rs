@@ -164,7 +164,7 @@ impl SeedOptions {
     /// [`SeedOptions::refined`] with the final BFG on geodesic levels,
     /// [`LevelRule::Geodesic`]`(10)` (decision D89,
     /// docs/segmentation.md#geodesic-levels): 10 bands across the
-    /// largest edge-length distance from the seeds, chosen on half A of the
+    /// largest surface distance from the seeds, chosen on half A of the
     /// Princeton benchmark's classes and reported on half B. An option, not
     /// the default; pair it with
     /// [`RefineOptions::geodesic_levels`](crate::RefineOptions::geodesic_levels).

@@ -79,10 +79,7 @@ pub(super) fn front_sizes<G: Graph + ?Sized>(
     let counts = || (0..f).map(|x| bfg.core(x).len()).collect();
     if let (FrontMeasure::Area, Some(p)) = (measure, geometry) {
         return match front_areas(graph, bfg, p) {
-            Some((area, mean)) => area
-                .iter()
-                .map(|&a| ((a / mean).round() as usize).max(1))
-                .collect(),
+            Some((area, mean)) => area_profile(&area, mean),
             None => counts(),
         };
     }
@@ -127,25 +124,39 @@ pub(super) fn front_sizes<G: Graph + ?Sized>(
         .collect()
 }
 
-/// Under [`FrontMeasure::Area`] with positions: every front's area in units
-/// of a level's square (see [`FrontMeasure::Area`]), the unit the windows
-/// are converted with; `None` otherwise (the windows use core counts).
-/// O(V + E).
-pub(super) fn window_sizes<G: Graph + ?Sized>(
+/// The size profile of every front (as [`front_sizes`]) and, under
+/// [`FrontMeasure::Area`] with positions, every front's area in units of a
+/// level's square (see [`FrontMeasure::Area`]), the unit the windows are
+/// converted with; `None` otherwise (the windows use core counts). The
+/// areas are computed once for both. O(V + E).
+pub(super) fn sizes_and_windows<G: Graph + ?Sized>(
     graph: &G,
     bfg: &Bfg,
     geometry: Option<&dyn Geometry>,
     measure: FrontMeasure,
-) -> Option<Vec<f64>> {
-    let (FrontMeasure::Area, Some(p)) = (measure, geometry) else {
-        return None;
+) -> (Vec<usize>, Option<Vec<f64>>) {
+    let area = match (measure, geometry) {
+        (FrontMeasure::Area, Some(p)) => front_areas(graph, bfg, p),
+        _ => None,
     };
-    let (area, mean) = front_areas(graph, bfg, p)?;
+    let Some((area, mean)) = area else {
+        return (front_sizes(graph, bfg, geometry, measure), None);
+    };
     let unit = match bfg.band_width() {
         Some(h) if (h * h).is_normal() => 3f64.sqrt() / 2.0 * h * h,
         _ => mean,
     };
-    Some(area.iter().map(|&a| a / unit).collect())
+    (
+        area_profile(&area, mean),
+        Some(area.iter().map(|&a| a / unit).collect()),
+    )
+}
+
+/// Areas in mean vertex areas, rounded, at least 1.
+fn area_profile(area: &[f64], mean: f64) -> Vec<usize> {
+    area.iter()
+        .map(|&a| ((a / mean).round() as usize).max(1))
+        .collect()
 }
 
 /// Per front, the summed vertex areas of its core (`√3/12 · Σ e²` over each
@@ -221,6 +232,35 @@ mod tests {
             front_sizes(&g, &b, Some(&pos), FrontMeasure::Core),
             vec![2, 2, 2]
         );
+    }
+
+    #[test]
+    fn area_of_a_ladder_by_hand() {
+        // The ladder of the test above (rungs 3 long, rails 1): Σ e² is
+        // 9 + 1 = 10 at the four end vertices and 9 + 1 + 1 = 11 at the two
+        // middle ones; fronts (the rungs) 20k, 22k, 20k with k = √3/12,
+        // the mean vertex area 62k/6. Profile: 1.94, 2.13, 1.94 → 2, 2, 2;
+        // windows on BFS levels in mean vertex areas: 120/62, 132/62, 120/62.
+        let g =
+            Csr::from_edges(6, [(0, 1), (2, 3), (4, 5), (0, 2), (2, 4), (1, 3), (3, 5)]).unwrap();
+        let pos: Vec<[f64; 3]> = (0..6)
+            .map(|v| [(v / 2) as f64, 3.0 * (v % 2) as f64, 0.0])
+            .collect();
+        let b = Bfg::new(&g, &[0, 1]).unwrap();
+        let (s, w) = sizes_and_windows(&g, &b, Some(&pos), FrontMeasure::Area);
+        assert_eq!(s, vec![2, 2, 2]);
+        let w = w.unwrap();
+        for (got, want) in w.iter().zip([120.0 / 62.0, 132.0 / 62.0, 120.0 / 62.0]) {
+            assert!((got - want).abs() < 1e-12, "{got} vs {want}");
+        }
+        // Without positions, or under another measure: no window sizes.
+        assert_eq!(
+            sizes_and_windows(&g, &b, None, FrontMeasure::Area),
+            (vec![2, 2, 2], None)
+        );
+        assert!(sizes_and_windows(&g, &b, Some(&pos), FrontMeasure::Core)
+            .1
+            .is_none());
     }
 
     #[test]

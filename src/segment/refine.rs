@@ -304,8 +304,8 @@ pub(super) fn refine<G: Graph + ?Sized>(
     // 2 and 3. Tip cuts and chain splits, by core sizes.
     let mut scratch = Vec::new();
     let base = *opts;
-    let measured = super::front_measure::front_sizes(graph, bfg, geometry, opts.measure);
-    let girth = super::front_measure::window_sizes(graph, bfg, geometry, opts.measure);
+    let (measured, girth) =
+        super::front_measure::sizes_and_windows(graph, bfg, geometry, opts.measure);
     for (ci, c) in chains.iter().enumerate() {
         let m = match &girth {
             Some(g) => median_f64(c.fronts.iter().map(|&x| g[x as usize])),
