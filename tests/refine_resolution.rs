@@ -187,6 +187,12 @@ fn geodesic_levels_hold_on_the_quarter_copy() {
         let lq: Vec<u32> = near.iter().map(|&g| lq[g as usize]).collect();
         let dq = one_minus_ri(&lo, &lq);
         assert!(dq <= tol_q, "{name}: 1 - RI {dq} between 1x and the ¼ copy");
+        if name == "detailed figure" {
+            // Torso, two legs, two arms, head at both resolutions (the
+            // default: six parts here, fourteen on the ¼ copy).
+            let parts = |l: &[u32]| l.iter().max().map_or(0, |&m| m as usize + 1);
+            assert_eq!((parts(&lo), parts(&lq)), (6, 6), "{name}: part counts");
+        }
         let fine = subdivide_midpoint(&mesh).unwrap();
         let l4 = geodesic_face_labels(&fine.mesh);
         let l4 = majority_to_parent(&l4, &fine.parent, mesh.face_count());
