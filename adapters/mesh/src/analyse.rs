@@ -5,8 +5,8 @@ use std::borrow::Cow;
 use std::time::Instant;
 
 use bfg::{
-    auto_bfg, segment_with_geometry, topo_bfg, Analysis, Csr, SeedOptions, SegmentMethod,
-    Segmentation, Skeleton, SkeletonOptions,
+    auto_bfg, segment_with_geometry, topo_bfg, Analysis, Csr, LevelRule, SeedOptions,
+    SegmentMethod, Segmentation, Skeleton, SkeletonOptions,
 };
 
 use crate::dual::{dual_graph, DualKind};
@@ -119,7 +119,10 @@ pub struct MeshAnalysis {
     pub analysis: Analysis,
     /// Labels of the graph's vertices: mesh vertices, or faces for a dual.
     pub segmentation: Segmentation,
-    /// The skeleton, embedded by vertex positions or face centroids.
+    /// The skeleton, embedded by vertex positions or face centroids. Always
+    /// of a BFG on BFS levels: with [`LevelRule::Geodesic`] seeding it is
+    /// the skeleton of a second, hop-level AutoBFG with the same options
+    /// (decision D92), so its fronts are not `analysis.bfg`'s.
     pub skeleton: Skeleton,
     /// Wall-clock seconds of the analysis (graph building included, reading
     /// excluded).
@@ -184,7 +187,9 @@ fn may_have_lost_loops(mesh: &TriMesh, graph: &Csr, skeleton: &Skeleton) -> bool
 
 /// Runs the pipeline on `mesh`.
 ///
-/// Cost: O(V + F) plus the two traversals (docs/algorithms.md#automatic-seeding).
+/// Cost: O(V + F) plus the two traversals (docs/algorithms.md#automatic-seeding);
+/// with [`LevelRule::Geodesic`] seeding (AutoBFG) a second, hop-level
+/// AutoBFG for the skeleton (decision D92).
 ///
 /// ```
 /// use bfg_mesh::analyse::{analyse, AnalyseOptions};
@@ -201,12 +206,27 @@ pub fn analyse(mesh: &TriMesh, opts: &AnalyseOptions) -> MeshAnalysis {
         Method::Topo(seed) => topo_bfg(&graph, seed, &opts.seeding),
     };
     let segmentation = segment_with_geometry(&graph, &analysis.bfg, &*positions, &opts.segment);
-    let mut skeleton = Skeleton::new(&analysis.bfg, &*positions, &opts.skeleton);
+    // The skeleton always runs on BFS levels (D92): on geodesic levels the
+    // bands are too wide for it (handles thinner than a band are lost,
+    // chords through ten band centroids leave bent limbs), so it is built
+    // from the hop-level AutoBFG of the same options instead.
+    let hop_bfg = match (opts.method, opts.seeding.levels) {
+        (Method::Auto, LevelRule::Geodesic(_)) => {
+            let hops = SeedOptions {
+                levels: LevelRule::Hops,
+                ..opts.seeding
+            };
+            Some(auto_bfg(&graph, &*positions, &hops).bfg)
+        }
+        _ => None,
+    };
+    let skeleton_bfg = hop_bfg.as_ref().unwrap_or(&analysis.bfg);
+    let mut skeleton = Skeleton::new(skeleton_bfg, &*positions, &opts.skeleton);
     if opts.loop_bridges
         && opts.domain == Domain::Vertices
         && may_have_lost_loops(mesh, &graph, &skeleton)
     {
-        skeleton = skeleton.with_bridges(&crate::bands::loop_bridges(mesh, &analysis.bfg));
+        skeleton = skeleton.with_bridges(&crate::bands::loop_bridges(mesh, skeleton_bfg));
     }
     MeshAnalysis {
         analysis,
@@ -227,6 +247,26 @@ mod tests {
         let bfg = bfg::Bfg::new(&graph, &[0]).unwrap();
         let skeleton = Skeleton::new(&bfg, mesh.positions(), &SkeletonOptions::default());
         may_have_lost_loops(mesh, &graph, &skeleton)
+    }
+
+    /// D92: on geodesic levels the segmentation is the bands' but the
+    /// skeleton is the hop-level analysis's, i.e. the default's.
+    #[test]
+    fn geodesic_levels_keep_the_default_skeleton() {
+        let mesh = shapes::figure(4_000);
+        let default = analyse(&mesh, &AnalyseOptions::default());
+        let geodesic = analyse(
+            &mesh,
+            &AnalyseOptions {
+                seeding: SeedOptions::geodesic_levels(),
+                segment: SegmentMethod::Refined(bfg::RefineOptions::geodesic_levels()),
+                ..AnalyseOptions::default()
+            },
+        );
+        assert_eq!(geodesic.skeleton, default.skeleton);
+        assert!(geodesic.analysis.bfg.band_width().is_some());
+        assert!(default.analysis.bfg.band_width().is_none());
+        assert_ne!(geodesic.analysis.bfg, default.analysis.bfg);
     }
 
     /// Genus-0 closed meshes skip the bands; a torus whose BFG has no loop
