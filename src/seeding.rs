@@ -386,14 +386,14 @@ fn run(
             }
         }
         _ => {
-            let primer = build(g, &seeds, None);
+            let primer = build(g, &seeds, None, None);
             if primer.unreached().is_empty() {
                 (single, seeds, Primer::Bfg(Box::new(primer)))
             } else {
                 drop(primer);
                 let comps = Components::new(g);
                 let seeds = primer_seeds(&comps);
-                let primer = build(g, &seeds, Some(&comps));
+                let primer = build(g, &seeds, Some(&comps), None);
                 (comps, seeds, Primer::Bfg(Box::new(primer)))
             }
         }
@@ -466,9 +466,9 @@ fn run(
             let width = far / k;
             let levels = banded_levels(g, &dist, width);
             drop(dist);
-            build_on_levels(g, &final_seeds, &levels, width, group)
+            build(g, &final_seeds, group, Some((&levels, width)))
         }
-        _ => build(g, &final_seeds, group),
+        _ => build(g, &final_seeds, group, None),
     }
     .into_distilled_with(opts.distill);
     let components = (0..comps.count())
@@ -557,22 +557,16 @@ fn distance(a: [f64; 3], b: [f64; 3]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
 }
 
-fn build(g: &Csr, seeds: &[u32], comps: Option<&Components>) -> Bfg {
+/// The BFG of `seeds` on `g`, per component when `comps` is given; on BFS
+/// levels, or on `preset` levels of band width `h` (D89).
+fn build(g: &Csr, seeds: &[u32], comps: Option<&Components>, preset: Option<(&[u32], f64)>) -> Bfg {
     let seeds: Vec<usize> = seeds.iter().map(|&s| s as usize).collect();
     let group = comps.map(|c| (&c.of[..], c.count() as u32));
-    Bfg::build(g, &seeds, group).expect("seeds are in range and non-empty")
-}
-
-fn build_on_levels(
-    g: &Csr,
-    seeds: &[u32],
-    levels: &[u32],
-    width: f64,
-    comps: Option<&Components>,
-) -> Bfg {
-    let seeds: Vec<usize> = seeds.iter().map(|&s| s as usize).collect();
-    let group = comps.map(|c| (&c.of[..], c.count() as u32));
-    Bfg::build_on_levels(g, &seeds, levels, width, group).expect("seeds are in range and non-empty")
+    match preset {
+        None => Bfg::build(g, &seeds, group),
+        Some((levels, h)) => Bfg::build_on_levels(g, &seeds, levels, h, group),
+    }
+    .expect("seeds are in range and non-empty")
 }
 
 #[cfg(test)]
