@@ -196,18 +196,25 @@ mod tests {
     use super::*;
     use crate::graph::Csr;
 
+    /// A ladder: rungs (0,1), (2,3), (4,5) at x = 0, 1, 2, 3 long; rails
+    /// along x, 1 long; seeded at 0 and 1, so the levels are the rungs.
+    fn ladder() -> (Csr, Vec<[f64; 3]>, Bfg) {
+        let g =
+            Csr::from_edges(6, [(0, 1), (2, 3), (4, 5), (0, 2), (2, 4), (1, 3), (3, 5)]).unwrap();
+        let pos = (0..6)
+            .map(|v| [(v / 2) as f64, 3.0 * (v % 2) as f64, 0.0])
+            .collect();
+        let b = Bfg::new(&g, &[0, 1]).unwrap();
+        (g, pos, b)
+    }
+
     #[test]
     fn perimeter_of_a_ladder_by_hand() {
         // A ladder: rungs (0,1), (2,3), (4,5) at x = 0, 1, 2; rails along x.
         // Seeded at 0 and 1 the levels are the rungs, each one front of two
         // core vertices joined by a rung of length 3. Edges: 3 rungs of 3 and
         // 4 rails of 1, mean 13/7; each front's perimeter 3 / (13/7) = 1.6 → 2.
-        let g =
-            Csr::from_edges(6, [(0, 1), (2, 3), (4, 5), (0, 2), (2, 4), (1, 3), (3, 5)]).unwrap();
-        let pos: Vec<[f64; 3]> = (0..6)
-            .map(|v| [(v / 2) as f64, 3.0 * (v % 2) as f64, 0.0])
-            .collect();
-        let b = Bfg::new(&g, &[0, 1]).unwrap();
+        let (g, pos, b) = ladder();
         assert_eq!(b.front_count(), 3);
         let s = front_sizes(&g, &b, Some(&pos), FrontMeasure::Perimeter);
         assert_eq!(s, vec![2, 2, 2]);
@@ -241,12 +248,7 @@ mod tests {
         // middle ones; fronts (the rungs) 20k, 22k, 20k with k = √3/12,
         // the mean vertex area 62k/6. Profile: 1.94, 2.13, 1.94 → 2, 2, 2;
         // windows on BFS levels in mean vertex areas: 120/62, 132/62, 120/62.
-        let g =
-            Csr::from_edges(6, [(0, 1), (2, 3), (4, 5), (0, 2), (2, 4), (1, 3), (3, 5)]).unwrap();
-        let pos: Vec<[f64; 3]> = (0..6)
-            .map(|v| [(v / 2) as f64, 3.0 * (v % 2) as f64, 0.0])
-            .collect();
-        let b = Bfg::new(&g, &[0, 1]).unwrap();
+        let (g, pos, b) = ladder();
         let (s, w) = sizes_and_windows(&g, &b, Some(&pos), FrontMeasure::Area);
         assert_eq!(s, vec![2, 2, 2]);
         let w = w.unwrap();
