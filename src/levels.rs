@@ -88,9 +88,13 @@ impl std::str::FromStr for LevelRule {
 /// 0 to every finite distance. Bands are capped at the vertex count (no
 /// level can be higher).
 ///
+/// Returns the levels and the reached vertices grouped by level in
+/// increasing order (the order the BFS settles them), which is the queue
+/// `Bfg::build_on_levels` traverses.
+///
 /// Cost: O(V + E), one pass over the bands (a counting sort) and one
-/// multi-start BFS; two `Vec`s of V entries.
-pub(crate) fn banded_levels(g: &Csr, dist: &[f64], width: f64) -> Vec<u32> {
+/// multi-start BFS; three `Vec`s of V entries.
+pub(crate) fn banded_levels(g: &Csr, dist: &[f64], width: f64) -> (Vec<u32>, Vec<u32>) {
     let n = g.vertex_count();
     let cap = n.min(NONE as usize - 1) as u32;
     let mut lev: Vec<u32> = dist
@@ -136,6 +140,7 @@ pub(crate) fn banded_levels(g: &Csr, dist: &[f64], width: f64) -> Vec<u32> {
     let (offsets, targets) = g.raw_parts();
     let mut cur: Vec<u32> = Vec::new();
     let mut next: Vec<u32> = Vec::new();
+    let mut settled: Vec<u32> = Vec::with_capacity(order.len());
     let mut l = 0usize;
     while l <= top || !cur.is_empty() {
         if l <= top {
@@ -156,11 +161,12 @@ pub(crate) fn banded_levels(g: &Csr, dist: &[f64], width: f64) -> Vec<u32> {
                 }
             }
         }
+        settled.extend_from_slice(&cur);
         std::mem::swap(&mut cur, &mut next);
         next.clear();
         l += 1;
     }
-    lev
+    (lev, settled)
 }
 
 #[cfg(test)]
@@ -175,7 +181,9 @@ mod tests {
     fn bands_where_the_graph_is_finer_than_the_band() {
         // A path with unit edges from vertex 0, bands of 2.5: ⌊d / 2.5⌋.
         let d: Vec<f64> = (0..8).map(|i| i as f64).collect();
-        assert_eq!(banded_levels(&path(8), &d, 2.5), [0, 0, 0, 1, 1, 2, 2, 2]);
+        let (lev, order) = banded_levels(&path(8), &d, 2.5);
+        assert_eq!(lev, [0, 0, 0, 1, 1, 2, 2, 2]);
+        assert_eq!(order, [0, 1, 2, 3, 4, 5, 6, 7]);
     }
 
     #[test]
@@ -183,7 +191,9 @@ mod tests {
         // Edge lengths 1, 10, 1: distances 0, 1, 11, 12. Bands of 2 would
         // give 0, 0, 5, 6; the envelope makes them 0, 0, 1, 2.
         let d = [0.0, 1.0, 11.0, 12.0];
-        assert_eq!(banded_levels(&path(4), &d, 2.0), [0, 0, 1, 2]);
+        let (lev, order) = banded_levels(&path(4), &d, 2.0);
+        assert_eq!(lev, [0, 0, 1, 2]);
+        assert_eq!(order, [0, 1, 2, 3]);
     }
 
     #[test]
@@ -192,14 +202,17 @@ mod tests {
         let g = Csr::from_edges(5, [(0, 1), (1, 2), (3, 4)]).unwrap();
         let inf = f64::INFINITY;
         let d = [0.0, 5.0, inf, inf, inf];
-        assert_eq!(banded_levels(&g, &d, 1.0), [0, 1, 2, NONE, NONE]);
+        let (lev, order) = banded_levels(&g, &d, 1.0);
+        assert_eq!(lev, [0, 1, 2, NONE, NONE]);
+        // Vertex 2 (infinite distance) is settled by the hops; 3, 4 never.
+        assert_eq!(order, [0, 1, 2]);
     }
 
     #[test]
     fn degenerate_widths_give_one_band() {
         let d = [0.0, 1.0, 2.0];
         for w in [0.0, -1.0, f64::NAN, f64::INFINITY] {
-            assert_eq!(banded_levels(&path(3), &d, w), [0, 0, 0]);
+            assert_eq!(banded_levels(&path(3), &d, w).0, [0, 0, 0]);
         }
     }
 
@@ -207,6 +220,6 @@ mod tests {
     fn bands_are_capped_at_the_vertex_count() {
         // A tiny width would ask for ~1e12 bands; levels stay hop-bounded.
         let d = [0.0, 1.0, 2.0];
-        assert_eq!(banded_levels(&path(3), &d, 1e-12), [0, 1, 2]);
+        assert_eq!(banded_levels(&path(3), &d, 1e-12).0, [0, 1, 2]);
     }
 }

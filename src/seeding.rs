@@ -464,9 +464,9 @@ fn run(
                 .filter(|d| d.is_finite())
                 .fold(0.0f64, |a, &d| a.max(d));
             let width = far / k;
-            let levels = banded_levels(g, &dist, width);
+            let (levels, order) = banded_levels(g, &dist, width);
             drop(dist);
-            build(g, &final_seeds, group, Some((&levels, width)))
+            build(g, &final_seeds, group, Some((&levels, order, width)))
         }
         _ => build(g, &final_seeds, group, None),
     }
@@ -558,13 +558,19 @@ fn distance(a: [f64; 3], b: [f64; 3]) -> f64 {
 }
 
 /// The BFG of `seeds` on `g`, per component when `comps` is given; on BFS
-/// levels, or on `preset` levels of band width `h` (D89).
-fn build(g: &Csr, seeds: &[u32], comps: Option<&Components>, preset: Option<(&[u32], f64)>) -> Bfg {
+/// levels, or on `preset` levels (with their settling order) of band
+/// width `h` (D89).
+fn build(
+    g: &Csr,
+    seeds: &[u32],
+    comps: Option<&Components>,
+    preset: Option<(&[u32], Vec<u32>, f64)>,
+) -> Bfg {
     let seeds: Vec<usize> = seeds.iter().map(|&s| s as usize).collect();
     let group = comps.map(|c| (&c.of[..], c.count() as u32));
     match preset {
         None => Bfg::build(g, &seeds, group),
-        Some((levels, h)) => Bfg::build_on_levels(g, &seeds, levels, h, group),
+        Some((levels, order, h)) => Bfg::build_on_levels(g, &seeds, (levels, order), h, group),
     }
     .expect("seeds are in range and non-empty")
 }

@@ -50,18 +50,22 @@ impl Bfg {
     /// (`crate::levels::banded_levels`, D89): `levels[v]` is [`NONE`] for
     /// unreached vertices, and every edge must join equal or consecutive
     /// levels with every vertex above level 0 connected within its level to
-    /// one with a lower neighbour (what `banded_levels` guarantees). The
-    /// fronts are numbered as [`Bfg::build`] numbers them; `band_width` is
-    /// recorded ([`Bfg::band_width`]).
+    /// one with a lower neighbour (what `banded_levels` guarantees);
+    /// `order` is the reached vertices grouped by increasing level (the
+    /// traversal's queue). The fronts are numbered as [`Bfg::build`]
+    /// numbers them; `band_width` is recorded ([`Bfg::band_width`]).
     pub(crate) fn build_on_levels(
         g: &Csr,
         seeds: &[usize],
-        levels: &[u32],
+        (levels, order): (&[u32], Vec<u32>),
         band_width: f64,
         group: Option<(&[u32], u32)>,
     ) -> Result<Bfg, BfgError> {
         debug_assert_eq!(levels.len(), g.vertex_count());
-        let mut b = Self::traverse(g, seeds, Some(levels), group)?;
+        debug_assert!(order
+            .windows(2)
+            .all(|w| levels[w[0] as usize] <= levels[w[1] as usize]));
+        let mut b = Self::traverse(g, seeds, Some((levels, order)), group)?;
         b.set_band_width(band_width);
         Ok(b)
     }
@@ -77,13 +81,12 @@ impl Bfg {
         Self::traverse(g, seeds, None, group)
     }
 
-    /// The traversal of [`Bfg::build`]; with `preset` levels the queue is
-    /// the reached vertices sorted by level (ties: ascending id) and no
-    /// level is assigned on the way.
+    /// The traversal of [`Bfg::build`]; with `preset` levels and their
+    /// order the queue is that order and no level is assigned on the way.
     fn traverse(
         g: &Csr,
         seeds: &[usize],
-        preset: Option<&[u32]>,
+        preset: Option<(&[u32], Vec<u32>)>,
         group: Option<(&[u32], u32)>,
     ) -> Result<Bfg, BfgError> {
         let n = g.vertex_count();
@@ -102,26 +105,30 @@ impl Bfg {
         // Once a level is complete it is finalised, and the second entry
         // becomes the front id of the vertex.
         let mut st: Vec<[u32; 2]> = (0..n as u32).map(|v| [NONE, v]).collect();
-        let mut queue: Vec<u32> = Vec::with_capacity(n);
         let mut seed_list: Vec<u32> = Vec::with_capacity(seeds.len().min(n));
-        for &s in seeds {
-            if st[s][0] == NONE {
-                st[s][0] = 0;
-                queue.push(s as u32);
-                seed_list.push(s as u32);
+        let mut queue: Vec<u32> = match preset {
+            Some((levels, order)) => {
+                for (s, &l) in st.iter_mut().zip(levels) {
+                    s[0] = l;
+                }
+                seed_list.extend(seeds.iter().map(|&s| s as u32));
+                order
             }
-        }
+            None => {
+                let mut queue = Vec::with_capacity(n);
+                for &s in seeds {
+                    if st[s][0] == NONE {
+                        st[s][0] = 0;
+                        queue.push(s as u32);
+                        seed_list.push(s as u32);
+                    }
+                }
+                queue
+            }
+        };
         seed_list.sort_unstable();
-        if let Some(levels) = preset {
-            queue.clear();
-            let reached: Vec<u32> = (0..n as u32)
-                .filter(|&v| levels[v as usize] != NONE)
-                .collect();
-            queue = counting_sort_by(&reached, |v| levels[v as usize]);
-            for (s, &l) in st.iter_mut().zip(levels) {
-                s[0] = l;
-            }
-        }
+        // Duplicate seeds: BFS levels skip them above, preset levels here.
+        seed_list.dedup();
 
         // The front of the first lower-level neighbour of each vertex, and the
         // further distinct ones (rare) as (front, vertex).
