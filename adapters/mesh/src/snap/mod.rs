@@ -141,22 +141,51 @@ fn unit_normal(p: &[[f64; 3]], t: [u32; 3]) -> Option<[f64; 3]> {
     (l > 0.0 && l.is_finite()).then(|| scale(n, 1.0 / l))
 }
 
+/// Every side `(min corner, max corner, face, k)` of the triangles (side
+/// `k` runs from corner `k` to `k + 1`; a side with equal corners is left
+/// out), in lexicographic order — the order of a full sort, got by a
+/// counting sort on the smaller corner and a sort of each vertex's few
+/// sides. O(V + F) on a mesh of bounded degree (O(F log d) with `d` the
+/// largest degree), no hashing.
+fn sorted_sides(vertices: usize, tris: &[[u32; 3]]) -> Vec<(u32, u32, u32, u8)> {
+    let side = |t: &[u32; 3], k: usize| (t[k], t[(k + 1) % 3]);
+    let mut start = vec![0u32; vertices + 1];
+    for t in tris {
+        for k in 0..3 {
+            let (u, v) = side(t, k);
+            if u != v {
+                start[u.min(v) as usize + 1] += 1;
+            }
+        }
+    }
+    for i in 0..vertices {
+        start[i + 1] += start[i];
+    }
+    let mut sides = vec![(0, 0, 0, 0); start[vertices] as usize];
+    let mut fill = start.clone();
+    for (f, t) in tris.iter().enumerate() {
+        for k in 0..3 {
+            let (u, v) = side(t, k);
+            if u != v {
+                let slot = &mut fill[u.min(v) as usize];
+                sides[*slot as usize] = (u.min(v), u.max(v), f as u32, k as u8);
+                *slot += 1;
+            }
+        }
+    }
+    for w in start.windows(2) {
+        sides[w[0] as usize..w[1] as usize].sort_unstable();
+    }
+    sides
+}
+
 impl Dual {
-    /// O(F log F): sides sorted by their corners; an edge in one face
+    /// O(V + F): sides sorted by their corners; an edge in one face
     /// (open boundary) or in three or more (non-manifold) joins nothing.
     fn new(mesh: &TriMesh, convex_factor: f64) -> Dual {
         let p = mesh.positions();
         let tris = mesh.triangles();
-        let mut sides: Vec<(u32, u32, u32, u8)> = Vec::with_capacity(3 * tris.len());
-        for (f, t) in tris.iter().enumerate() {
-            for k in 0..3u8 {
-                let (u, v) = (t[k as usize], t[(k as usize + 1) % 3]);
-                if u != v {
-                    sides.push((u.min(v), u.max(v), f as u32, k));
-                }
-            }
-        }
-        sides.sort_unstable();
+        let sides = sorted_sides(p.len(), tris);
         let normals: Vec<Option<[f64; 3]>> = tris.iter().map(|&t| unit_normal(p, t)).collect();
         let centroids = mesh.face_centroids();
         let mut d = Dual {

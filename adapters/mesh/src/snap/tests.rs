@@ -302,3 +302,25 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    /// The counting sort of the dual's sides is the full lexicographic
+    /// sort, on soups of triangles with repeated corners and edges shared
+    /// by any number of faces.
+    #[test]
+    fn sides_come_out_fully_sorted(
+        tris in proptest::collection::vec(proptest::array::uniform3(0u32..12), 0..40),
+    ) {
+        let mut expected = Vec::new();
+        for (f, t) in tris.iter().enumerate() {
+            for k in 0..3 {
+                let (u, v) = (t[k], t[(k + 1) % 3]);
+                if u != v {
+                    expected.push((u.min(v), u.max(v), f as u32, k as u8));
+                }
+            }
+        }
+        expected.sort_unstable();
+        prop_assert_eq!(sorted_sides(12, &tris), expected);
+    }
+}
