@@ -589,8 +589,11 @@ fn segment_one(a: &SegmentArgs, path: &Path) -> Result<()> {
     let ply_opts = write::PlyOptions { ascii: a.ascii };
 
     let mut w = write::create(&dir.join(format!("{stem}.ply")))?;
+    let mut labels_seconds = 0.0;
     if a.analysis.faces {
+        let labels_start = std::time::Instant::now();
         let labels = result.face_labels(&mesh, opts.domain);
+        labels_seconds = labels_start.elapsed().as_secs_f64();
         write::write_ply_with(&mut w, &mesh, Labels::PerFace(&labels), ply_opts)?;
         let mut s = write::create(&dir.join(format!("{stem}.seg")))?;
         write::write_seg(&mut s, &labels)?;
@@ -613,7 +616,7 @@ fn segment_one(a: &SegmentArgs, path: &Path) -> Result<()> {
         &report,
         &opts,
         &result,
-        (!a.no_timing).then_some(read_seconds),
+        (!a.no_timing).then_some((read_seconds, labels_seconds)),
     );
     let mut w = write::create(&dir.join(format!("{stem}.json")))?;
     write::write_json_summary(&mut w, &json)?;

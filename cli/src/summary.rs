@@ -25,15 +25,18 @@ pub fn report_json(path: &Path, r: &MeshReport) -> Value {
     })
 }
 
-/// The summary of one `bfg segment` run. `read_seconds` is `None` with
-/// `--no-timing`, which writes both timings as 0 (then the output is
-/// byte-identical across runs).
+/// The summary of one `bfg segment` run. `timing` is the seconds of
+/// reading the mesh and of the face labels (with `--faces`: the vertex
+/// labels carried to faces and the boundary snap, 0 without `--faces`);
+/// `None` with `--no-timing`, which writes every timing as 0 (then the
+/// output is byte-identical across runs). `seconds` is the analysis',
+/// [`MeshAnalysis::seconds`]; `labels_seconds` is not part of it.
 pub fn analysis_json(
     path: &Path,
     r: &MeshReport,
     opts: &AnalyseOptions,
     a: &MeshAnalysis,
-    read_seconds: Option<f64>,
+    timing: Option<(f64, f64)>,
 ) -> Value {
     let b = &a.analysis.bfg;
     let [lone, caps, pipes, junctions] = b.kind_counts();
@@ -72,11 +75,12 @@ pub fn analysis_json(
     });
     // `seconds` is always present (other programs read it); with
     // `--no-timing` both timings are 0 so the file is byte-identical.
-    let (seconds, rs) = match read_seconds {
-        Some(rs) => (a.seconds, rs),
-        None => (0.0, 0.0),
+    let (seconds, rs, ls) = match timing {
+        Some((rs, ls)) => (a.seconds, rs, ls),
+        None => (0.0, 0.0, 0.0),
     };
     v["seconds"] = json!(seconds);
     v["read_seconds"] = json!(rs);
+    v["labels_seconds"] = json!(ls);
     v
 }
