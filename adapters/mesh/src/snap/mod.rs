@@ -112,23 +112,24 @@ pub fn crease_cost(turn: f64, concave: bool, convex_factor: f64) -> f64 {
     -(x.max(EPSILON)).ln()
 }
 
-/// Faces joined across the manifold edges (exactly two faces on an edge),
-/// with the cut cost and the centroid distance of each such edge.
-struct Dual {
+/// Faces joined across the manifold edges (exactly two faces on an edge).
+/// Only the topology is stored; an edge's cut cost, length and centroid
+/// distance, and a face's area, are computed from the positions when a
+/// band asks for them (the same arithmetic, so the same bits, as computing
+/// them all up front): the bands cover a small share of the faces, and
+/// the turning angle's `acos` and the cost's `ln` of every edge were a
+/// quarter of the snap.
+struct Dual<'m> {
+    p: &'m [[f64; 3]],
+    tris: &'m [[u32; 3]],
+    convex_factor: f64,
     /// `(f, g)`, `f < g`.
     ends: Vec<[u32; 2]>,
     /// The mesh edge's corners.
     corners: Vec<[u32; 2]>,
-    /// Length × crease cost of the raw angle.
-    cap: Vec<f64>,
-    /// Turning angle (0 for a degenerate or misoriented edge).
-    turn: Vec<f64>,
-    /// Whether the edge is concave.
-    concave: Vec<bool>,
-    /// Edge length.
-    len: Vec<f64>,
-    /// Centroid distance.
-    step: Vec<f64>,
+    /// The edge's side in `f` and in `g` (side `k` runs from corner `k` to
+    /// `k + 1`).
+    sides: Vec<[u8; 2]>,
     /// CSR over faces: dual edge ids.
     start: Vec<u32>,
     adj: Vec<u32>,
@@ -179,23 +180,20 @@ fn sorted_sides(vertices: usize, tris: &[[u32; 3]]) -> Vec<(u32, u32, u32, u8)> 
     sides
 }
 
-impl Dual {
+impl<'m> Dual<'m> {
     /// O(V + F): sides sorted by their corners; an edge in one face
     /// (open boundary) or in three or more (non-manifold) joins nothing.
-    fn new(mesh: &TriMesh, convex_factor: f64) -> Dual {
+    fn new(mesh: &'m TriMesh, convex_factor: f64) -> Dual<'m> {
         let p = mesh.positions();
         let tris = mesh.triangles();
         let sides = sorted_sides(p.len(), tris);
-        let normals: Vec<Option<[f64; 3]>> = tris.iter().map(|&t| unit_normal(p, t)).collect();
-        let centroids = mesh.face_centroids();
         let mut d = Dual {
-            ends: Vec::new(),
-            corners: Vec::new(),
-            cap: Vec::new(),
-            turn: Vec::new(),
-            concave: Vec::new(),
-            len: Vec::new(),
-            step: Vec::new(),
+            p,
+            tris,
+            convex_factor,
+            ends: Vec::with_capacity(sides.len() / 2),
+            corners: Vec::with_capacity(sides.len() / 2),
+            sides: Vec::with_capacity(sides.len() / 2),
             start: vec![0; tris.len() + 1],
             adj: Vec::new(),
         };
@@ -208,31 +206,9 @@ impl Dual {
             if j - i == 2 && sides[i].2 != sides[i + 1].2 {
                 let (u, v, f, kf) = sides[i];
                 let (_, _, g, kg) = sides[i + 1];
-                let (tf, tg) = (tris[f as usize], tris[g as usize]);
-                let len = dist(p[u as usize], p[v as usize]);
-                // Consistent orientation: f runs the edge one way, g the other.
-                let oriented = tf[kf as usize] != tg[kg as usize];
-                let opposite = |t: [u32; 3], k: u8| t[(k as usize + 2) % 3];
-                let (turn, concave) = match (normals[f as usize], normals[g as usize], oriented) {
-                    (Some(nf), Some(ng), true) => {
-                        let w = p[opposite(tg, kg) as usize];
-                        (
-                            dot(nf, ng).clamp(-1.0, 1.0).acos(),
-                            dot(nf, sub(w, p[u as usize])) > 0.0,
-                        )
-                    }
-                    // Degenerate or misoriented: no crease can be read, flat.
-                    _ => (0.0, false),
-                };
-                let cost = crease_cost(turn, concave, convex_factor);
-                d.turn.push(turn);
-                d.concave.push(concave);
                 d.ends.push([f, g]);
                 d.corners.push([u, v]);
-                d.cap.push(len * cost);
-                d.len.push(len);
-                d.step
-                    .push(dist(centroids[f as usize], centroids[g as usize]));
+                d.sides.push([kf, kg]);
             }
             i = j;
         }
@@ -252,6 +228,59 @@ impl Dual {
             }
         }
         d
+    }
+
+    /// Edge `e`'s turning angle (0 for a degenerate or misoriented edge)
+    /// and whether it is concave. O(1).
+    fn crease(&self, e: usize) -> (f64, bool) {
+        let p = self.p;
+        let [f, g] = self.ends[e];
+        let [kf, kg] = self.sides[e];
+        let u = self.corners[e][0];
+        let (tf, tg) = (self.tris[f as usize], self.tris[g as usize]);
+        // Consistent orientation: f runs the edge one way, g the other.
+        let oriented = tf[kf as usize] != tg[kg as usize];
+        let opposite = |t: [u32; 3], k: u8| t[(k as usize + 2) % 3];
+        match (unit_normal(p, tf), unit_normal(p, tg), oriented) {
+            (Some(nf), Some(ng), true) => {
+                let w = p[opposite(tg, kg) as usize];
+                (
+                    dot(nf, ng).clamp(-1.0, 1.0).acos(),
+                    dot(nf, sub(w, p[u as usize])) > 0.0,
+                )
+            }
+            // Degenerate or misoriented: no crease can be read, flat.
+            _ => (0.0, false),
+        }
+    }
+
+    /// Edge `e`'s length × crease cost of its raw angle. O(1).
+    fn cap(&self, e: usize) -> f64 {
+        let (turn, concave) = self.crease(e);
+        self.len(e) * crease_cost(turn, concave, self.convex_factor)
+    }
+
+    /// Edge `e`'s length. O(1).
+    fn len(&self, e: usize) -> f64 {
+        let [u, v] = self.corners[e];
+        dist(self.p[u as usize], self.p[v as usize])
+    }
+
+    /// The distance of edge `e`'s face centroids (as
+    /// [`TriMesh::face_centroids`] computes them). O(1).
+    fn step(&self, e: usize) -> f64 {
+        let centroid = |f: u32| {
+            let [a, b, c] = self.tris[f as usize].map(|i| self.p[i as usize]);
+            [0, 1, 2].map(|k| (a[k] + b[k] + c[k]) / 3.0)
+        };
+        let [f, g] = self.ends[e];
+        dist(centroid(f), centroid(g))
+    }
+
+    /// Face `f`'s area (as [`TriMesh::face_areas`] computes it). O(1).
+    fn area(&self, f: usize) -> f64 {
+        let [a, b, c] = self.tris[f].map(|i| self.p[i as usize]);
+        0.5 * norm(cross(sub(b, a), sub(c, a)))
     }
 
     fn edges(&self, f: usize) -> &[u32] {
@@ -278,7 +307,7 @@ struct Piece {
 }
 
 /// The boundary pieces of `labels`, in order of (pair, smallest edge id).
-fn pieces(d: &Dual, labels: &[u32]) -> Vec<Piece> {
+fn pieces(d: &Dual<'_>, labels: &[u32]) -> Vec<Piece> {
     let mut bound: Vec<(u32, u32, u32)> = Vec::new();
     for (k, &[f, g]) in d.ends.iter().enumerate() {
         let (x, y) = (labels[f as usize], labels[g as usize]);
@@ -395,7 +424,6 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
         return out;
     }
     let d = Dual::new(mesh, opts.convex_factor);
-    let areas = mesh.face_areas();
     let nf = mesh.face_count();
     let mut distance = vec![f64::INFINITY; nf];
     let mut local = vec![u32::MAX; nf];
@@ -415,7 +443,7 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
                 (x == a && y == b) || (x == b && y == a)
             })
             .collect();
-        let length: f64 = live.iter().map(|&e| d.len[e as usize]).sum();
+        let length: f64 = live.iter().map(|&e| d.len(e as usize)).sum();
         let h = opts.width * length / std::f64::consts::TAU;
         if !(h > 0.0 && h.is_finite()) {
             continue;
@@ -452,7 +480,7 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
                 if out[g] != a && out[g] != b {
                     continue;
                 }
-                let step = d.step[e as usize];
+                let step = d.step(e as usize);
                 let dg = df + if step.is_finite() { step } else { 0.0 };
                 if dg <= h && dg < distance[g] {
                     if distance[g].is_infinite() {
@@ -467,14 +495,16 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
         let radius = length / std::f64::consts::TAU;
         let cap = |e: usize| {
             if opts.curvature {
-                let x = if d.step[e] > 0.0 {
-                    d.turn[e] * radius / d.step[e]
+                let step = d.step(e);
+                let (turn, concave) = d.crease(e);
+                let x = if step > 0.0 {
+                    turn * radius / step
                 } else {
                     std::f64::consts::PI
                 };
-                d.len[e] * crease_cost(x, d.concave[e], opts.convex_factor)
+                d.len(e) * crease_cost(x, concave, opts.convex_factor)
             } else {
-                d.cap[e]
+                d.cap(e)
             }
         };
         let mut net = Network::new(band.len());
@@ -483,21 +513,20 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
             let fu = f as usize;
             for &e in d.edges(fu) {
                 let g = d.other(e as usize, fu);
-                let c = cap(e as usize);
                 let y = local[g];
                 if y != u32::MAX {
                     if (y as usize) > x {
-                        net.edge(x, y as usize, c);
+                        net.edge(x, y as usize, cap(e as usize));
                     }
                 } else if out[g] == a {
                     outside_a = true;
-                    net.link_source(x, c);
+                    net.link_source(x, cap(e as usize));
                 } else if out[g] == b {
                     outside_b = true;
-                    net.link_sink(x, c);
+                    net.link_sink(x, cap(e as usize));
                 }
             }
-            let keep = opts.stay * areas[fu] / h;
+            let keep = opts.stay * d.area(fu) / h;
             if out[fu] == a {
                 net.link_source(x, keep);
             } else {

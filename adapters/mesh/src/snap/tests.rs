@@ -221,15 +221,15 @@ fn bfs_labels(m: &TriMesh, seeds: &[usize]) -> Vec<u32> {
 
 /// Σ length × crease cost over the edges between two labelled faces of
 /// different labels.
-fn cut_cost(d: &Dual, l: &[u32]) -> f64 {
+fn cut_cost(d: &Dual<'_>, l: &[u32]) -> f64 {
     d.ends
         .iter()
-        .zip(&d.cap)
-        .filter(|(e, _)| {
+        .enumerate()
+        .filter(|(_, e)| {
             let (x, y) = (l[e[0] as usize], l[e[1] as usize]);
             x != y && x != NONE && y != NONE
         })
-        .map(|(_, c)| c)
+        .map(|(k, _)| d.cap(k))
         .sum()
 }
 
@@ -265,7 +265,7 @@ proptest! {
         // (along the dual graph) cannot change.
         let d = Dual::new(&m, 0.08);
         let ps = pieces(&d, &labels);
-        let total: f64 = ps.iter().flat_map(|p| &p.edges).map(|&e| d.len[e as usize]).sum();
+        let total: f64 = ps.iter().flat_map(|p| &p.edges).map(|&e| d.len(e as usize)).sum();
         let reach = ps.len() as f64 * width * total / std::f64::consts::TAU;
         let mut dist = vec![f64::INFINITY; m.face_count()];
         let mut heap = BinaryHeap::new();
@@ -282,7 +282,7 @@ proptest! {
             if df > dist[f as usize] { continue; }
             for &e in d.edges(f as usize) {
                 let g = d.other(e as usize, f as usize);
-                let dg = df + d.step[e as usize];
+                let dg = df + d.step(e as usize);
                 if dg < dist[g] {
                     dist[g] = dg;
                     heap.push(Reverse((dg.to_bits(), g as u32)));
