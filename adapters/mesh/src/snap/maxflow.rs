@@ -35,6 +35,17 @@ impl Network {
         }
     }
 
+    /// Makes this the network of `n` nodes, no edges and zero terminal
+    /// capacities, keeping the arrays' memory.
+    pub(crate) fn reset(&mut self, n: usize) {
+        self.n = n;
+        self.edges.clear();
+        self.source.clear();
+        self.source.resize(n, 0.0);
+        self.sink.clear();
+        self.sink.resize(n, 0.0);
+    }
+
     /// An undirected edge of capacity `c` both ways (negative or NaN
     /// capacities count as 0).
     pub(crate) fn edge(&mut self, u: usize, v: usize, c: f64) {

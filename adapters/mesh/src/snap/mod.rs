@@ -430,6 +430,8 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
     let mut touched: Vec<u32> = Vec::new();
     let mut band: Vec<u32> = Vec::new();
     let mut heap: BinaryHeap<Reverse<(u64, u32)>> = BinaryHeap::new();
+    let mut net = Network::new(0);
+    let mut solver = push_relabel::PushRelabel::default();
     for piece in pieces(&d, labels) {
         let (a, b) = (piece.a, piece.b);
         // The piece as the labels are now.
@@ -507,7 +509,7 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
                 d.cap(e)
             }
         };
-        let mut net = Network::new(band.len());
+        net.reset(band.len());
         let (mut outside_a, mut outside_b) = (false, false);
         for (x, &f) in band.iter().enumerate() {
             let fu = f as usize;
@@ -537,9 +539,13 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
         if !(outside_a && outside_b) {
             continue;
         }
+        let dinic;
         let side = match opts.solver {
-            MaxFlow::Dinic => net.min_cut(),
-            MaxFlow::PushRelabel => push_relabel::min_cut(&net),
+            MaxFlow::Dinic => {
+                dinic = net.min_cut();
+                &dinic[..]
+            }
+            MaxFlow::PushRelabel => solver.min_cut(&net),
         };
         for (x, &f) in band.iter().enumerate() {
             out[f as usize] = if side[x] { a } else { b };

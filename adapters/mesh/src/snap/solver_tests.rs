@@ -79,8 +79,15 @@ fn network(n: usize, bits: &[u64], real: bool) -> Network {
 /// `n` nodes, two random edges each, a strong tie to one terminal on a
 /// fifth of them and weak ties on the rest, as in a band.
 fn sparse(seed: u64, n: usize) -> Network {
+    let mut net = Network::new(0);
+    sparse_into(&mut net, seed, n);
+    net
+}
+
+/// [`sparse`] written into `net` (reset first).
+fn sparse_into(net: &mut Network, seed: u64, n: usize) {
     let mut rng = bfg::SplitMix64::new(seed);
-    let mut net = Network::new(n);
+    net.reset(n);
     for u in 0..n {
         for _ in 0..2 {
             let v = (rng.next_u64() % n as u64) as usize;
@@ -97,7 +104,6 @@ fn sparse(seed: u64, n: usize) -> Network {
             _ => net.link_sink(u, 0.1 * c),
         }
     }
-    net
 }
 
 /// A `w` × `w` grid with random capacities (too large for brute force),
@@ -234,5 +240,25 @@ fn grid_matches_dinic() {
         let v = cut_value(&net, &side);
         assert!((v - vd).abs() <= 1e-9 * vd, "{name}: {v} vs {vd}");
         assert_eq!(side, d, "{name}");
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(100))]
+    /// One push–relabel solver and one network, reset between networks of
+    /// growing and shrinking sizes (as the snap reuses them from band to
+    /// band), give exactly the cuts of fresh ones.
+    #[test]
+    fn reused_solver_and_network_match_fresh(
+        runs in proptest::collection::vec((any::<u64>(), 0usize..80), 1..8),
+    ) {
+        let mut solver = push_relabel::PushRelabel::default();
+        let mut net = Network::new(0);
+        for &(seed, n) in &runs {
+            sparse_into(&mut net, seed, n);
+            let fresh = sparse(seed, n);
+            prop_assert_eq!(solver.min_cut(&net), &push_relabel::min_cut(&fresh)[..]);
+            prop_assert_eq!(net.min_cut(), fresh.min_cut());
+        }
     }
 }
