@@ -423,6 +423,11 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
     if opts.width.is_nan() || opts.width <= 0.0 || mesh.face_count() == 0 {
         return out;
     }
+    // One segment (besides unlabelled faces): no boundary, no dual needed.
+    let first = labels.iter().copied().find(|&l| l != NONE);
+    if first.is_none_or(|l| labels.iter().all(|&x| x == l || x == NONE)) {
+        return out;
+    }
     let d = Dual::new(mesh, opts.convex_factor);
     let nf = mesh.face_count();
     let mut distance = vec![f64::INFINITY; nf];
@@ -493,7 +498,24 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
                 }
             }
         }
-        // 2. The network: band faces, tied to a's and b's faces outside.
+        // 2. A segment inside the band stays as it is.
+        let (mut outside_a, mut outside_b) = (false, false);
+        for &f in &band {
+            for &e in d.edges(f as usize) {
+                let g = d.other(e as usize, f as usize);
+                if local[g] == u32::MAX {
+                    outside_a |= out[g] == a;
+                    outside_b |= out[g] == b;
+                }
+            }
+            if outside_a && outside_b {
+                break;
+            }
+        }
+        if !(outside_a && outside_b) {
+            continue;
+        }
+        // 3. The network: band faces, tied to a's and b's faces outside.
         let radius = length / std::f64::consts::TAU;
         let cap = |e: usize| {
             if opts.curvature {
@@ -510,7 +532,6 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
             }
         };
         net.reset(band.len());
-        let (mut outside_a, mut outside_b) = (false, false);
         for (x, &f) in band.iter().enumerate() {
             let fu = f as usize;
             for &e in d.edges(fu) {
@@ -521,10 +542,8 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
                         net.edge(x, y as usize, cap(e as usize));
                     }
                 } else if out[g] == a {
-                    outside_a = true;
                     net.link_source(x, cap(e as usize));
                 } else if out[g] == b {
-                    outside_b = true;
                     net.link_sink(x, cap(e as usize));
                 }
             }
@@ -534,10 +553,6 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
             } else {
                 net.link_sink(x, keep);
             }
-        }
-        // 3. A segment inside the band stays as it is.
-        if !(outside_a && outside_b) {
-            continue;
         }
         let dinic;
         let side = match opts.solver {
