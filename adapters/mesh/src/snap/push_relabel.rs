@@ -143,31 +143,6 @@ impl PushRelabel {
         &self.side
     }
 
-    /// Puts live node `u` (height below `dead`) into its height's list.
-    fn enlist(&mut self, u: usize) {
-        let h = self.height[u] as usize;
-        let first = self.level[h];
-        self.level_next[u] = first;
-        self.level_prev[u] = NIL;
-        if first != NIL {
-            self.level_prev[first as usize] = u as u32;
-        }
-        self.level[h] = u as u32;
-    }
-
-    /// Takes node `u` out of its height's list.
-    fn delist(&mut self, u: usize) {
-        let (p, x) = (self.level_prev[u], self.level_next[u]);
-        if p == NIL {
-            self.level[self.height[u] as usize] = x;
-        } else {
-            self.level_next[p as usize] = x;
-        }
-        if x != NIL {
-            self.level_prev[x as usize] = p;
-        }
-    }
-
     /// Global relabel: exact distances to the drain by BFS over arcs with
     /// residual towards it (heights 0 for the drain, `n + 1` for nodes that
     /// cannot reach it, 1 for nodes with an open `up`); rebuilds the
@@ -175,39 +150,61 @@ impl PushRelabel {
     /// the highest live height.
     fn global(&mut self, n: usize, tol: f64) -> (u32, u32) {
         let dead = n as u32 + 1;
-        self.height.fill(dead);
-        self.bucket.fill(NIL);
-        self.level.fill(NIL);
-        self.queue.clear();
+        // Local slices: the compiler keeps them in registers.
+        let (start, head, rev, cap) = (
+            &self.start[..],
+            &self.head[..],
+            &self.rev[..],
+            &self.cap[..],
+        );
+        let (up, excess) = (&self.up[..], &self.excess[..]);
+        let height = &mut self.height[..];
+        let (bucket, next, current) = (
+            &mut self.bucket[..],
+            &mut self.next[..],
+            &mut self.current[..],
+        );
+        let mut lists = Lists {
+            level: &mut self.level[..],
+            next: &mut self.level_next[..],
+            prev: &mut self.level_prev[..],
+        };
+        let queue = &mut self.queue;
+        height.fill(dead);
+        bucket.fill(NIL);
+        lists.level.fill(NIL);
+        queue.clear();
         for u in 0..n {
-            if self.up[u] > tol {
-                self.height[u] = 1;
-                self.queue.push(u as u32);
+            if up[u] > tol {
+                height[u] = 1;
+                queue.push(u as u32);
             }
         }
         let mut h = 0;
-        while h < self.queue.len() {
-            let w = self.queue[h] as usize;
+        while h < queue.len() {
+            let w = queue[h] as usize;
             h += 1;
-            for a in self.start[w] as usize..self.start[w + 1] as usize {
-                let v = self.head[a] as usize;
+            let hw = height[w] + 1;
+            let (s, e) = (start[w] as usize, start[w + 1] as usize);
+            for (&v, &r) in head[s..e].iter().zip(&rev[s..e]) {
+                let v = v as usize;
                 // v → w open?
-                if self.height[v] == dead && self.cap[self.rev[a] as usize] > tol {
-                    self.height[v] = self.height[w] + 1;
-                    self.queue.push(v as u32);
+                if height[v] == dead && cap[r as usize] > tol {
+                    height[v] = hw;
+                    queue.push(v as u32);
                 }
             }
         }
         let (mut top, mut high) = (0, 0);
         for u in 0..n {
-            self.current[u] = self.start[u];
-            let hu = self.height[u];
+            current[u] = start[u];
+            let hu = height[u];
             if hu < dead {
-                self.enlist(u);
+                lists.enlist(hu, u);
                 high = high.max(hu);
-                if self.excess[u] > tol {
-                    self.next[u] = self.bucket[hu as usize];
-                    self.bucket[hu as usize] = u as u32;
+                if excess[u] > tol {
+                    next[u] = bucket[hu as usize];
+                    bucket[hu as usize] = u as u32;
                     top = top.max(hu);
                 }
             }
@@ -223,106 +220,157 @@ impl PushRelabel {
         // `high` bounds the heights of the live nodes from above.
         let (mut top, mut high) = self.global(n, tol);
         loop {
-            while top > 0 && self.bucket[top as usize] == NIL {
-                top -= 1;
-            }
-            if top == 0 {
-                break;
-            }
-            let u = self.bucket[top as usize] as usize;
-            self.bucket[top as usize] = self.next[u];
-            // A node the gap heuristic took out since it was queued.
-            if self.height[u] != top || self.excess[u] <= tol {
-                continue;
-            }
-            // Discharge u.
-            if self.up[u] > tol {
-                // Height 1: drain straight to the original source.
-                let d = self.excess[u].min(self.up[u]);
-                self.up[u] -= d;
-                self.excess[u] -= d;
-            }
-            while self.excess[u] > tol {
-                let end = self.start[u + 1];
-                let mut pushed_all = false;
-                while self.current[u] < end {
-                    let a = self.current[u] as usize;
-                    let v = self.head[a] as usize;
-                    if self.cap[a] > tol && self.height[v] + 1 == self.height[u] {
-                        let d = self.excess[u].min(self.cap[a]);
-                        self.cap[a] -= d;
-                        self.cap[self.rev[a] as usize] += d;
-                        self.excess[u] -= d;
-                        let was = self.excess[v];
-                        self.excess[v] += d;
-                        if was <= tol && self.excess[v] > tol {
-                            let hv = self.height[v] as usize;
-                            self.next[v] = self.bucket[hv];
-                            self.bucket[hv] = v as u32;
-                            // After a relabel u pushes above the old top.
-                            top = top.max(hv as u32);
+            // Local slices: the compiler keeps them in registers.
+            let (start, head, rev) = (&self.start[..], &self.head[..], &self.rev[..]);
+            let cap = &mut self.cap[..];
+            let (up, excess) = (&mut self.up[..], &mut self.excess[..]);
+            let height = &mut self.height[..];
+            let (bucket, next, current) = (
+                &mut self.bucket[..],
+                &mut self.next[..],
+                &mut self.current[..],
+            );
+            let mut lists = Lists {
+                level: &mut self.level[..],
+                next: &mut self.level_next[..],
+                prev: &mut self.level_prev[..],
+            };
+            while work <= relabel_every {
+                while top > 0 && bucket[top as usize] == NIL {
+                    top -= 1;
+                }
+                if top == 0 {
+                    return;
+                }
+                let u = bucket[top as usize] as usize;
+                bucket[top as usize] = next[u];
+                // A node the gap heuristic took out since it was queued.
+                if height[u] != top || excess[u] <= tol {
+                    continue;
+                }
+                // Discharge u.
+                if up[u] > tol {
+                    // Height 1: drain straight to the original source.
+                    let d = excess[u].min(up[u]);
+                    up[u] -= d;
+                    excess[u] -= d;
+                }
+                while excess[u] > tol {
+                    let end = start[u + 1];
+                    let mut pushed_all = false;
+                    while current[u] < end {
+                        let a = current[u] as usize;
+                        let v = head[a] as usize;
+                        if cap[a] > tol && height[v] + 1 == height[u] {
+                            let d = excess[u].min(cap[a]);
+                            cap[a] -= d;
+                            cap[rev[a] as usize] += d;
+                            excess[u] -= d;
+                            let was = excess[v];
+                            excess[v] += d;
+                            if was <= tol && excess[v] > tol {
+                                let hv = height[v] as usize;
+                                next[v] = bucket[hv];
+                                bucket[hv] = v as u32;
+                                // After a relabel u pushes above the old top.
+                                top = top.max(hv as u32);
+                            }
+                            if excess[u] <= tol {
+                                pushed_all = true;
+                                break;
+                            }
                         }
-                        if self.excess[u] <= tol {
-                            pushed_all = true;
-                            break;
+                        current[u] += 1;
+                    }
+                    if pushed_all {
+                        break;
+                    }
+                    // Relabel: one above the lowest open neighbour (or the
+                    // drain).
+                    let s = start[u] as usize;
+                    work += 12 + (end as usize - s);
+                    let mut h = if up[u] > tol { 1 } else { dead };
+                    for (&c, &v) in cap[s..end as usize].iter().zip(&head[s..end as usize]) {
+                        if c > tol {
+                            h = h.min(height[v as usize].saturating_add(1));
                         }
                     }
-                    self.current[u] += 1;
-                }
-                if pushed_all {
-                    break;
-                }
-                // Relabel: one above the lowest open neighbour (or the drain).
-                work += 12 + (end - self.start[u]) as usize;
-                let mut h = if self.up[u] > tol { 1 } else { dead };
-                for a in self.start[u] as usize..end as usize {
-                    if self.cap[a] > tol {
-                        h = h.min(self.height[self.head[a] as usize].saturating_add(1));
-                    }
-                }
-                let old = self.height[u];
-                self.delist(u);
-                if self.level[old as usize] == NIL {
-                    // Gap: nothing between `old` and the top can reach the
-                    // drain.
-                    for k in old + 1..=high {
-                        let mut v = self.level[k as usize];
-                        while v != NIL {
-                            self.height[v as usize] = dead;
-                            v = self.level_next[v as usize];
+                    let old = height[u];
+                    lists.delist(old, u);
+                    if lists.level[old as usize] == NIL {
+                        // Gap: nothing between `old` and the top can reach
+                        // the drain.
+                        for k in old + 1..=high {
+                            let mut v = lists.level[k as usize];
+                            while v != NIL {
+                                height[v as usize] = dead;
+                                v = lists.next[v as usize];
+                            }
+                            lists.level[k as usize] = NIL;
                         }
-                        self.level[k as usize] = NIL;
+                        high = old - 1;
+                        height[u] = dead;
+                        break;
                     }
-                    high = old - 1;
-                    self.height[u] = dead;
-                    break;
+                    if h >= dead {
+                        height[u] = dead;
+                        break;
+                    }
+                    height[u] = h;
+                    lists.enlist(h, u);
+                    high = high.max(h);
+                    current[u] = start[u];
+                    if up[u] > tol {
+                        let d = excess[u].min(up[u]);
+                        up[u] -= d;
+                        excess[u] -= d;
+                    }
                 }
-                if h >= dead {
-                    self.height[u] = dead;
-                    break;
+                let hu = height[u];
+                if hu < dead && excess[u] > tol {
+                    next[u] = bucket[hu as usize];
+                    bucket[hu as usize] = u as u32;
                 }
-                self.height[u] = h;
-                self.enlist(u);
-                high = high.max(h);
-                self.current[u] = self.start[u];
-                if self.up[u] > tol {
-                    let d = self.excess[u].min(self.up[u]);
-                    self.up[u] -= d;
-                    self.excess[u] -= d;
+                if hu < dead {
+                    top = top.max(hu);
                 }
             }
-            let hu = self.height[u];
-            if hu < dead && self.excess[u] > tol {
-                self.next[u] = self.bucket[hu as usize];
-                self.bucket[hu as usize] = u as u32;
-            }
-            if hu < dead {
-                top = top.max(hu);
-            }
-            if work > relabel_every {
-                work = 0;
-                (top, high) = self.global(n, tol);
-            }
+            work = 0;
+            (top, high) = self.global(n, tol);
+        }
+    }
+}
+
+/// The doubly linked lists of the live nodes by height.
+struct Lists<'a> {
+    /// The first node of each height's list.
+    level: &'a mut [u32],
+    next: &'a mut [u32],
+    prev: &'a mut [u32],
+}
+
+impl Lists<'_> {
+    /// Puts node `u` into the list of height `h`.
+    fn enlist(&mut self, h: u32, u: usize) {
+        let first = self.level[h as usize];
+        self.next[u] = first;
+        self.prev[u] = NIL;
+        if first != NIL {
+            self.prev[first as usize] = u as u32;
+        }
+        self.level[h as usize] = u as u32;
+    }
+
+    /// Takes node `u` out of the list of height `h`.
+    fn delist(&mut self, h: u32, u: usize) {
+        let (p, x) = (self.prev[u], self.next[u]);
+        if p == NIL {
+            self.level[h as usize] = x;
+        } else {
+            self.next[p as usize] = x;
+        }
+        if x != NIL {
+            self.prev[x as usize] = p;
         }
     }
 }
