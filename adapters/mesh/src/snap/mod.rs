@@ -484,7 +484,9 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
             band.push(f);
             for &e in d.edges(fu) {
                 let g = d.other(e as usize, fu);
-                if out[g] != a && out[g] != b {
+                // A settled face is no nearer through f (steps are not
+                // negative): its step need not be computed.
+                if (out[g] != a && out[g] != b) || local[g] != u32::MAX {
                     continue;
                 }
                 let step = d.step(e as usize);

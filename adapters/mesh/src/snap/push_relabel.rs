@@ -121,7 +121,6 @@ impl PushRelabel {
         } else {
             0.0
         };
-        let dead = n as u32 + 1;
         for v in [&mut self.height, &mut self.current, &mut self.next] {
             v.clear();
             v.resize(n, 0);
@@ -136,11 +135,37 @@ impl PushRelabel {
         }
         self.solve(n, tol);
         // The smallest source side: the nodes that can still reach the
-        // drain, which is what a last global relabel finds.
-        self.global(n, tol);
-        self.side.clear();
-        self.side.extend(self.height.iter().map(|&x| x < dead));
-        &self.side
+        // drain (what a last global relabel would find below `dead`).
+        let (start, head, rev, cap) = (
+            &self.start[..],
+            &self.head[..],
+            &self.rev[..],
+            &self.cap[..],
+        );
+        let side = &mut self.side;
+        side.clear();
+        side.resize(n, false);
+        self.queue.clear();
+        for u in 0..n {
+            if self.up[u] > tol {
+                side[u] = true;
+                self.queue.push(u as u32);
+            }
+        }
+        let mut h = 0;
+        while h < self.queue.len() {
+            let w = self.queue[h] as usize;
+            h += 1;
+            let (s, e) = (start[w] as usize, start[w + 1] as usize);
+            for (&v, &r) in head[s..e].iter().zip(&rev[s..e]) {
+                // v → w open?
+                if !side[v as usize] && cap[r as usize] > tol {
+                    side[v as usize] = true;
+                    self.queue.push(v);
+                }
+            }
+        }
+        side
     }
 
     /// Global relabel: exact distances to the drain by BFS over arcs with
