@@ -145,8 +145,8 @@ fn unit_normal(p: &[[f64; 3]], t: [u32; 3]) -> Option<[f64; 3]> {
 /// Every side `(min corner, max corner, face, k)` of the triangles (side
 /// `k` runs from corner `k` to `k + 1`; a side with equal corners is left
 /// out), in lexicographic order — the order of a full sort, got by a
-/// counting sort on the smaller corner and a sort of each vertex's few
-/// sides. O(V + F) on a mesh of bounded degree (O(F log d) with `d` the
+/// counting sort on the smaller corner and a stable sort of each vertex's
+/// few sides by the larger. O(V + F) on a mesh of bounded degree (O(F log d) with `d` the
 /// largest degree), no hashing.
 fn sorted_sides(vertices: usize, tris: &[[u32; 3]]) -> Vec<(u32, u32, u32, u8)> {
     let side = |t: &[u32; 3], k: usize| (t[k], t[(k + 1) % 3]);
@@ -174,8 +174,10 @@ fn sorted_sides(vertices: usize, tris: &[[u32; 3]]) -> Vec<(u32, u32, u32, u8)> 
             }
         }
     }
+    // Each vertex's sides were filled in order of (face, k): a stable sort
+    // by the larger corner alone gives the full order.
     for w in start.windows(2) {
-        sides[w[0] as usize..w[1] as usize].sort_unstable();
+        sides[w[0] as usize..w[1] as usize].sort_by_key(|s| s.1);
     }
     sides
 }
