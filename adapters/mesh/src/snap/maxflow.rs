@@ -36,7 +36,7 @@ impl Network {
     }
 
     /// Makes this the network of `n` nodes, no edges and zero terminal
-    /// capacities, keeping the arrays' memory.
+    /// capacities, keeping the arrays' memory. O(n).
     pub(crate) fn reset(&mut self, n: usize) {
         self.n = n;
         self.edges.clear();

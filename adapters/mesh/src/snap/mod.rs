@@ -390,11 +390,15 @@ fn pieces(d: &Dual<'_>, labels: &[u32]) -> Vec<Piece> {
 /// disagree in orientation counts as flat. Deterministic: a fixed order,
 /// Dijkstra ties by face id, arcs in insertion order.
 ///
-/// Cost: O(F log F) to build the dual graph, then per piece O(B log B) for
-/// the band of `B` faces plus the cut (push–relabel, O(B² √B) worst
-/// case, a few pushes per face in practice; on the PSB meshes' bands about
-/// 3× faster than the Dinic in total, up to 10× on the
-/// largest bands).
+/// Cost: O(F) when the labels hold a single segment (nothing to move);
+/// otherwise O(V + F) for the dual graph's topology (a counting sort of the
+/// face sides; O(F log d) with `d` the largest vertex degree), then per
+/// piece O(B log B) for the band of `B` faces plus the cut (push–relabel,
+/// O(B² √B) worst case, a few pushes per face in practice; on the 380 PSB
+/// meshes the snap is about 4.6× faster with it than with the Dinic in
+/// total, up to 16× on the largest bands). Positions are read only for the bands' faces and edges
+/// (crease angles, centroid steps, areas), and the network and solver
+/// arrays are reused from piece to piece.
 ///
 /// # Panics
 /// If `labels.len()` differs from `mesh.face_count()`.

@@ -19,9 +19,9 @@
 //! residual graph are then the smallest source side of the minimum cuts,
 //! the same side [`Network::min_cut`] returns. Flat arrays, kept by a
 //! [`PushRelabel`] from one band to the next (no allocation per band once
-//! they have grown); every node sits in a list of the nodes of its height,
-//! so a gap relabels exactly the nodes above it (a scan of all nodes per
-//! gap was a third of the solve). Residuals at most `1e-12` of the total
+//! they have grown); every live node sits in a list of the nodes of its height,
+//! so a gap relabels exactly the nodes above it (instead of a scan of all
+//! nodes per gap). Residuals at most `1e-12` of the total
 //! capacity count as saturated; deterministic (arcs in insertion order,
 //! buckets as stacks).
 
