@@ -21,21 +21,21 @@
 //! skeleton loops with loop bridges and Table 6.1's % inside, as
 //! `bfg psb-bench` measures them (about 4× slower). Env `LIMIT` = meshes
 //! per class; `LEVELS` the final BFG's levels (`bfg::LevelRule`, D89).
-//! Without the data the example says so and exits.
+//! Meshes are read by `bfg_eval::psb::each_mesh::map_meshes`: one that
+//! cannot be read is named on stderr and left out. Without the data the
+//! example says so and exits.
 
 use bfg::{auto_bfg, Analysis, DistillRule, SeedOptions};
 use bfg_eval::inside::InsideTester;
 use bfg_eval::psb::dataset::Dataset;
+use bfg_eval::psb::each_mesh::map_meshes;
 use bfg_eval::psb::skeleton_measures::{inside_count, BfgCounts};
 use bfg_eval::psb::skeleton_tables::part_table;
 use bfg_eval::psb::skeleton_tables::{halves, inside_table};
 use bfg_mesh::analyse::{analyse, AnalyseOptions};
-use rayon::prelude::*;
 
-struct Row {
-    id: u32,
-    class: String,
-    genus: Option<u32>,
+/// One mesh's figures under every rule.
+struct PerRule {
     /// Per rule: counts.
     counts: Vec<BfgCounts>,
     /// Per rule, with `--full`: (samples, inside) of Table 6.1.
@@ -82,65 +82,58 @@ fn main() {
     let levels: bfg::LevelRule = std::env::var("LEVELS").map_or(Default::default(), |t| {
         t.parse().unwrap_or_else(|e| panic!("LEVELS: {e}"))
     });
-    let rows: Vec<Row> = data
-        .meshes
-        .par_iter()
-        .map(|e| {
-            let mesh = bfg_mesh::read_mesh(&data.mesh_path(e.id), &Default::default())
-                .unwrap_or_else(|err| panic!("{err}"));
-            let genus = bfg_mesh::report::report(&mesh).genus_total();
-            let g = mesh.graph();
-            let mut counts_v = Vec::new();
-            let mut inside = Vec::new();
-            let mut traced = Vec::new();
-            let tester = full.then(|| InsideTester::new(&mesh));
-            for &rule in &rules {
-                let opts = SeedOptions {
-                    distill: rule,
-                    levels,
-                    ..SeedOptions::refined()
-                };
-                let a = if let Some(tester) = &tester {
-                    let m = analyse(
-                        &mesh,
-                        &AnalyseOptions {
-                            seeding: opts,
-                            ..AnalyseOptions::default()
-                        },
-                    );
-                    counts_v.push(BfgCounts::of(&m));
-                    let (n, i, _) = inside_count(
-                        tester,
-                        m.skeleton.positions(),
-                        m.skeleton.edges(),
-                        mesh.bounding_box_diagonal(),
-                    );
-                    inside.push((n, i));
-                    m.analysis
-                } else {
-                    let a = auto_bfg(&g, mesh.positions(), &opts);
-                    counts_v.push(counts(&a));
-                    a
-                };
-                if trace == Some(e.id) {
-                    traced.push(a);
-                }
+    let (rows, errors) = map_meshes(&data, |e, mesh| {
+        let g = mesh.graph();
+        let mut counts_v = Vec::new();
+        let mut inside = Vec::new();
+        let mut traced = Vec::new();
+        let tester = full.then(|| InsideTester::new(mesh));
+        for &rule in &rules {
+            let opts = SeedOptions {
+                distill: rule,
+                levels,
+                ..SeedOptions::refined()
+            };
+            let a = if let Some(tester) = &tester {
+                let m = analyse(
+                    mesh,
+                    &AnalyseOptions {
+                        seeding: opts,
+                        ..AnalyseOptions::default()
+                    },
+                );
+                counts_v.push(BfgCounts::of(&m));
+                let (n, i, _) = inside_count(
+                    tester,
+                    m.skeleton.positions(),
+                    m.skeleton.edges(),
+                    mesh.bounding_box_diagonal(),
+                );
+                inside.push((n, i));
+                m.analysis
+            } else {
+                let a = auto_bfg(&g, mesh.positions(), &opts);
+                counts_v.push(counts(&a));
+                a
+            };
+            if trace == Some(e.id) {
+                traced.push(a);
             }
-            Row {
-                id: e.id,
-                class: e.class.clone(),
-                genus,
-                counts: counts_v,
-                inside,
-                traced,
-            }
+        }
+        Ok(PerRule {
+            counts: counts_v,
+            inside,
+            traced,
         })
-        .collect();
+    });
+    for e in &errors {
+        eprintln!("skipped: {e}");
+    }
     let half_a = |c: &str| classes.iter().position(|x| x == c).unwrap_or(0) % 2 == 0;
     for (k, rule) in rules.iter().enumerate() {
         let per: Vec<(&str, BfgCounts)> = rows
             .iter()
-            .map(|r| (r.class.as_str(), r.counts[k]))
+            .map(|r| (r.class.as_str(), r.value.counts[k]))
             .collect();
         let t = part_table(&per);
         println!("\n## final distillation {}\n", rule.name());
@@ -148,7 +141,7 @@ fn main() {
             inside_table(
                 &rows
                     .iter()
-                    .map(|r| (r.class.as_str(), r.inside[k]))
+                    .map(|r| (r.class.as_str(), r.value.inside[k]))
                     .collect::<Vec<_>>(),
             )
         } else {
@@ -182,7 +175,7 @@ fn main() {
         let known = rows.iter().filter(|r| r.genus.is_some()).count();
         let agree = |f: fn(&BfgCounts) -> usize| {
             rows.iter()
-                .filter(|r| r.genus == Some(f(&r.counts[k]) as u32))
+                .filter(|r| r.genus == Some(f(&r.value.counts[k]) as u32))
                 .count()
         };
         let all = &t[t.len() - 1];
@@ -213,6 +206,7 @@ fn main() {
         println!("\nid class | per rule: junctions caps rounds");
         for r in &rows {
             let cells: Vec<String> = r
+                .value
                 .counts
                 .iter()
                 .map(|c| format!("{} {} {}", c.junctions, c.caps, c.distill_rounds))
@@ -220,8 +214,8 @@ fn main() {
             println!("{} {} | {}", r.id, r.class, cells.join(" | "));
         }
     }
-    for r in rows.iter().filter(|r| !r.traced.is_empty()) {
-        for (rule, a) in rules.iter().zip(&r.traced) {
+    for r in rows.iter().filter(|r| !r.value.traced.is_empty()) {
+        for (rule, a) in rules.iter().zip(&r.value.traced) {
             println!("\ntrace of mesh {} under {}:", r.id, rule.name());
             for t in &a.trace {
                 let kept: Vec<u32> = t

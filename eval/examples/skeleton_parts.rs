@@ -13,12 +13,15 @@
 //! nine) and the mean count; then the same for junction fronts (Table 6.2's
 //! J±1), loops = genus with and without loop bridges, and how many meshes
 //! keep their counts at 4×. AutoBFG, primal mesh graph, default options.
-//! Without the data the example says so and exits.
+//! Meshes are read by `bfg_eval::psb::each_mesh::map_meshes`: one that
+//! cannot be read is named on stderr and left out. Without the data the
+//! example says so and exits.
 
 use bfg::FrontKind;
 use bfg_eval::psb::dataset::Dataset;
+use bfg_eval::psb::each_mesh::{map_meshes, MeshRow};
+use bfg_eval::psb::BenchError;
 use bfg_mesh::analyse::{analyse, AnalyseOptions};
-use rayon::prelude::*;
 
 const A: [&str; 10] = [
     "Airplane",
@@ -94,25 +97,26 @@ fn main() {
     };
     let per_mesh = std::env::args().any(|a| a == "--per-mesh");
     let data = Dataset::open(&root).unwrap_or_else(|e| panic!("{e}"));
-    type Row = (u32, String, Option<u32>, Counts, Counts);
-    let rows: Vec<Row> = data
-        .meshes
-        .par_iter()
-        .map(|e| {
-            let mesh = bfg_mesh::read_mesh(&data.mesh_path(e.id), &Default::default())
-                .unwrap_or_else(|err| panic!("{err}"));
-            let genus = bfg_mesh::report::report(&mesh).genus_total();
-            let fine = bfg_mesh::resample::subdivide_midpoint(&mesh)
-                .unwrap_or_else(|err| panic!("{err}"))
-                .mesh;
-            (e.id, e.class.clone(), genus, counts(&mesh), counts(&fine))
-        })
-        .collect();
+    // Per mesh: the counts at the original and at 4×.
+    type Row = MeshRow<(Counts, Counts)>;
+    let (rows, errors) = map_meshes(&data, |_, mesh| {
+        let fine = bfg_mesh::resample::subdivide_midpoint(mesh)
+            .map_err(|err| BenchError::new(err.to_string()))?
+            .mesh;
+        Ok((counts(mesh), counts(&fine)))
+    });
+    for e in &errors {
+        eprintln!("skipped: {e}");
+    }
     if per_mesh {
         println!("id class genus | junctions regions(f=1) bfg_loops loops | same at 4x");
-        for (id, class, g, c, f) in &rows {
+        for r in &rows {
+            let (c, f) = &r.value;
             println!(
-                "{id} {class} {g:?} | {} {} {} {} | {} {} {} {}",
+                "{} {} {:?} | {} {} {} {} | {} {} {} {}",
+                r.id,
+                r.class,
+                r.genus,
                 c.junctions,
                 c.regions[2],
                 c.bfg_loops,
@@ -132,14 +136,23 @@ fn main() {
     println!("| count | ±1 A | ±1 B | mean A | mean B | ±1 A at 4x | ±1 B at 4x | same at 4x | within 1 at 4x |");
     println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|");
     let line = |name: String, pick: &dyn Fn(&Counts) -> usize| {
-        let orig: Vec<(String, usize)> = rows.iter().map(|r| (r.1.clone(), pick(&r.3))).collect();
-        let fine: Vec<(String, usize)> = rows.iter().map(|r| (r.1.clone(), pick(&r.4))).collect();
+        let orig: Vec<(String, usize)> = rows
+            .iter()
+            .map(|r| (r.class.clone(), pick(&r.value.0)))
+            .collect();
+        let fine: Vec<(String, usize)> = rows
+            .iter()
+            .map(|r| (r.class.clone(), pick(&r.value.1)))
+            .collect();
         let (a, b, ma, mb) = halves(&orig);
         let (fa, fb, _, _) = halves(&fine);
-        let same = rows.iter().filter(|r| pick(&r.3) == pick(&r.4)).count();
+        let same = rows
+            .iter()
+            .filter(|r| pick(&r.value.0) == pick(&r.value.1))
+            .count();
         let near = rows
             .iter()
-            .filter(|r| pick(&r.3).abs_diff(pick(&r.4)) <= 1)
+            .filter(|r| pick(&r.value.0).abs_diff(pick(&r.value.1)) <= 1)
             .count();
         println!("| {name} | {a:.1} | {b:.1} | {ma:.2} | {mb:.2} | {fa:.1} | {fb:.1} | {same} | {near} |");
     };
@@ -147,21 +160,25 @@ fn main() {
     for (k, f) in FACTORS.iter().enumerate() {
         line(format!("regions, factor {f}"), &|c| c.regions[k]);
     }
-    let known: Vec<&Row> = rows.iter().filter(|r| r.2.is_some()).collect();
-    let agree =
-        |pick: &dyn Fn(&Row) -> usize| known.iter().filter(|r| r.2 == Some(pick(r) as u32)).count();
+    let known: Vec<&Row> = rows.iter().filter(|r| r.genus.is_some()).collect();
+    let agree = |pick: &dyn Fn(&Row) -> usize| {
+        known
+            .iter()
+            .filter(|r| r.genus == Some(pick(r) as u32))
+            .count()
+    };
     println!(
         "\nloops = genus ({} meshes of known genus): BFG {} (4x {}), skeleton with loop bridges {} (4x {})",
         known.len(),
-        agree(&|r| r.3.bfg_loops),
-        agree(&|r| r.4.bfg_loops),
-        agree(&|r| r.3.loops),
-        agree(&|r| r.4.loops)
+        agree(&|r| r.value.0.bfg_loops),
+        agree(&|r| r.value.1.bfg_loops),
+        agree(&|r| r.value.0.loops),
+        agree(&|r| r.value.1.loops)
     );
     let misses: Vec<u32> = known
         .iter()
-        .filter(|r| r.2 != Some(r.3.loops as u32))
-        .map(|r| r.0)
+        .filter(|r| r.genus != Some(r.value.0.loops as u32))
+        .map(|r| r.id)
         .collect();
     println!("skeleton misses: {misses:?}");
 }

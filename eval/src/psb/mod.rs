@@ -14,6 +14,7 @@
 //!
 //! The files import one another one way only; each uses only files before
 //! it in this order: `error`; [`dataset`], [`methods`], [`clock`];
+//! [`each_mesh`] (the examples' loading loop over the dataset);
 //! [`skeleton_measures`]; [`run`](mod@run) (per mesh); [`skeleton_tables`]
 //! (per class), [`dissertation`]; [`tables`] (formatting); [`segmentation`]
 //! (per class, and the charts), [`gallery`]; this file (writes the files).
@@ -36,6 +37,7 @@
 pub mod clock;
 pub mod dataset;
 pub mod dissertation;
+pub mod each_mesh;
 mod error;
 pub mod gallery;
 pub mod methods;
