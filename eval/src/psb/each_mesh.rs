@@ -83,14 +83,19 @@ where
 mod tests {
     use super::*;
 
-    const TETRA: &str = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+    const TETRA: &str =
+        "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
 
     #[test]
     fn rows_in_dataset_order_and_bad_meshes_reported() {
         let root = std::env::temp_dir().join(format!("bfg_each_mesh_{}", std::process::id()));
         let off = root.join("off");
         std::fs::create_dir_all(&off).unwrap();
-        std::fs::write(root.join("classes.csv"), "id,class\n1,Ant\n2,Ant\n3,Cup\n4,Cup\n").unwrap();
+        std::fs::write(
+            root.join("classes.csv"),
+            "id,class\n1,Ant\n2,Ant\n3,Cup\n4,Cup\n",
+        )
+        .unwrap();
         std::fs::write(off.join("1.off"), TETRA).unwrap();
         std::fs::write(off.join("2.off"), "OFF\n4 1 0\n0 0 0\n").unwrap();
         std::fs::write(off.join("3.off"), TETRA).unwrap();
