@@ -166,7 +166,7 @@ pub fn part_table(per_mesh: &[(&str, BfgCounts)]) -> Vec<PartRow> {
 /// reported on (docs/skeleton.md#part-consistency): of `rows` (a
 /// [`part_table`], class rows sorted by name, then `ALL`), half A is the
 /// classes at even positions (Airplane, Armadillo, Bird, … on the
-/// benchmark, as `eval/examples/res_research.rs` splits them) and half B
+/// benchmark, as `eval/examples/res_research/` splits them) and half B
 /// the odd ones; each returned row, named `A` or `B`, is the mean of its
 /// class rows (its `meshes` the sum). An `ALL` row is left out; with no
 /// class row a half has NaN means. Cost O(classes).
