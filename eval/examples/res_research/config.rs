@@ -44,9 +44,6 @@ fn var(k: &str) -> Option<String> {
 impl Config {
     /// Reads the environment; panics on a value that does not parse.
     pub fn from_env() -> Config {
-        // Env TIPS (core, vert, deepest) picks AutoBFG's tip rule, SEEDRULE
-        // its cap rule (bfg::CapRule's names), FINALRULE the final BFG's
-        // distillation (bfg::DistillRule), LEVELS its levels (bfg::LevelRule).
         let seeding = SeedOptions {
             tips: std::env::var("TIPS").map_or(Default::default(), |t| t.parse().unwrap()),
             caps: std::env::var("SEEDRULE").map_or(Default::default(), |t| t.parse().unwrap()),

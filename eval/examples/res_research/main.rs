@@ -7,10 +7,14 @@
 //! on the original faces at each resolution, with the between-resolution
 //! 1 − RI, on all classes and on the two class halves.
 //!
+//! The data folder is found by `bfg_eval::data::locate_psb` (env `BFG_PSB`,
+//! then `../shared/data/psb`, then `target/psb`).
+//!
 //! ```sh
 //! cargo run --release -p bfg-eval --example res_research -- literal counted "depth=60" "depth=60,tip_jump=1.6"
 //! ```
-//! Keys: `depth` (WindowScale::Depth reference; absent = Fronts), `tip_jump`,
+//! Keys: `depth` (WindowScale::Depth reference; absent = Fronts), `size`
+//! (WindowScale::FrontSize reference), `tip_jump`,
 //! `tip_min`, `behind`, `ahead`, `thick`, `split_ratio`, `split_window`,
 //! `split_min`, `min_fraction`, `free_split` (free_split_ratio), `perimeter`
 //! (1: FrontMeasure::Perimeter), `area` (1: FrontMeasure::Area, D90), `limb` (limb_share, D69; 0 = off), `limb_whole` (1: limb_whole). `literal` is the literal segmentation,
@@ -22,7 +26,9 @@
 //! segmentation differs most, with their literal part counts; `STRUCT` splits
 //! the 4×-vs-original difference by whether the literal structure (tip and
 //! junction counts) is the same at both resolutions; `TIPS` picks AutoBFG's
-//! tip rule, `LEVELS` the final BFG's levels (`bfg::LevelRule`: `hops`,
+//! tip rule (`core`, `vert`, `deepest`), `SEEDRULE` its cap rule
+//! (`bfg::CapRule`'s names), `FINALRULE` the final BFG's distillation
+//! (`bfg::DistillRule`), `LEVELS` the final BFG's levels (`bfg::LevelRule`: `hops`,
 //! `geodesic:K`, D89); `CENTRE=1` seeds one vertex per primer cap (nearest the cap's
 //! centroid) and `CENTRE=deepest` only the deepest cap's (experiments).
 //! `SNAP=w[:stay[:c]],…` (`c`: `SnapOptions::curvature`) scores every configuration once per listed boundary
@@ -40,7 +46,6 @@
 //! adopted) segments, at every resolution, a near-uniform simplification
 //! to `T` faces of each copy with more faces, the labels carried back by
 //! nearest face centroid.
-
 //!
 //! Modules: [`config`] (the specs and the environment), [`prepare`] (the
 //! three resolutions, made once), [`score`] (one row of figures a mesh and

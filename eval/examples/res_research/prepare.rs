@@ -101,8 +101,8 @@ pub fn prepare(data: &Dataset, cfg: &Config) -> Vec<Item> {
         .collect()
 }
 
-/// Prints to stderr how many coarse copies kept the original's genus as
-/// closed manifolds, and the BFG depths at the median original.
+/// Prints to stderr how many coarse copies are closed manifolds of the
+/// original's genus.
 pub fn summary(items: &[Item]) {
     let ok = items
         .iter()
