@@ -5,7 +5,7 @@
 //! A BFS level counts edges, so the same surface meshed coarser or finer —
 //! or just triangulated differently — has other level sets. Bands of the
 //! distance `d` along the surface (a Dijkstra over edges and two-hop
-//! chords, `persistence::dijkstra_two_ring`) are a property of the surface
+//! chords, `dijkstra::TwoRing`) are a property of the surface
 //! up to the path's detour, but two neighbours may lie more than one band apart
 //! where an edge is longer than the band. The levels used are therefore
 //! the largest function below `⌊d / h⌋` that changes by at most one along

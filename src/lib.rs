@@ -36,6 +36,7 @@
 mod bfg;
 mod bfs;
 mod components;
+mod dijkstra;
 mod distill;
 mod graph;
 mod grouping;

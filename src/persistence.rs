@@ -1,6 +1,7 @@
 //! Persistence of maxima (docs/segmentation.md#resolution-stable-seeding):
 //! the elder-rule sweep behind [`crate::CapRule::Persistence`] and
-//! [`crate::CapRule::Geodesic`], and the Dijkstra distance the latter sweeps.
+//! [`crate::CapRule::Geodesic`] (the Dijkstra distance the latter sweeps is
+//! `dijkstra.rs`'s).
 //!
 //! The sweep visits elements in decreasing value (ties: smallest id first)
 //! and joins each to its already visited neighbours with a union–find. An
@@ -12,10 +13,6 @@
 //! its persistence is `+∞`. This is 0-dimensional persistence of the
 //! superlevel sets (the merge tree's branch lengths).
 
-use std::cmp::Reverse;
-use std::collections::BinaryHeap;
-
-use crate::graph::Csr;
 use crate::union_find::UnionFind;
 
 /// Persistence of every element: `+∞` for the oldest maximum of each
@@ -83,81 +80,6 @@ pub(crate) fn maxima_persistence(
     pers
 }
 
-/// Multi-source Dijkstra distance from `sources` with edge lengths
-/// `length(u, v)`; `+∞` where no source reaches. Ties in the heap are
-/// broken by the smaller vertex id, so the result does not depend on
-/// anything but the input.
-///
-/// Cost: O(E log V) with a binary heap of `(distance, vertex)` and lazy
-/// deletion. A negative or NaN length is read as 0; an infinite one
-/// leaves the edge unused (a vertex reached only through such edges keeps
-/// `+∞`, and the persistence sweep then sees it as the farthest).
-pub(crate) fn dijkstra(g: &Csr, sources: &[u32], length: impl Fn(usize, usize) -> f64) -> Vec<f64> {
-    dijkstra_on(g, sources, length, false)
-}
-
-/// [`dijkstra`] that also relaxes, from every vertex `u`, the chord to each
-/// neighbour of a neighbour (`length(u, w)` for `w` two hops away): the
-/// distance along the graph with a second ring of directions, closer to
-/// the surface's geodesic distance than the edge path (whose detour
-/// depends on how the surface is triangulated) and never longer. A chord
-/// can cut across a fold two edges wide (it is shorter than the surface
-/// path there). Used by geodesic levels (decision D89,
-/// docs/segmentation.md#geodesic-levels). Cost: O(Σ deg² log V).
-pub(crate) fn dijkstra_two_ring(
-    g: &Csr,
-    sources: &[u32],
-    length: impl Fn(usize, usize) -> f64,
-) -> Vec<f64> {
-    dijkstra_on(g, sources, length, true)
-}
-
-fn dijkstra_on(
-    g: &Csr,
-    sources: &[u32],
-    length: impl Fn(usize, usize) -> f64,
-    two_ring: bool,
-) -> Vec<f64> {
-    let n = g.vertex_count();
-    let mut dist = vec![f64::INFINITY; n];
-    // Non-negative finite f64s order like their bit patterns.
-    let mut heap: BinaryHeap<Reverse<(u64, u32)>> = BinaryHeap::new();
-    for &s in sources {
-        dist[s as usize] = 0.0;
-        heap.push(Reverse((0.0f64.to_bits(), s)));
-    }
-    while let Some(Reverse((bits, u))) = heap.pop() {
-        let d = f64::from_bits(bits);
-        let u = u as usize;
-        if d > dist[u] {
-            continue;
-        }
-        let mut relax = |v: u32| {
-            let l = length(u, v as usize);
-            // NaN and negative lengths count as 0; +∞ (coordinates so
-            // large their squared difference overflows) keeps v unreached
-            // through this edge.
-            let l = if l >= 0.0 { l } else { 0.0 };
-            let nd = d + l;
-            if nd < dist[v as usize] {
-                dist[v as usize] = nd;
-                heap.push(Reverse((nd.to_bits(), v)));
-            }
-        };
-        for &v in g.neighbors_slice(u) {
-            relax(v);
-            if two_ring {
-                for &w in g.neighbors_slice(v as usize) {
-                    if w as usize != u {
-                        relax(w);
-                    }
-                }
-            }
-        }
-    }
-    dist
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -196,38 +118,5 @@ mod tests {
             }
         });
         assert_eq!((p[0], p[2]), (f64::INFINITY, 2.0));
-    }
-
-    #[test]
-    fn dijkstra_on_a_weighted_triangle() {
-        let g = Csr::from_edges(3, [(0, 1), (1, 2), (0, 2)]).unwrap();
-        // Lengths: 0-1 = 1, 1-2 = 1, 0-2 = 5: vertex 2 is reached through 1.
-        let d = dijkstra(&g, &[0], |u, v| match (u.min(v), u.max(v)) {
-            (0, 1) | (1, 2) => 1.0,
-            _ => 5.0,
-        });
-        assert_eq!(d, vec![0.0, 1.0, 2.0]);
-    }
-
-    #[test]
-    fn two_ring_takes_the_chord() {
-        // A path 0-1-2 bent at a right angle: unit edges, chord √2.
-        let g = Csr::from_edges(3, [(0, 1), (1, 2)]).unwrap();
-        let p = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0f64]];
-        let len = |u: usize, v: usize| -> f64 {
-            (0..3)
-                .map(|k| (p[u][k] - p[v][k]).powi(2))
-                .sum::<f64>()
-                .sqrt()
-        };
-        assert_eq!(dijkstra(&g, &[0], len), vec![0.0, 1.0, 2.0]);
-        assert_eq!(
-            dijkstra_two_ring(&g, &[0], len),
-            vec![0.0, 1.0, 2f64.sqrt()]
-        );
-        // Nothing beyond two hops: a path of four unit edges in a line.
-        let g = Csr::from_edges(4, [(0, 1), (1, 2), (2, 3)]).unwrap();
-        let unit = |u: usize, v: usize| (u as f64 - v as f64).abs();
-        assert_eq!(dijkstra_two_ring(&g, &[0], unit), vec![0.0, 1.0, 2.0, 3.0]);
     }
 }

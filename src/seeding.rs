@@ -7,10 +7,11 @@ use std::borrow::Cow;
 
 use crate::bfg::{Bfg, FrontKind};
 use crate::components::Components;
+use crate::dijkstra::{dijkstra, TwoRing};
 use crate::distill::{DistillRule, RoundTrace};
 use crate::graph::{Csr, Geometry, Graph};
 use crate::levels::{banded_levels, LevelRule};
-use crate::persistence::{dijkstra, dijkstra_two_ring, maxima_persistence};
+use crate::persistence::maxima_persistence;
 use crate::rng::SplitMix64;
 
 /// Which vertices of each primer cap seed the final BFG (docs/algorithms.md#tip-rules).
@@ -361,13 +362,13 @@ fn run(
     let length = |u: usize, v: usize| points.as_ref().map_or(1.0, |q| distance(q[u], q[v]));
     // Geodesic levels read distances with the two-ring chords (D89), the
     // seeding's included; the default (BFS levels) uses the edge path.
-    let two_ring = matches!(opts.levels, LevelRule::Geodesic(_)) && points.is_some();
-    let distances = |seeds: &[u32]| {
-        if two_ring {
-            dijkstra_two_ring(g, seeds, length)
-        } else {
-            dijkstra(g, seeds, length)
-        }
+    // The chords and their lengths are built once and shared by every
+    // Dijkstra of this run (the seeding's and the levels').
+    let two_ring = (matches!(opts.levels, LevelRule::Geodesic(_)) && points.is_some())
+        .then(|| TwoRing::new(g, length));
+    let distances = |seeds: &[u32]| match &two_ring {
+        Some(ring) => ring.dijkstra(seeds),
+        None => dijkstra(g, seeds, length),
     };
     let (comps, seeds, primer) = match opts.caps {
         CapRule::Geodesic(tau) => {
