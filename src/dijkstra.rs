@@ -113,35 +113,41 @@ impl TwoRing {
     pub(crate) fn new(g: &Csr, length: impl Fn(usize, usize) -> f64) -> TwoRing {
         let n = g.vertex_count();
         let (offsets, adj) = g.raw_parts();
-        // About three entries per arc on a triangle mesh (18 a vertex of
-        // degree 6); more is grown as needed.
-        let guess = 3 * adj.len();
+        // Room for every step (an entry per neighbour and per neighbour's
+        // neighbour, about 42 a vertex of degree 6; the distinct ones, kept,
+        // are about 18): reserved once, so the arrays never move, and the
+        // pages of the unused tail are never touched.
+        let steps = |u: usize| {
+            adj[offsets[u]..offsets[u + 1]]
+                .iter()
+                .map(|&v| offsets[v as usize + 1] - offsets[v as usize])
+                .sum::<usize>()
+                + (offsets[u + 1] - offsets[u])
+        };
+        let room: usize = (0..n).map(steps).sum();
         let mut out = TwoRing {
             offsets: Vec::with_capacity(n + 1),
-            targets: Vec::with_capacity(guess),
-            lengths: Vec::with_capacity(guess),
+            targets: Vec::with_capacity(room),
+            lengths: Vec::with_capacity(room),
         };
         // `seen[w] == u` once `w` is a target of `u` (or `w == u`). The
-        // targets of one vertex are gathered without a branch on `seen`
-        // (it is taken about half the time, unpredictably), then measured.
+        // targets of one vertex are written without a branch on `seen`
+        // (it is taken about half the time, unpredictably; a repeat is
+        // overwritten by the next target), then measured.
         let mut seen = vec![u32::MAX; n];
-        let mut buf: Vec<u32> = Vec::new();
         out.offsets.push(0);
         for u in 0..n {
             seen[u] = u as u32;
-            let ring = &adj[offsets[u]..offsets[u + 1]];
-            let steps = ring.len()
-                + ring
-                    .iter()
-                    .map(|&v| offsets[v as usize + 1] - offsets[v as usize])
-                    .sum::<usize>();
-            buf.resize(steps, 0);
+            let start = out.targets.len();
+            out.targets.resize(start + steps(u), 0);
+            let buf = &mut out.targets[start..];
             let mut k = 0;
             let mut add = |w: u32| {
                 buf[k] = w;
                 k += (seen[w as usize] != u as u32) as usize;
                 seen[w as usize] = u as u32;
             };
+            let ring = &adj[offsets[u]..offsets[u + 1]];
             for &v in ring {
                 add(v);
             }
@@ -150,9 +156,12 @@ impl TwoRing {
                     add(w);
                 }
             }
-            out.targets.extend_from_slice(&buf[..k]);
-            out.lengths
-                .extend(buf[..k].iter().map(|&w| clamp(length(u, w as usize))));
+            out.targets.truncate(start + k);
+            out.lengths.extend(
+                out.targets[start..]
+                    .iter()
+                    .map(|&w| clamp(length(u, w as usize))),
+            );
             out.offsets.push(out.targets.len());
         }
         out

@@ -20,19 +20,25 @@ use crate::union_find::UnionFind;
 /// `−∞` for elements that are not maxima. `neighbors(x, out)` pushes the
 /// neighbours of `x` into `out` (cleared before each call).
 ///
-/// Cost: O(n log n) for the order plus O((n + m) α(n)) for the sweep; one
-/// scratch `Vec` for the neighbours, no per-element allocation.
+/// Cost: O(n log n) for the order (a sort of `n` 16-byte integer keys)
+/// plus O((n + m) α(n)) for the sweep; one scratch `Vec` for the
+/// neighbours, no per-element allocation.
 pub(crate) fn maxima_persistence(
     value: &[f64],
     mut neighbors: impl FnMut(usize, &mut Vec<u32>),
 ) -> Vec<f64> {
     let n = value.len();
-    let mut order: Vec<u32> = (0..n as u32).collect();
-    order.sort_unstable_by(|&a, &b| {
-        value[b as usize]
-            .total_cmp(&value[a as usize])
-            .then(a.cmp(&b))
-    });
+    // The order by decreasing value (`f64::total_cmp`), ties by id: one
+    // integer key per element, `!total(value) · 2³² + id`, so the sort
+    // compares plain integers instead of looking both values up.
+    let mut keyed: Vec<u128> = value
+        .iter()
+        .enumerate()
+        .map(|(i, &x)| ((!total_order_key(x) as u128) << 32) | i as u128)
+        .collect();
+    keyed.sort_unstable();
+    let order: Vec<u32> = keyed.iter().map(|&k| k as u32).collect();
+    drop(keyed);
     let mut rank = vec![0u32; n];
     for (r, &x) in order.iter().enumerate() {
         rank[x as usize] = r as u32;
@@ -80,6 +86,14 @@ pub(crate) fn maxima_persistence(
     pers
 }
 
+/// A `u64` that orders like [`f64::total_cmp`]: the same bit flip
+/// `total_cmp` makes (negative numbers' magnitude bits inverted), then the
+/// sign bit flipped so that the signed order becomes the unsigned one.
+fn total_order_key(x: f64) -> u64 {
+    let b = x.to_bits() as i64;
+    ((b ^ ((((b >> 63) as u64) >> 1) as i64)) as u64) ^ (1 << 63)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -118,5 +132,33 @@ mod tests {
             }
         });
         assert_eq!((p[0], p[2]), (f64::INFINITY, 2.0));
+    }
+
+    #[test]
+    fn total_order_key_orders_like_total_cmp() {
+        let xs = [
+            f64::NEG_INFINITY,
+            -1e300,
+            -1.0,
+            -f64::MIN_POSITIVE,
+            -0.0,
+            0.0,
+            f64::MIN_POSITIVE,
+            0.5,
+            1.0,
+            1e300,
+            f64::INFINITY,
+            f64::NAN,
+            -f64::NAN,
+        ];
+        for &a in &xs {
+            for &b in &xs {
+                assert_eq!(
+                    total_order_key(a).cmp(&total_order_key(b)),
+                    a.total_cmp(&b),
+                    "{a} vs {b}"
+                );
+            }
+        }
     }
 }
