@@ -65,15 +65,18 @@ fn walk<I: Iterator<Item = (u32, f64)>>(
     edges: impl Fn(usize) -> I,
 ) -> Vec<f64> {
     let mut dist = vec![f64::INFINITY; n];
-    // Non-negative finite f64s order like their bit patterns.
-    let mut heap: BinaryHeap<Reverse<(u64, u32)>> = BinaryHeap::new();
+    // Non-negative finite f64s order like their bit patterns; an entry is
+    // `bits · 2³² + vertex`, one integer (ties by the smaller id), which
+    // the heap compares without a branch.
+    let mut heap: BinaryHeap<Reverse<u128>> = BinaryHeap::new();
+    let entry = |d: f64, v: u32| ((d.to_bits() as u128) << 32) | v as u128;
     for &s in sources {
         dist[s as usize] = 0.0;
-        heap.push(Reverse((0.0f64.to_bits(), s)));
+        heap.push(Reverse(entry(0.0, s)));
     }
-    while let Some(Reverse((bits, u))) = heap.pop() {
-        let d = f64::from_bits(bits);
-        let u = u as usize;
+    while let Some(Reverse(e)) = heap.pop() {
+        let d = f64::from_bits((e >> 32) as u64);
+        let u = e as u32 as usize;
         if d > dist[u] {
             continue;
         }
@@ -81,7 +84,7 @@ fn walk<I: Iterator<Item = (u32, f64)>>(
             let nd = d + l;
             if nd < dist[v as usize] {
                 dist[v as usize] = nd;
-                heap.push(Reverse((nd.to_bits(), v)));
+                heap.push(Reverse(entry(nd, v)));
             }
         }
     }
