@@ -28,17 +28,7 @@ pub(crate) fn maxima_persistence(
     mut neighbors: impl FnMut(usize, &mut Vec<u32>),
 ) -> Vec<f64> {
     let n = value.len();
-    // The order by decreasing value (`f64::total_cmp`), ties by id: one
-    // integer key per element, `!total(value) · 2³² + id`, so the sort
-    // compares plain integers instead of looking both values up.
-    let mut keyed: Vec<u128> = value
-        .iter()
-        .enumerate()
-        .map(|(i, &x)| ((!total_order_key(x) as u128) << 32) | i as u128)
-        .collect();
-    keyed.sort_unstable();
-    let order: Vec<u32> = keyed.iter().map(|&k| k as u32).collect();
-    drop(keyed);
+    let order = descending_order(value);
     let mut rank = vec![0u32; n];
     for (r, &x) in order.iter().enumerate() {
         rank[x as usize] = r as u32;
@@ -86,6 +76,20 @@ pub(crate) fn maxima_persistence(
     pers
 }
 
+/// The ids `0..n` by decreasing value ([`f64::total_cmp`]), ties by
+/// the smaller id: one integer key per element, `!total(value) · 2³² + id`,
+/// so the sort compares plain integers instead of looking both values up.
+/// O(n log n), one `Vec` of 16-byte keys.
+fn descending_order(value: &[f64]) -> Vec<u32> {
+    let mut keyed: Vec<u128> = value
+        .iter()
+        .enumerate()
+        .map(|(i, &x)| ((!total_order_key(x) as u128) << 32) | i as u128)
+        .collect();
+    keyed.sort_unstable();
+    keyed.iter().map(|&k| k as u32).collect()
+}
+
 /// A `u64` that orders like [`f64::total_cmp`]: the same bit flip
 /// `total_cmp` makes (negative numbers' magnitude bits inverted), then the
 /// sign bit flipped so that the signed order becomes the unsigned one.
@@ -97,6 +101,29 @@ fn total_order_key(x: f64) -> u64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #[test]
+        fn descending_order_is_the_comparator_sort(
+            value in proptest::collection::vec(
+                prop_oneof![
+                    (0u8..6).prop_map(f64::from),
+                    any::<f64>(),
+                    Just(f64::INFINITY),
+                    Just(f64::NEG_INFINITY),
+                    Just(-0.0),
+                ],
+                0..60,
+            )
+        ) {
+            let mut want: Vec<u32> = (0..value.len() as u32).collect();
+            want.sort_unstable_by(|&a, &b| {
+                value[b as usize].total_cmp(&value[a as usize]).then(a.cmp(&b))
+            });
+            prop_assert_eq!(descending_order(&value), want);
+        }
+    }
 
     #[test]
     fn path_valley_has_one_dying_maximum() {

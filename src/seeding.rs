@@ -235,7 +235,9 @@ pub struct Analysis {
 /// labelling) only when the graph is not connected. [`CapRule::Geodesic`]
 /// replaces the primer BFG by a Dijkstra from the primer seed (O(E log V)),
 /// and [`LevelRule::Geodesic`] adds one from the final seeds before the
-/// final BFG.
+/// final BFG; with geodesic levels both Dijkstras walk the edges and the
+/// two-hop chords, whose deduplicated targets and lengths are built once
+/// (O(Σ deg²), about 220 bytes a vertex of a triangle mesh) and shared.
 ///
 /// ```
 /// use bfg::{auto_bfg, Csr, SeedOptions};
