@@ -1,6 +1,7 @@
 //! Persistence of maxima (docs/segmentation.md#resolution-stable-seeding):
 //! the elder-rule sweep behind [`crate::CapRule::Persistence`] and
-//! [`crate::CapRule::Geodesic`], and the Dijkstra distance the latter sweeps.
+//! [`crate::CapRule::Geodesic`] (the Dijkstra distance the latter sweeps is
+//! `dijkstra.rs`'s).
 //!
 //! The sweep visits elements in decreasing value (ties: smallest id first)
 //! and joins each to its already visited neighbours with a union–find. An
@@ -12,10 +13,6 @@
 //! its persistence is `+∞`. This is 0-dimensional persistence of the
 //! superlevel sets (the merge tree's branch lengths).
 
-use std::cmp::Reverse;
-use std::collections::BinaryHeap;
-
-use crate::graph::Csr;
 use crate::union_find::UnionFind;
 
 /// Persistence of every element: `+∞` for the oldest maximum of each
@@ -23,19 +20,15 @@ use crate::union_find::UnionFind;
 /// `−∞` for elements that are not maxima. `neighbors(x, out)` pushes the
 /// neighbours of `x` into `out` (cleared before each call).
 ///
-/// Cost: O(n log n) for the order plus O((n + m) α(n)) for the sweep; one
-/// scratch `Vec` for the neighbours, no per-element allocation.
+/// Cost: O(n log n) for the order (a sort of `n` 16-byte integer keys)
+/// plus O((n + m) α(n)) for the sweep; one scratch `Vec` for the
+/// neighbours, no per-element allocation.
 pub(crate) fn maxima_persistence(
     value: &[f64],
     mut neighbors: impl FnMut(usize, &mut Vec<u32>),
 ) -> Vec<f64> {
     let n = value.len();
-    let mut order: Vec<u32> = (0..n as u32).collect();
-    order.sort_unstable_by(|&a, &b| {
-        value[b as usize]
-            .total_cmp(&value[a as usize])
-            .then(a.cmp(&b))
-    });
+    let order = descending_order(value);
     let mut rank = vec![0u32; n];
     for (r, &x) in order.iter().enumerate() {
         rank[x as usize] = r as u32;
@@ -83,84 +76,54 @@ pub(crate) fn maxima_persistence(
     pers
 }
 
-/// Multi-source Dijkstra distance from `sources` with edge lengths
-/// `length(u, v)`; `+∞` where no source reaches. Ties in the heap are
-/// broken by the smaller vertex id, so the result does not depend on
-/// anything but the input.
-///
-/// Cost: O(E log V) with a binary heap of `(distance, vertex)` and lazy
-/// deletion. A negative or NaN length is read as 0; an infinite one
-/// leaves the edge unused (a vertex reached only through such edges keeps
-/// `+∞`, and the persistence sweep then sees it as the farthest).
-pub(crate) fn dijkstra(g: &Csr, sources: &[u32], length: impl Fn(usize, usize) -> f64) -> Vec<f64> {
-    dijkstra_on(g, sources, length, false)
+/// The ids `0..n` by decreasing value ([`f64::total_cmp`]), ties by
+/// the smaller id: one integer key per element, `!total(value) · 2³² + id`,
+/// so the sort compares plain integers instead of looking both values up.
+/// O(n log n), one `Vec` of 16-byte keys.
+fn descending_order(value: &[f64]) -> Vec<u32> {
+    let mut keyed: Vec<u128> = value
+        .iter()
+        .enumerate()
+        .map(|(i, &x)| ((!total_order_key(x) as u128) << 32) | i as u128)
+        .collect();
+    keyed.sort_unstable();
+    keyed.iter().map(|&k| k as u32).collect()
 }
 
-/// [`dijkstra`] that also relaxes, from every vertex `u`, the chord to each
-/// neighbour of a neighbour (`length(u, w)` for `w` two hops away): the
-/// distance along the graph with a second ring of directions, closer to
-/// the surface's geodesic distance than the edge path (whose detour
-/// depends on how the surface is triangulated) and never longer. A chord
-/// can cut across a fold two edges wide (it is shorter than the surface
-/// path there). Used by geodesic levels (decision D89,
-/// docs/segmentation.md#geodesic-levels). Cost: O(Σ deg² log V).
-pub(crate) fn dijkstra_two_ring(
-    g: &Csr,
-    sources: &[u32],
-    length: impl Fn(usize, usize) -> f64,
-) -> Vec<f64> {
-    dijkstra_on(g, sources, length, true)
-}
-
-fn dijkstra_on(
-    g: &Csr,
-    sources: &[u32],
-    length: impl Fn(usize, usize) -> f64,
-    two_ring: bool,
-) -> Vec<f64> {
-    let n = g.vertex_count();
-    let mut dist = vec![f64::INFINITY; n];
-    // Non-negative finite f64s order like their bit patterns.
-    let mut heap: BinaryHeap<Reverse<(u64, u32)>> = BinaryHeap::new();
-    for &s in sources {
-        dist[s as usize] = 0.0;
-        heap.push(Reverse((0.0f64.to_bits(), s)));
-    }
-    while let Some(Reverse((bits, u))) = heap.pop() {
-        let d = f64::from_bits(bits);
-        let u = u as usize;
-        if d > dist[u] {
-            continue;
-        }
-        let mut relax = |v: u32| {
-            let l = length(u, v as usize);
-            // NaN and negative lengths count as 0; +∞ (coordinates so
-            // large their squared difference overflows) keeps v unreached
-            // through this edge.
-            let l = if l >= 0.0 { l } else { 0.0 };
-            let nd = d + l;
-            if nd < dist[v as usize] {
-                dist[v as usize] = nd;
-                heap.push(Reverse((nd.to_bits(), v)));
-            }
-        };
-        for &v in g.neighbors_slice(u) {
-            relax(v);
-            if two_ring {
-                for &w in g.neighbors_slice(v as usize) {
-                    if w as usize != u {
-                        relax(w);
-                    }
-                }
-            }
-        }
-    }
-    dist
+/// A `u64` that orders like [`f64::total_cmp`]: the same bit flip
+/// `total_cmp` makes (negative numbers' magnitude bits inverted), then the
+/// sign bit flipped so that the signed order becomes the unsigned one.
+fn total_order_key(x: f64) -> u64 {
+    let b = x.to_bits() as i64;
+    ((b ^ ((((b >> 63) as u64) >> 1) as i64)) as u64) ^ (1 << 63)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #[test]
+        fn descending_order_is_the_comparator_sort(
+            value in proptest::collection::vec(
+                prop_oneof![
+                    (0u8..6).prop_map(f64::from),
+                    any::<f64>(),
+                    Just(f64::INFINITY),
+                    Just(f64::NEG_INFINITY),
+                    Just(-0.0),
+                ],
+                0..60,
+            )
+        ) {
+            let mut want: Vec<u32> = (0..value.len() as u32).collect();
+            want.sort_unstable_by(|&a, &b| {
+                value[b as usize].total_cmp(&value[a as usize]).then(a.cmp(&b))
+            });
+            prop_assert_eq!(descending_order(&value), want);
+        }
+    }
 
     #[test]
     fn path_valley_has_one_dying_maximum() {
@@ -199,35 +162,30 @@ mod tests {
     }
 
     #[test]
-    fn dijkstra_on_a_weighted_triangle() {
-        let g = Csr::from_edges(3, [(0, 1), (1, 2), (0, 2)]).unwrap();
-        // Lengths: 0-1 = 1, 1-2 = 1, 0-2 = 5: vertex 2 is reached through 1.
-        let d = dijkstra(&g, &[0], |u, v| match (u.min(v), u.max(v)) {
-            (0, 1) | (1, 2) => 1.0,
-            _ => 5.0,
-        });
-        assert_eq!(d, vec![0.0, 1.0, 2.0]);
-    }
-
-    #[test]
-    fn two_ring_takes_the_chord() {
-        // A path 0-1-2 bent at a right angle: unit edges, chord √2.
-        let g = Csr::from_edges(3, [(0, 1), (1, 2)]).unwrap();
-        let p = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0f64]];
-        let len = |u: usize, v: usize| -> f64 {
-            (0..3)
-                .map(|k| (p[u][k] - p[v][k]).powi(2))
-                .sum::<f64>()
-                .sqrt()
-        };
-        assert_eq!(dijkstra(&g, &[0], len), vec![0.0, 1.0, 2.0]);
-        assert_eq!(
-            dijkstra_two_ring(&g, &[0], len),
-            vec![0.0, 1.0, 2f64.sqrt()]
-        );
-        // Nothing beyond two hops: a path of four unit edges in a line.
-        let g = Csr::from_edges(4, [(0, 1), (1, 2), (2, 3)]).unwrap();
-        let unit = |u: usize, v: usize| (u as f64 - v as f64).abs();
-        assert_eq!(dijkstra_two_ring(&g, &[0], unit), vec![0.0, 1.0, 2.0, 3.0]);
+    fn total_order_key_orders_like_total_cmp() {
+        let xs = [
+            f64::NEG_INFINITY,
+            -1e300,
+            -1.0,
+            -f64::MIN_POSITIVE,
+            -0.0,
+            0.0,
+            f64::MIN_POSITIVE,
+            0.5,
+            1.0,
+            1e300,
+            f64::INFINITY,
+            f64::NAN,
+            -f64::NAN,
+        ];
+        for &a in &xs {
+            for &b in &xs {
+                assert_eq!(
+                    total_order_key(a).cmp(&total_order_key(b)),
+                    a.total_cmp(&b),
+                    "{a} vs {b}"
+                );
+            }
+        }
     }
 }
