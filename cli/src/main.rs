@@ -263,17 +263,18 @@ struct AnalysisArgs {
     free_split_ratio: Option<f64>,
     /// Snap the face labels' segment boundaries to nearby concave creases
     /// by a minimum cut in a band around each boundary
-    /// (docs/segmentation.md#boundary-snapping). Off by default: better
-    /// boundaries (GCE, LCE, 1 − RI) at the cost of resolution stability and
-    /// several times the analysis time.
+    /// (docs/segmentation.md#boundary-snapping). The default with --faces
+    /// (not with --literal or --absorb-junctions, where this flag turns it
+    /// on): it measured better boundaries (GCE, LCE, 1 − RI) and as steady
+    /// across resolutions as the unsnapped labels.
     #[arg(long, conflicts_with = "no_snap")]
     snap: bool,
     /// Keep the face labels' boundaries where the segmentation put them
-    /// (the default).
+    /// (no boundary snap).
     #[arg(long)]
     no_snap: bool,
     /// Half-width of the snapping band in units of the boundary's radius
-    /// (its length / 2π); implies --snap (default 0.5).
+    /// (its length / 2π); implies --snap (default 0.75).
     #[arg(long, value_name = "W", conflicts_with = "no_snap")]
     snap_width: Option<f64>,
     /// Refinement: limb units — a limb that ends in a small junction (a hand

@@ -233,11 +233,11 @@ fn cap_rule_flag() {
     assert!(String::from_utf8_lossy(&s.stderr).contains("geodesic:T"));
 }
 
-/// `--faces` writes the corner majority as it is by default (decision
-/// D67); `--snap` writes the library's snapped labels, `--snap-width`
-/// another band; `--snap` with `--no-snap` is refused.
+/// `--faces` writes the library's snapped labels by default (decision
+/// D95), as `--snap` does; `--no-snap` the corner majority as it is,
+/// `--snap-width` another band; `--snap` with `--no-snap` is refused.
 #[test]
-fn faces_are_snapped_with_snap() {
+fn faces_are_snapped_by_default() {
     use bfg_mesh::analyse::{analyse, AnalyseOptions, Domain};
     let dir = scratch("snap-flags");
     let mesh_path = dir.join("figure.off");
@@ -273,10 +273,11 @@ fn faces_are_snapped_with_snap() {
         width: 1.0,
         ..Default::default()
     };
-    assert_eq!(seg(&[]), lib(None));
-    assert_eq!(seg(&["--no-snap"]), lib(None));
+    // Snapped by default (D95); --no-snap keeps the segmentation's cut.
+    assert_eq!(seg(&[]), lib(Some(Default::default())));
     assert_eq!(seg(&["--snap"]), lib(Some(Default::default())));
-    assert_ne!(seg(&["--snap"]), seg(&[]));
+    assert_eq!(seg(&["--no-snap"]), lib(None));
+    assert_ne!(seg(&["--no-snap"]), seg(&[]));
     assert_eq!(seg(&["--snap-width", "1"]), lib(Some(wide)));
     let s = bfg()
         .arg("segment")

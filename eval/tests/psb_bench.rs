@@ -53,7 +53,7 @@ fn limit_one_on_three_classes() {
         "seg/topo-primal-s1/21.seg",
         "seg/auto-primal-refine-counted/41.seg",
         "seg/auto-primal-refine-split13/41.seg",
-        "seg/auto-primal-refine-snap/41.seg",
+        "seg/auto-primal-refine-nosnap/41.seg",
         "seg/auto-primal-refine-front-size/41.seg",
     ] {
         assert!(out.join(f).is_file(), "missing {f}");
@@ -65,7 +65,7 @@ fn limit_one_on_three_classes() {
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines[0], "method,class,CD,HD,Rm,Rf,RI,GCE,LCE");
     // 20 literal AutoBFG + 3 refined + refine-split13 + refine-front-size
-    // + refine-counted + refine-sigma + refine-snap + refine-geodesic + 3×2 TopoBFG seeds
+    // + refine-counted + refine-sigma + refine-nosnap + refine-geodesic + 3×2 TopoBFG seeds
     // + 3 TopoBFG means + None, Every, Human, each with 3 classes and ALL.
     assert_eq!(lines.len(), 1 + (20 + 3 + 6 + 6 + 3 + 3) * 4);
     let rows = |m: &str| -> Vec<Vec<&str>> {

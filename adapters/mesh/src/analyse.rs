@@ -89,13 +89,14 @@ impl Default for AnalyseOptions {
     }
 }
 
-/// The default of [`AnalyseOptions::snap`]: off. Snapping with
-/// [`SnapOptions::DEFAULT`] won its criterion on both halves of the
-/// benchmark's classes, but on top of the resolution-stable seeding (D62)
-/// it raised the 4× difference from 0.043 to 0.067 and costs several times
-/// the analysis, so it is an option (`--snap`; decision D67,
-/// docs/segmentation.md#boundary-snapping).
-pub const DEFAULT_SNAP: Option<SnapOptions> = None;
+/// The default of [`AnalyseOptions::snap`]: the boundary snap with
+/// [`SnapOptions::DEFAULT`] (decision D95,
+/// docs/segmentation.md#snapping-by-default-d95). With the share limit
+/// (D94) it lowers the benchmark's 1 − RI from 0.256 to 0.236 and keeps
+/// the 4× difference at 0.050; before it, snapping raised that to 0.067
+/// and was an option (D67). `--no-snap` (`snap: None`) keeps the
+/// segmentation's own boundaries.
+pub const DEFAULT_SNAP: Option<SnapOptions> = Some(SnapOptions::DEFAULT);
 
 impl AnalyseOptions {
     /// The dissertation's algorithm, literally: AutoBFG, core tips, literal

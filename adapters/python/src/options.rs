@@ -170,7 +170,8 @@ pub fn analyse_options(
             "limb_share refines the segmentation: not with literal or absorb_junctions",
         ));
     }
-    let snap: bool = get(kwargs, "snap")?.unwrap_or(false);
+    // None: the default (snapped unless literal or absorb); False: off.
+    let snap: Option<bool> = get(kwargs, "snap")?;
     Ok(AnalyseOptions {
         method: method(kwargs)?.unwrap_or(Method::Auto),
         domain,
@@ -201,12 +202,11 @@ pub fn analyse_options(
             ..SkeletonOptions::default()
         },
         loop_bridges,
-        snap: if snap {
-            Some(bfg_mesh::snap::SnapOptions::default())
-        } else if literal || absorb {
-            None
-        } else {
-            bfg_mesh::analyse::DEFAULT_SNAP
+        snap: match snap {
+            Some(true) => Some(bfg_mesh::snap::SnapOptions::default()),
+            Some(false) => None,
+            None if literal || absorb => None,
+            None => bfg_mesh::analyse::DEFAULT_SNAP,
         },
     })
 }

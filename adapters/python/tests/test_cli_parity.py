@@ -17,6 +17,8 @@ VARIANTS = [
     ({"tips": "deepest", "smooth": 0}, ["--tips", "deepest", "--smooth", "0"]),
     ({"cap_rule": "sigma", "limb_share": 0.0}, ["--cap-rule", "sigma", "--limb-share", "0"]),
     ({"cap_rule": "persist:0.15", "snap": True}, ["--cap-rule", "persist:0.15", "--snap"]),
+    ({"snap": False}, ["--no-snap"]),
+    ({"literal": True, "snap": True}, ["--literal", "--snap"]),
     ({"levels": "geodesic:10"}, ["--levels", "geodesic:10"]),
 ]
 

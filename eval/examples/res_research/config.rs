@@ -137,7 +137,7 @@ pub fn parse(spec: &str) -> SegmentMethod {
     SegmentMethod::Refined(o)
 }
 
-/// `SNAP=w[:stay[:c]],…`: the snap settings to score (None = unsnapped),
+/// `SNAP=w[:stay[:c][:sX]],…`: the snap settings to score (None = unsnapped),
 /// each with the suffix its configuration's name gets.
 fn snaps() -> Vec<(String, Option<SnapOptions>)> {
     let v = std::env::var("SNAP").unwrap_or_else(|_| "off".into());
@@ -146,7 +146,12 @@ fn snaps() -> Vec<(String, Option<SnapOptions>)> {
             let mut parts = x.split(':');
             let w = parts.next().unwrap_or("off");
             let stay = parts.next().unwrap_or("");
-            let curvature = parts.next() == Some("c");
+            let rest: Vec<&str> = parts.collect();
+            let curvature = rest.contains(&"c");
+            let share = rest
+                .iter()
+                .find_map(|t| t.strip_prefix('s'))
+                .map(|v| v.parse::<f64>().expect("SNAP share"));
             if w == "off" || w == "0" {
                 return ("".into(), None);
             }
@@ -158,8 +163,11 @@ fn snaps() -> Vec<(String, Option<SnapOptions>)> {
                 o.stay = stay.parse().expect("SNAP stay");
             }
             o.curvature = curvature;
+            if let Some(x) = share {
+                o.max_share = x;
+            }
             let c = if curvature { ":c" } else { "" };
-            (format!(" snap={w}:{}{c}", o.stay), Some(o))
+            (format!(" snap={w}:{}{c}:s{}", o.stay, o.max_share), Some(o))
         })
         .collect()
 }

@@ -31,7 +31,7 @@
 //! (`bfg::DistillRule`), `LEVELS` the final BFG's levels (`bfg::LevelRule`: `hops`,
 //! `geodesic:K`, D89); `CENTRE=1` seeds one vertex per primer cap (nearest the cap's
 //! centroid) and `CENTRE=deepest` only the deepest cap's (experiments).
-//! `SNAP=w[:stay[:c]],…` (`c`: `SnapOptions::curvature`) scores every configuration once per listed boundary
+//! `SNAP=w[:stay[:c][:sX]],…` (`c`: `SnapOptions::curvature`; `sX`: `SnapOptions::max_share` X, D94) scores every configuration once per listed boundary
 //! snap ([`bfg_mesh::snap`], band half-width `w` in boundary radii, `0` or
 //! `off` = no snap; default `off`) applied to the face labels at every
 //! resolution; `SNAPSELF=1` adds the column `self4`, the snap's own

@@ -3,11 +3,11 @@
 //! | name | what |
 //! |---|---|
 //! | `auto-<domain>[-<tips>][-absorb]` | AutoBFG on `primal` (vertex labels → faces by majority), `edge`, `fan` or `vertex` dual; tips `core` (default, no suffix), `vert`, `deepest`; `-absorb` = junction absorption |
-//! | `auto-<domain>-refine` | AutoBFG on the refined seeding (`bfg::SeedOptions::refined`), the literal parts re-cut by front sizes (`bfg::SegmentMethod::Refined`, the default options) |
+//! | `auto-<domain>-refine` | AutoBFG on the refined seeding (`bfg::SeedOptions::refined`), the literal parts re-cut by front sizes (`bfg::SegmentMethod::Refined`, the default options), face labels snapped (`bfg_mesh::snap`, the default since decision D95) |
 //! | `auto-primal-refine-split13` | the same with `split_ratio` 1.3 (decision D44, measured and not adopted) |
 //! | `auto-primal-refine-counted` | the same with `bfg::RefineOptions::counted()` and SPEC §4 seeding: the refinement as tuned before issue 13, windows counted in fronts |
 //! | `auto-primal-refine-sigma` | the default segmentation on SPEC §4 seeding (the default before decision D62) |
-//! | `auto-primal-refine-snap` | the default with boundary snapping of its face labels (`bfg_mesh::snap`, `--snap`; decision D67: measured, not the default) |
+//! | `auto-primal-refine-nosnap` | the default without the boundary snap of its face labels (`--no-snap`): the default before decision D95 |
 //! | `auto-primal-refine-front-size` | the same with `bfg::RefineOptions::front_size()`: the default of decision D34, before limb units (D69, D70) |
 //! | `topo-<group>-s<k>` | TopoBFG with SplitMix64 seed `k` ([`topo_groups`]: `topo-fan`, `topo-primal` literal, `topo-vertex-refine`) |
 //! | `topo-<group>` | the mean over the seeds (an aggregate row, not run) |
@@ -123,9 +123,9 @@ pub fn topo_groups() -> [TopoGroup; 3] {
 /// - `auto-primal-refine-sigma`: the default segmentation on SPEC §4's
 ///   seeding ([`SeedOptions::default`] instead of [`SeedOptions::refined`],
 ///   decision D62), for comparison;
-/// - `auto-primal-refine-snap`: the default with boundary snapping of its
-///   face labels (`bfg_mesh::snap`, decision D67, measured and not the
-///   default), for comparison;
+/// - `auto-primal-refine-nosnap`: the default without the boundary snap
+///   (`snap: None`, `--no-snap`; the default before decision D95), for
+///   comparison;
 /// - `auto-primal-refine-geodesic`: the default on geodesic levels
 ///   ([`SeedOptions::geodesic_levels`], [`RefineOptions::geodesic_levels`],
 ///   decisions D89–D90, measured and not the default), for comparison;
@@ -184,7 +184,7 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
                 segment: SegmentMethod::refined(),
                 skeleton: SkeletonOptions::default(),
                 loop_bridges: true,
-                snap: None,
+                snap: bfg_mesh::analyse::DEFAULT_SNAP,
             },
         });
     }
@@ -210,13 +210,14 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
         options: AnalyseOptions {
             seeding: SeedOptions::default(),
             segment: SegmentMethod::Refined(RefineOptions::counted()),
+            snap: None,
             ..AnalyseOptions::default()
         },
     });
     out.push(Variant {
-        name: "auto-primal-refine-snap".into(),
+        name: "auto-primal-refine-nosnap".into(),
         options: AnalyseOptions {
-            snap: Some(bfg_mesh::snap::SnapOptions::default()),
+            snap: None,
             ..AnalyseOptions::default()
         },
     });
@@ -232,6 +233,7 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
         name: "auto-primal-refine-sigma".into(),
         options: AnalyseOptions {
             seeding: SeedOptions::default(),
+            snap: None,
             ..AnalyseOptions::default()
         },
     });

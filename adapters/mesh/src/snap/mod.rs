@@ -36,7 +36,8 @@ pub struct SnapOptions {
     /// radius `L / 2π` (`L` its length): faces of the two segments within
     /// this distance of the boundary (along the dual graph, centroid to
     /// centroid) may change sides. A property of the shape: a finer mesh of
-    /// the same surface gives the same band. Default 0.5 (decision D66).
+    /// the same surface gives the same band. Default 0.75 (decision D94;
+    /// 0.5 before, D66).
     pub width: f64,
     /// The factor on a convex edge's turning angle before its cost is taken
     /// (CGAL's SDF segmentation and Shapira et al. use 0.08): convex edges
@@ -54,6 +55,15 @@ pub struct SnapOptions {
     /// distance) gives the same costs, where the raw angle would make
     /// every edge of a finer mesh look flatter. Default `false` (D66).
     pub curvature: bool,
+    /// The largest share of each segment's area a band may hold (decision
+    /// D94): the band grows from the boundary in order of distance, and a
+    /// side stops growing before its faces in the band would exceed this
+    /// share of its segment's area, so a cut moves a boundary at most that
+    /// far into a segment and can never shrink one to the few faces a
+    /// wide band leaves outside. A share of area, the same on any mesh of
+    /// the same surface. `f64::INFINITY` (or NaN) turns the limit off (the
+    /// band is then `width` alone). Default 0.5.
+    pub max_share: f64,
     /// The max-flow that finds each band's minimum cut. Both give the same
     /// cut (the smallest source side of the minimum cuts, up to float
     /// round-off); push–relabel is the default because it is the faster
@@ -76,13 +86,15 @@ pub enum MaxFlow {
 }
 
 impl SnapOptions {
-    /// The defaults (decisions D65, D66, D73): width 0.5, convex factor
-    /// 0.08, stay 0.5, raw angles, push–relabel.
+    /// The defaults (decisions D65, D66, D73, D94): width 0.75, convex
+    /// factor 0.08, stay 0.5, raw angles, bands of at most half of each
+    /// segment, push–relabel.
     pub const DEFAULT: SnapOptions = SnapOptions {
-        width: 0.5,
+        width: 0.75,
         convex_factor: 0.08,
         stay: 0.5,
         curvature: false,
+        max_share: 0.5,
         solver: MaxFlow::PushRelabel,
     };
 }
@@ -436,6 +448,7 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
     }
     let d = Dual::new(mesh, opts.convex_factor);
     let nf = mesh.face_count();
+    let mut areas = SegmentAreas::new(mesh, labels, opts.max_share);
     let mut distance = vec![f64::INFINITY; nf];
     let mut local = vec![u32::MAX; nf];
     let mut touched: Vec<u32> = Vec::new();
@@ -469,6 +482,9 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
         touched.clear();
         band.clear();
         heap.clear();
+        let (limit_a, limit_b) = (areas.limit(a, &out), areas.limit(b, &out));
+        let (mut held_a, mut held_b) = (0.0, 0.0);
+        let (mut closed_a, mut closed_b) = (false, false);
         for &e in &live {
             for f in d.ends[e as usize] {
                 if distance[f as usize] != 0.0 {
@@ -485,6 +501,23 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
             let fu = f as usize;
             if df > distance[fu] || local[fu] != u32::MAX {
                 continue;
+            }
+            // The share limit: a side that is full takes no more faces.
+            let (held, closed, limit) = if out[fu] == a {
+                (&mut held_a, &mut closed_a, limit_a)
+            } else {
+                (&mut held_b, &mut closed_b, limit_b)
+            };
+            if *closed {
+                continue;
+            }
+            if limit.is_finite() {
+                let area = d.area(fu);
+                if *held + area > limit {
+                    *closed = true;
+                    continue;
+                }
+                *held += area;
             }
             local[fu] = band.len() as u32;
             band.push(f);
@@ -571,10 +604,70 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
             MaxFlow::PushRelabel => solver.min_cut(&net),
         };
         for (x, &f) in band.iter().enumerate() {
-            out[f as usize] = if side[x] { a } else { b };
+            let to = if side[x] { a } else { b };
+            areas.moved(f as usize, out[f as usize], to);
+            out[f as usize] = to;
         }
     }
     out
+}
+
+/// Each segment's area, kept up to date as faces change sides, for
+/// [`SnapOptions::max_share`]. Dense by label when the labels are below
+/// the face count (every segmentation's are); otherwise (or with the limit
+/// off) a segment's area is summed when asked, O(F).
+struct SegmentAreas {
+    share: f64,
+    /// Area by label, or empty.
+    dense: Vec<f64>,
+    /// Face areas, when the limit is on.
+    face: Vec<f64>,
+}
+
+impl SegmentAreas {
+    fn new(mesh: &TriMesh, labels: &[u32], share: f64) -> SegmentAreas {
+        let on = share >= 0.0 && share.is_finite();
+        let face = if on { mesh.face_areas() } else { Vec::new() };
+        let max = labels.iter().copied().filter(|&l| l != NONE).max();
+        let mut dense = Vec::new();
+        if let (true, Some(m)) = (on, max) {
+            if (m as usize) < labels.len() {
+                dense = vec![0.0; m as usize + 1];
+                for (f, &l) in labels.iter().enumerate() {
+                    if l != NONE {
+                        dense[l as usize] += face[f];
+                    }
+                }
+            }
+        }
+        SegmentAreas { share, dense, face }
+    }
+
+    /// The most area segment `l` may put into a band (`+∞` with the limit
+    /// off).
+    fn limit(&self, l: u32, labels: &[u32]) -> f64 {
+        if self.face.is_empty() {
+            return f64::INFINITY;
+        }
+        let total = match self.dense.get(l as usize) {
+            Some(&a) => a,
+            None => labels
+                .iter()
+                .zip(&self.face)
+                .filter(|(&x, _)| x == l)
+                .map(|(_, &a)| a)
+                .sum(),
+        };
+        self.share * total
+    }
+
+    /// Face `f` goes from segment `from` to `to`.
+    fn moved(&mut self, f: usize, from: u32, to: u32) {
+        if from != to && !self.dense.is_empty() {
+            self.dense[from as usize] -= self.face[f];
+            self.dense[to as usize] += self.face[f];
+        }
+    }
 }
 
 #[cfg(test)]

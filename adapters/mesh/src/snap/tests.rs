@@ -161,9 +161,13 @@ fn two_boxes_cut_at_the_neck() {
     assert_eq!(got_fine, want_fine);
 }
 
-/// A segment that lies entirely inside the band (a ring of the tube two
-/// units tall) is kept as it is; so are open boundaries, a degenerate face
-/// and NONE faces.
+/// Without the share limit (D94) a segment that lies entirely inside the
+/// band (a ring of the tube two units tall) is kept as it is; with it, at
+/// most half of the ring joins a band, the rest anchors it, and its upper
+/// boundary moves up to the neck (the cheaper cut, 4 units away, within
+/// the band's half-width `3 · L/2π ≈ 5.9` for the octagon of radius 2
+/// that the piece is). Open boundaries,
+/// a degenerate face and NONE faces are kept.
 #[test]
 fn odd_input_is_kept() {
     let m = two_boxes_and_a_neck();
@@ -172,8 +176,16 @@ fn odd_input_is_kept() {
         .iter()
         .map(|x| u32::from(x[2] > 3.0 && x[2] < 5.0))
         .collect();
-    let got = snap_boundaries(&m, &ring, &opts(3.0));
-    assert_eq!(got, ring);
+    let unlimited = SnapOptions {
+        max_share: f64::INFINITY,
+        ..opts(3.0)
+    };
+    assert_eq!(snap_boundaries(&m, &ring, &unlimited), ring);
+    let to_neck: Vec<u32> = c
+        .iter()
+        .map(|x| u32::from(x[2] > 3.0 && x[2] < 9.0))
+        .collect();
+    assert_eq!(snap_boundaries(&m, &ring, &opts(3.0)), to_neck);
     // Unlabelled faces never change and never join a band.
     let mut none = ring.clone();
     none[0] = NONE;
@@ -323,4 +335,37 @@ proptest! {
         expected.sort_unstable();
         prop_assert_eq!(sorted_sides(12, &tris), expected);
     }
+}
+
+/// D94: a wide band cannot swallow a segment. The strip folded up into a
+/// wall at `s = 1` and cut at `s = 4`: segment `a` is squares 0–3 (area
+/// 4), `b` the rest. A band of half-width 3 holds squares 1–3 of `a`, so
+/// without the share limit the cut moves to the fold and leaves `a` one
+/// square; with the default limit (half of each segment) `a`'s side of the
+/// band holds at most squares 2–3, the fold is out of reach, and on flat
+/// strip every crossing costs the same, so the cut stays.
+#[test]
+fn a_band_holds_at_most_half_of_a_segment() {
+    let m = strip(16, |s, y| {
+        if s <= 1.0 {
+            [s, y, 0.0]
+        } else {
+            [1.0, y, s - 1.0]
+        }
+    });
+    let labels: Vec<u32> = (0..32).map(|f| u32::from(f >= 8)).collect();
+    let wide = opts(3.0 * std::f64::consts::TAU);
+    let unlimited = SnapOptions {
+        max_share: f64::INFINITY,
+        ..wide
+    };
+    let to_fold: Vec<u32> = (0..32).map(|f| u32::from(f >= 2)).collect();
+    assert_eq!(snap_boundaries(&m, &labels, &unlimited), to_fold);
+    assert_eq!(snap_boundaries(&m, &labels, &wide), labels);
+    // NaN turns the limit off, as infinity does.
+    let nan = SnapOptions {
+        max_share: f64::NAN,
+        ..wide
+    };
+    assert_eq!(snap_boundaries(&m, &labels, &nan), to_fold);
 }

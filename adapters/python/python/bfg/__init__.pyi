@@ -61,7 +61,7 @@ class _AnalysisOptions(TypedDict, total=False):
     cap_rule: str
     levels: str
     limb_share: float
-    snap: bool
+    snap: bool | None
 
 class _AlignOptions(TypedDict, total=False):
     """The flags of ``bfg align`` as keywords (besides ``refine``)."""
