@@ -45,16 +45,24 @@ def test_star_has_five_tips_and_a_body(star):
 
 
 def test_vertex_labels_and_face_majority(star):
-    a = star.analyse(faces=False)
+    a = star.analyse(faces=False, snap=False)
     v = a.labels
     assert v.shape == (star.n_vertices,)
     f = a.face_labels
-    # Each face takes a label held by at least two of its corners, or the smallest.
+    # Unsnapped, each face takes a label held by at least two of its
+    # corners, or the smallest.
     corners = v[star.faces]
     for face, lab in zip(corners[:500], f[:500]):
         vals, counts = np.unique(face, return_counts=True)
         assert lab == (vals[counts >= 2][0] if counts.max() >= 2 else vals.min())
-    np.testing.assert_array_equal(f, star.segment(faces=True))
+    np.testing.assert_array_equal(f, star.segment(faces=True, snap=False))
+    # By default the face labels are snapped (D95): the same vertex
+    # segmentation, the same segments, boundaries moved.
+    d = star.analyse(faces=False)
+    np.testing.assert_array_equal(d.labels, v)
+    np.testing.assert_array_equal(d.face_labels, star.segment(faces=True))
+    assert set(d.face_labels) == set(f)
+    assert (d.face_labels != f).any()
 
 
 def test_deterministic_across_threads_and_jobs(star):
