@@ -383,7 +383,8 @@ fn pieces(d: &Dual<'_>, labels: &[u32]) -> Vec<Piece> {
 /// 1. `L` is the piece's length and `h = width · L / 2π`; the **band** is the
 ///    faces labelled `a` or `b` within `h` of the boundary, measured along
 ///    the dual graph (Dijkstra, centroid to centroid, from the faces on the
-///    boundary).
+///    boundary), each side stopping before its faces in the band would
+///    exceed [`SnapOptions::max_share`] of its segment's area (D94).
 /// 2. The band is re-cut by a **minimum s–t cut** ([`SnapOptions::solver`],
 ///    push–relabel by default): each dual edge costs its mesh edge's length times
 ///    [`crease_cost`] of its dihedral angle; band faces next to an `a` face
@@ -403,7 +404,8 @@ fn pieces(d: &Dual<'_>, labels: &[u32]) -> Vec<Piece> {
 /// Dijkstra ties by face id, arcs in insertion order.
 ///
 /// Cost: O(F) when the labels hold a single segment (nothing to move);
-/// otherwise O(V + F) for the dual graph's topology (a counting sort of the
+/// otherwise O(V + F) for the dual graph's topology and the segments' areas
+/// (a counting sort of the
 /// face sides; O(F log d) with `d` the largest vertex degree), then per
 /// piece O(B log B) for the band of `B` faces plus the cut (push–relabel,
 /// O(B² √B) worst case, a few pushes per face in practice; on the 380 PSB
