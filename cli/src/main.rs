@@ -265,8 +265,9 @@ struct AnalysisArgs {
     /// by a minimum cut in a band around each boundary
     /// (docs/segmentation.md#boundary-snapping). The default with --faces
     /// (not with --literal or --absorb-junctions, where this flag turns it
-    /// on): it measured better boundaries (GCE, LCE, 1 − RI) and as steady
-    /// across resolutions as the unsnapped labels.
+    /// on): it measured better boundaries (GCE, LCE, 1 − RI), and nearly as
+    /// steady across resolutions as the unsnapped labels (1 − RI 0.050
+    /// against 0.045 between a mesh and its 4× subdivision).
     #[arg(long, conflicts_with = "no_snap")]
     snap: bool,
     /// Keep the face labels' boundaries where the segmentation put them
