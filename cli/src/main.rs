@@ -284,6 +284,13 @@ struct AnalysisArgs {
     /// 0 turns it off; docs/segmentation.md#limb-units).
     #[arg(long, value_name = "SHARE", conflicts_with_all = ["literal", "absorb_junctions"])]
     limb_share: Option<f64>,
+    /// Refinement: thin bridges — a chain between two junctions whose
+    /// fronts are at most this share of the junctions' size (a cup's
+    /// handle, a chair's rung) is a segment of its own instead of part of
+    /// the body (default 0.5; 0 turns it off;
+    /// docs/segmentation.md#thin-bridges).
+    #[arg(long, value_name = "RATIO", conflicts_with_all = ["literal", "absorb_junctions"])]
+    bridge_ratio: Option<f64>,
     /// Skeleton node placement.
     #[arg(long, value_enum, default_value = "core")]
     centroid: CentroidArg,
@@ -403,6 +410,7 @@ impl AnalysisArgs {
                     free_split_ratio: self.free_split_ratio.unwrap_or(base.free_split_ratio),
                     split_ratio: self.split_ratio.unwrap_or(base.split_ratio),
                     limb_share: self.limb_share.unwrap_or(base.limb_share),
+                    bridge_ratio: self.bridge_ratio.unwrap_or(base.bridge_ratio),
                     ..base
                 })
             },

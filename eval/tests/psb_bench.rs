@@ -55,6 +55,7 @@ fn limit_one_on_three_classes() {
         "seg/auto-primal-refine-split13/41.seg",
         "seg/auto-primal-refine-nosnap/41.seg",
         "seg/auto-primal-refine-front-size/41.seg",
+        "seg/auto-primal-refine-nobridge/41.seg",
     ] {
         assert!(out.join(f).is_file(), "missing {f}");
     }
@@ -65,9 +66,10 @@ fn limit_one_on_three_classes() {
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines[0], "method,class,CD,HD,Rm,Rf,RI,GCE,LCE");
     // 20 literal AutoBFG + 3 refined + refine-split13 + refine-front-size
-    // + refine-counted + refine-sigma + refine-nosnap + refine-geodesic + 3×2 TopoBFG seeds
+    // + refine-nobridge + refine-counted + refine-sigma + refine-nosnap + refine-geodesic
+    // + 3×2 TopoBFG seeds
     // + 3 TopoBFG means + None, Every, Human, each with 3 classes and ALL.
-    assert_eq!(lines.len(), 1 + (20 + 3 + 6 + 6 + 3 + 3) * 4);
+    assert_eq!(lines.len(), 1 + (20 + 3 + 7 + 6 + 3 + 3) * 4);
     let rows = |m: &str| -> Vec<Vec<&str>> {
         lines
             .iter()
@@ -102,7 +104,7 @@ fn limit_one_on_three_classes() {
     assert_eq!(timing.lines().count(), 4);
     assert_eq!(
         fields(timing.lines().next().unwrap()).len(),
-        3 + 20 + 3 + 6 + 6
+        3 + 20 + 3 + 7 + 6
     );
     let loops = std::fs::read_to_string(out.join("loops.csv")).unwrap();
     assert_eq!(loops.lines().count(), 4);
@@ -143,7 +145,7 @@ fn resolution_on_one_mesh() {
         lines[0],
         "method,copy,CD,HD,Rm,Rf,RI,GCE,LCE,RI_vs_original"
     );
-    let variants = 20 + 3 + 6 + 3;
+    let variants = 20 + 3 + 7 + 3;
     assert_eq!(lines.len(), 1 + 3 * variants);
     // The original row of each variant equals its segmentation.csv ALL row.
     let seg = std::fs::read_to_string(out.join("segmentation.csv")).unwrap();

@@ -136,6 +136,24 @@ fn median_f64(v: impl Iterator<Item = f64>) -> f64 {
     s.get(s.len() / 2).copied().unwrap_or(1.0).max(0.1)
 }
 
+/// Whether chain `c` is a thin bridge (decision D96): it has a junction at
+/// both ends and its fronts' median core size is at most `ratio` times the
+/// smaller junction's core size. False when `ratio` is NaN or ≤ 0.
+/// O(len log len).
+fn is_bridge(bfg: &Bfg, c: &Chain, ratio: f64, scratch: &mut Vec<usize>) -> bool {
+    let [e0, e1] = c.ends;
+    if e0 == NONE || e1 == NONE || ratio.is_nan() || ratio <= 0.0 {
+        return false;
+    }
+    let ends = bfg.core(e0 as usize).len().min(bfg.core(e1 as usize).len());
+    let core: Vec<usize> = c
+        .fronts
+        .iter()
+        .map(|&x| bfg.core(x as usize).len())
+        .collect();
+    median(&core, scratch) <= ratio * ends as f64
+}
+
 /// The first tip-cut position of a size profile (cap first), if any.
 fn tip_cut(s: &[usize], o: &RefineOptions, scratch: &mut Vec<usize>) -> Option<usize> {
     let n = s.len();
@@ -367,6 +385,10 @@ pub(super) fn refine<G: Graph + ?Sized>(
                 cuts = super::refine_free::fallback_cut(&sizes, opts, &mut scratch);
             }
             let mut bounds = cuts;
+            if is_bridge(bfg, c, opts.bridge_ratio, &mut scratch) {
+                // Its first piece leaves the body too.
+                bounds.insert(0, 0);
+            }
             bounds.push(c.fronts.len());
             for p in 0..bounds.len() - 1 {
                 let id = kind.len() as u32;

@@ -7,8 +7,9 @@ use super::front_measure::FrontMeasure;
 /// Parameters of [`SegmentMethod::Refined`](crate::SegmentMethod::Refined)
 /// (the four steps are in the module documentation of `segment/refine.rs`,
 /// summarised at [`crate::segment`]). The defaults
-/// ([`RefineOptions::limb_units`]: decision D34's
-/// [`RefineOptions::front_size`] with the limb units of D69/D70) count the windows in units of each
+/// ([`RefineOptions::bridges`]: decision D34's
+/// [`RefineOptions::front_size`] with the limb units of D69/D70 and the
+/// thin bridges of D96) count the windows in units of each
 /// chain's median front size ([`WindowScale::FrontSize`]`(14)`), so that the
 /// same surface meshed finer or coarser is cut in (nearly) the same places,
 /// with `tip_jump` 1.7, the thick-tip rule off and `split_ratio` 1.4; these
@@ -53,6 +54,17 @@ pub struct RefineOptions {
     /// [`RefineOptions::front_size`] and [`RefineOptions::counted`]).
     /// `f64::INFINITY` turns chain splitting off.
     pub split_ratio: f64,
+    /// Thin bridges (decision D96, docs/segmentation.md#thin-bridges): a
+    /// chain between junctions whose median core size is at most this
+    /// share of the smaller of its two junctions' cores — a cup's handle,
+    /// a chair's rung, a lamp's arm: a thin part that joins the body at
+    /// both ends — becomes a `Body` segment of its own instead of joining
+    /// the body it bridges (its chain split still applies). A ratio of
+    /// sizes, so it does not change with the resolution. Default 0.5
+    /// ([`RefineOptions::bridges`]); 0 in [`RefineOptions::limb_units`],
+    /// [`RefineOptions::front_size`] and [`RefineOptions::counted`]. NaN or
+    /// ≤ 0 is off.
+    pub bridge_ratio: f64,
     /// Fallback cut of a *junction-free* chain (a cap-to-cap path or a
     /// cycle, decision D43): when no boundary of it reaches `split_ratio`,
     /// it is cut once at its strongest boundary if that reaches this ratio
@@ -121,12 +133,13 @@ pub enum WindowScale {
 }
 
 impl Default for RefineOptions {
-    /// [`RefineOptions::limb_units`]: [`RefineOptions::front_size`]
+    /// [`RefineOptions::bridges`]: [`RefineOptions::front_size`]
     /// (decision D34; D44 says why `split_ratio` stays 1.4,
     /// docs/segmentation.md#how-the-default-was-chosen) with limb units on
-    /// (`limb_share` 0.25, decision D70).
+    /// (`limb_share` 0.25, decision D70) and thin bridges (`bridge_ratio`
+    /// 0.5, decision D96).
     fn default() -> Self {
-        RefineOptions::limb_units()
+        RefineOptions::bridges()
     }
 }
 
@@ -143,6 +156,7 @@ impl RefineOptions {
             behind: 6,
             ahead: 3,
             split_ratio: 1.4,
+            bridge_ratio: 0.0,
             free_split_ratio: f64::INFINITY,
             split_window: 4,
             split_min_fronts: 4,
@@ -154,21 +168,41 @@ impl RefineOptions {
         }
     }
 
-    /// The default (decisions D69, D70): [`RefineOptions::front_size`] with
-    /// limb units at `limb_share` 0.25, chosen on half the Princeton
-    /// benchmark's classes and reported on the other half
-    /// (docs/segmentation.md#limb-units).
+    /// The default before decision D96 (decisions D69, D70):
+    /// [`RefineOptions::front_size`] with limb units at `limb_share` 0.25,
+    /// chosen on half the Princeton benchmark's classes and reported on the
+    /// other half (docs/segmentation.md#limb-units).
     ///
     /// ```
     /// use bfg::RefineOptions;
     /// let o = RefineOptions::limb_units();
-    /// assert_eq!(o, RefineOptions::default());
+    /// assert_eq!(RefineOptions { bridge_ratio: 0.0, ..RefineOptions::default() }, o);
     /// assert_eq!(RefineOptions { limb_share: 0.0, ..o }, RefineOptions::front_size());
     /// ```
     pub fn limb_units() -> RefineOptions {
         RefineOptions {
             limb_share: 0.25,
             ..RefineOptions::front_size()
+        }
+    }
+
+    /// The default (decision D96): [`RefineOptions::limb_units`] with thin
+    /// bridges at `bridge_ratio` 0.5 — a chain between two junctions whose
+    /// median front is at most half the smaller junction's core is a
+    /// segment of its own (a cup's handle, a chair's rung). Chosen on half
+    /// B of the Princeton benchmark's classes and reported on half A
+    /// (docs/segmentation.md#thin-bridges).
+    ///
+    /// ```
+    /// use bfg::RefineOptions;
+    /// let o = RefineOptions::bridges();
+    /// assert_eq!(o, RefineOptions::default());
+    /// assert_eq!((o.bridge_ratio, o.limb_share), (0.5, 0.25));
+    /// ```
+    pub fn bridges() -> RefineOptions {
+        RefineOptions {
+            bridge_ratio: 0.5,
+            ..RefineOptions::limb_units()
         }
     }
 

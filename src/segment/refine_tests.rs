@@ -332,3 +332,90 @@ fn free_chain_fallback_splits_a_junction_free_path() {
     };
     assert_eq!(refine(&g, &b, &s, None, &fallback).segment_count(), 2);
 }
+
+/// A wide strip (6 columns × 12 rows, every vertex of row 0 next to the
+/// seed 0) with a thin path of 12 vertices from row 1 to row 9 of column 0:
+/// a handle. Vertex `1 + 6r + c` is row `r`, column `c`; the handle is
+/// `73..85`.
+fn strip_with_handle() -> Csr {
+    let (w, l, p) = (6usize, 12usize, 12usize);
+    let at = |r: usize, c: usize| 1 + r * w + c;
+    let mut e: Vec<(usize, usize)> = (0..w).map(|c| (0, at(0, c))).collect();
+    for r in 0..l {
+        for c in 0..w {
+            if c + 1 < w {
+                e.push((at(r, c), at(r, c + 1)));
+            }
+            if r + 1 < l {
+                e.push((at(r, c), at(r + 1, c)));
+            }
+        }
+    }
+    let first = 1 + w * l;
+    e.push((at(1, 0), first));
+    e.extend((first..first + p - 1).map(|v| (v, v + 1)));
+    e.push((first + p - 1, at(9, 0)));
+    Csr::from_edges(first + p, e).unwrap()
+}
+
+#[test]
+fn a_thin_chain_between_junctions_is_a_bridge() {
+    let g = strip_with_handle();
+    let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
+    // The handle leaves the strip's row-1 front and rejoins at row 9's:
+    // two junctions and one loop.
+    let junctions = (0..b.front_count())
+        .filter(|&x| b.kind(x) == FrontKind::Junction)
+        .count();
+    assert_eq!(junctions, 2);
+    let chains = chains(&b);
+    let between: Vec<&Chain> = chains
+        .iter()
+        .filter(|c| c.ends[0] != NONE && c.ends[1] != NONE)
+        .collect();
+    // Two chains join the junctions: the strip's rows 2..=8 (6 core
+    // vertices a front, as many as a junction's strip row) and the
+    // handle (fronts of 1 or 2 vertices: 1/6 and 2/6 of the 6 + 1 of a
+    // junction front, median 1).
+    assert_eq!(between.len(), 2);
+    let mut sc = Vec::new();
+    let thin: Vec<bool> = between
+        .iter()
+        .map(|c| is_bridge(&b, c, 0.3, &mut sc))
+        .collect();
+    assert_eq!(thin.iter().filter(|&&t| t).count(), 1);
+    for c in &between {
+        assert!(!is_bridge(&b, c, 0.0, &mut sc));
+        assert!(!is_bridge(&b, c, f64::NAN, &mut sc));
+    }
+
+    let s = literal(&b);
+    let run = |bridge_ratio: f64| {
+        let o = RefineOptions {
+            bridge_ratio,
+            min_fraction: 0.0,
+            ..RefineOptions::default()
+        };
+        refine(&g, &b, &s, None, &o).labels
+    };
+    let (off, on) = (run(0.0), run(0.3));
+    // The handle's chain, walked from the row-1 junction, has fronts of
+    // sizes 1 (×9: vertices 73..=81), 2 ({82, 83}), 1 ({84}): its windows
+    // are one front (median size 1 of a reference of 14), so the chain
+    // split cuts at both sides of the 2, with or without the bridge rule.
+    let first = 73..82;
+    let strip_row5 = 1 + 5 * 6;
+    // Off: the first piece is in the body with the strip between the
+    // junctions.
+    assert!(first.clone().all(|v| off[v] == off[strip_row5]));
+    // On: it is a segment of its own that no strip vertex has…
+    assert!(first.clone().all(|v| on[v] == on[73]));
+    assert!((0..73).chain(82..85).all(|v| on[v] != on[73]));
+    // …and everything else is cut exactly as before (the same partition).
+    let rest: Vec<usize> = (0..73).chain(82..85).collect();
+    for &u in &rest {
+        for &v in &rest {
+            assert_eq!(off[u] == off[v], on[u] == on[v], "{u} {v}");
+        }
+    }
+}

@@ -16,7 +16,7 @@ use pyo3::types::PyDict;
 use crate::errors::bad_option;
 
 /// The keyword arguments of the analysis, in the CLI's spelling.
-pub const ANALYSIS_KEYS: [&str; 13] = [
+pub const ANALYSIS_KEYS: [&str; 14] = [
     "dual",
     "method",
     "seed",
@@ -29,6 +29,7 @@ pub const ANALYSIS_KEYS: [&str; 13] = [
     "cap_rule",
     "levels",
     "limb_share",
+    "bridge_ratio",
     "snap",
 ];
 
@@ -165,10 +166,13 @@ pub fn analyse_options(
             .map_err(|e| bad_option(format!("levels={r:?}: {e}")))?,
     };
     let limb_share: Option<f64> = get(kwargs, "limb_share")?;
-    if limb_share.is_some() && (literal || absorb) {
-        return Err(bad_option(
-            "limb_share refines the segmentation: not with literal or absorb_junctions",
-        ));
+    let bridge_ratio: Option<f64> = get(kwargs, "bridge_ratio")?;
+    for (key, set) in [("limb_share", limb_share), ("bridge_ratio", bridge_ratio)] {
+        if set.is_some() && (literal || absorb) {
+            return Err(bad_option(format!(
+                "{key} refines the segmentation: not with literal or absorb_junctions"
+            )));
+        }
     }
     // None: the default (snapped unless literal or absorb); False: off.
     let snap: Option<bool> = get(kwargs, "snap")?;
@@ -193,6 +197,7 @@ pub fn analyse_options(
             };
             SegmentMethod::Refined(RefineOptions {
                 limb_share: limb_share.unwrap_or(d.limb_share),
+                bridge_ratio: bridge_ratio.unwrap_or(d.bridge_ratio),
                 ..d
             })
         },

@@ -18,6 +18,7 @@ VARIANTS = [
     ({"cap_rule": "sigma", "limb_share": 0.0}, ["--cap-rule", "sigma", "--limb-share", "0"]),
     ({"cap_rule": "persist:0.15", "snap": True}, ["--cap-rule", "persist:0.15", "--snap"]),
     ({"snap": False}, ["--no-snap"]),
+    ({"bridge_ratio": 0.0}, ["--bridge-ratio", "0"]),
     ({"literal": True, "snap": True}, ["--literal", "--snap"]),
     ({"levels": "geodesic:10"}, ["--levels", "geodesic:10"]),
 ]
@@ -29,6 +30,8 @@ def test_bad_cap_rule_and_limb_share_are_refused():
         mesh.analyse(cap_rule="geodesic")
     with pytest.raises(ValueError, match="limb_share"):
         mesh.analyse(literal=True, limb_share=0.2)
+    with pytest.raises(ValueError, match="bridge_ratio"):
+        mesh.analyse(absorb_junctions=True, bridge_ratio=0.3)
     with pytest.raises(ValueError, match="geodesic:K"):
         mesh.analyse(levels="geodesic:0")
 

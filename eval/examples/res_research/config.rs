@@ -111,6 +111,7 @@ pub fn parse(spec: &str) -> SegmentMethod {
             "ahead" => o.ahead = f as usize,
             "thick" => o.thick_tip = f,
             "split_ratio" => o.split_ratio = f,
+            "bridge" => o.bridge_ratio = f,
             "perimeter" => {
                 o.measure = if f > 0.0 {
                     bfg::FrontMeasure::Perimeter

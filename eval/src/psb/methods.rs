@@ -8,7 +8,8 @@
 //! | `auto-primal-refine-counted` | the same with `bfg::RefineOptions::counted()` and SPEC §4 seeding: the refinement as tuned before issue 13, windows counted in fronts |
 //! | `auto-primal-refine-sigma` | the default segmentation on SPEC §4 seeding (the default before decision D62) |
 //! | `auto-primal-refine-nosnap` | the default without the boundary snap of its face labels (`--no-snap`): the default before decision D95 |
-//! | `auto-primal-refine-front-size` | the same with `bfg::RefineOptions::front_size()`: the default of decision D34, before limb units (D69, D70) |
+//! | `auto-primal-refine-nobridge` | the default without thin bridges (`--bridge-ratio 0`): the default before decision D96 |
+//! | `auto-primal-refine-front-size` | the same with `bfg::RefineOptions::front_size()`: the default of decision D34, before limb units (D69, D70) and bridges (D96) |
 //! | `topo-<group>-s<k>` | TopoBFG with SplitMix64 seed `k` ([`topo_groups`]: `topo-fan`, `topo-primal` literal, `topo-vertex-refine`) |
 //! | `topo-<group>` | the mean over the seeds (an aggregate row, not run) |
 //! | `None`, `Every`, `Human` | one segment; a segment per face; each human against the other humans |
@@ -115,8 +116,11 @@ pub fn topo_groups() -> [TopoGroup; 3] {
 ///   fan and vertex duals (`auto-<domain>-refine`): 3;
 /// - `auto-primal-refine-split13`: the default with `split_ratio` 1.3
 ///   (decision D44, measured and not adopted), for comparison;
-/// - `auto-primal-refine-front-size`: the default without limb units
-///   ([`RefineOptions::front_size`], decision D34), for comparison;
+/// - `auto-primal-refine-nobridge`: the default without thin bridges
+///   (`bridge_ratio` 0, `--bridge-ratio 0`; the default before decision
+///   D96), for comparison;
+/// - `auto-primal-refine-front-size`: the default without limb units or
+///   bridges ([`RefineOptions::front_size`], decision D34), for comparison;
 /// - `auto-primal-refine-counted`: the refinement as tuned before issue 13
 ///   ([`RefineOptions::counted`], windows counted in fronts, SPEC §4
 ///   seeding), for comparison;
@@ -135,7 +139,7 @@ pub fn topo_groups() -> [TopoGroup; 3] {
 ///
 /// ```
 /// let v = bfg_eval::psb::methods::variants(6);
-/// assert_eq!(v.len(), 20 + 3 + 6 + 18);
+/// assert_eq!(v.len(), 20 + 3 + 7 + 18);
 /// assert_eq!(v[0].name, "auto-primal");
 /// assert!(v.iter().any(|x| x.name == "topo-fan-s5"));
 /// assert!(v.iter().any(|x| x.name == "auto-vertex-refine"));
@@ -193,6 +197,16 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
         options: AnalyseOptions {
             segment: SegmentMethod::Refined(RefineOptions {
                 split_ratio: 1.3,
+                ..RefineOptions::default()
+            }),
+            ..AnalyseOptions::default()
+        },
+    });
+    out.push(Variant {
+        name: "auto-primal-refine-nobridge".into(),
+        options: AnalyseOptions {
+            segment: SegmentMethod::Refined(RefineOptions {
+                bridge_ratio: 0.0,
                 ..RefineOptions::default()
             }),
             ..AnalyseOptions::default()
@@ -266,7 +280,12 @@ mod tests {
         let mut names: Vec<&str> = v.iter().map(|x| x.name.as_str()).collect();
         names.sort();
         names.dedup();
-        assert_eq!(names.len(), 47);
+        assert_eq!(names.len(), 48);
+        let nobridge = v.iter().find(|x| x.name == "auto-primal-refine-nobridge");
+        assert_eq!(
+            nobridge.unwrap().options.segment,
+            SegmentMethod::Refined(RefineOptions::limb_units())
+        );
         let plain = v.iter().find(|x| x.name == "auto-primal").unwrap();
         assert_eq!(plain.options.segment, SegmentMethod::Literal);
         // The literal variants keep SPEC §4's seeding (D62).

@@ -61,6 +61,7 @@ class _AnalysisOptions(TypedDict, total=False):
     cap_rule: str
     levels: str
     limb_share: float
+    bridge_ratio: float
     snap: bool | None
 
 class _AlignOptions(TypedDict, total=False):
