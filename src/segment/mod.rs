@@ -9,7 +9,8 @@
 //!   junction's vertices given to the neighbouring segments (`absorb.rs`).
 //! - [`SegmentMethod::Refined`] — the literal parts re-cut where the size of
 //!   the fronts changes, limbs that end in small junctions (hands with
-//!   fingers) cut like tips (`refine_limb.rs`), then small segments merged
+//!   fingers) cut like tips (`refine_limb.rs`), thin bridges between
+//!   junctions (handles, rungs) kept apart, then small segments merged
 //!   (`refine.rs`): the setting that measured best on the Princeton
 //!   benchmark.
 //!

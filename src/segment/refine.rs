@@ -21,7 +21,10 @@
 //!    at the boundaries where the median size of the `split_window` fronts
 //!    on one side differs by at least a factor `split_ratio` from the other
 //!    side, strongest first, no two cuts (nor a cut and a chain end) closer
-//!    than `split_min_fronts`.
+//!    than `split_min_fronts`. A chain between junctions whose median
+//!    front is at most `bridge_ratio` of its smaller junction's core (a
+//!    thin bridge: a handle, a rung; decision D96) leaves the body whole:
+//!    its first piece is a new segment too.
 //!
 //! Between steps 1 and 2, **limb units** (`refine_limb.rs`, decision D69,
 //! `limb_share`): a chain between two junctions whose far side (the
