@@ -19,6 +19,7 @@
 
 mod maxflow;
 mod push_relabel;
+mod share;
 
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
@@ -28,6 +29,7 @@ use bfg::{UnionFind, NONE};
 
 use crate::TriMesh;
 use maxflow::Network;
+use share::SegmentAreas;
 
 /// Options of [`snap_boundaries`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -130,7 +132,9 @@ pub fn crease_cost(turn: f64, concave: bool, convex_factor: f64) -> f64 {
 /// band asks for them (the same arithmetic, so the same bits, as computing
 /// them all up front): the bands cover a small share of the faces, and
 /// the turning angle's `acos` and the cost's `ln` of every edge were a
-/// quarter of the snap.
+/// quarter of the snap. [`EdgeCache`] keeps an edge's cost and step for
+/// the bands that overlap; the share limit's face areas come from
+/// [`SegmentAreas`] when it holds them.
 struct Dual<'m> {
     p: &'m [[f64; 3]],
     tris: &'m [[u32; 3]],
@@ -297,6 +301,10 @@ impl<'m> Dual<'m> {
         0.5 * norm(cross(sub(b, a), sub(c, a)))
     }
 
+    fn edge_count(&self) -> usize {
+        self.ends.len()
+    }
+
     fn edges(&self, f: usize) -> &[u32] {
         &self.adj[self.start[f] as usize..self.start[f + 1] as usize]
     }
@@ -308,6 +316,50 @@ impl<'m> Dual<'m> {
         } else {
             a as usize
         }
+    }
+}
+
+/// The bit pattern of a signalling NaN, which no arithmetic result has
+/// (an operation on a signalling NaN returns a quiet one): a value not yet
+/// computed.
+const UNKNOWN: u64 = 0x7ff0_0000_0000_0001;
+
+/// [`Dual::cap`] and [`Dual::step`] of each dual edge, computed the first
+/// time a band asks and kept for the bands that overlap it (the same bits
+/// as computing them again). Stored as `bits ^ UNKNOWN`, so a zeroed array
+/// (fresh pages from the allocator, touched only where a band reads) means
+/// nothing known.
+struct EdgeCache {
+    cap: Vec<u64>,
+    step: Vec<u64>,
+}
+
+impl EdgeCache {
+    fn new(edges: usize) -> EdgeCache {
+        EdgeCache {
+            cap: vec![0; edges],
+            step: vec![0; edges],
+        }
+    }
+
+    /// [`Dual::cap`] of edge `e`. O(1).
+    fn cap(&mut self, d: &Dual<'_>, e: usize) -> f64 {
+        Self::get(&mut self.cap[e], || d.cap(e))
+    }
+
+    /// [`Dual::step`] of edge `e`. O(1).
+    fn step(&mut self, d: &Dual<'_>, e: usize) -> f64 {
+        Self::get(&mut self.step[e], || d.step(e))
+    }
+
+    #[inline]
+    fn get(slot: &mut u64, compute: impl FnOnce() -> f64) -> f64 {
+        if *slot != 0 {
+            return f64::from_bits(*slot ^ UNKNOWN);
+        }
+        let v = compute();
+        *slot = v.to_bits() ^ UNKNOWN;
+        v
     }
 }
 
@@ -411,8 +463,9 @@ fn pieces(d: &Dual<'_>, labels: &[u32]) -> Vec<Piece> {
 /// O(B² √B) worst case, a few pushes per face in practice; on the 380 PSB
 /// meshes the snap is about 4.6× faster with it than with the Dinic in
 /// total, up to 16× on the largest bands). Positions are read only for the bands' faces and edges
-/// (crease angles, centroid steps, areas), and the network and solver
-/// arrays are reused from piece to piece.
+/// (crease angles, centroid steps, areas), each edge's cost and step at
+/// most once per mesh (kept for overlapping bands), and the network and
+/// solver arrays are reused from piece to piece.
 ///
 /// # Panics
 /// If `labels.len()` differs from `mesh.face_count()`.
@@ -451,6 +504,8 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
     let d = Dual::new(mesh, opts.convex_factor);
     let nf = mesh.face_count();
     let mut areas = SegmentAreas::new(mesh, labels, opts.max_share);
+    let mut cache = EdgeCache::new(d.edge_count());
+    let mut live: Vec<u32> = Vec::new();
     let mut distance = vec![f64::INFINITY; nf];
     let mut local = vec![u32::MAX; nf];
     let mut touched: Vec<u32> = Vec::new();
@@ -461,16 +516,12 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
     for piece in pieces(&d, labels) {
         let (a, b) = (piece.a, piece.b);
         // The piece as the labels are now.
-        let live: Vec<u32> = piece
-            .edges
-            .iter()
-            .copied()
-            .filter(|&e| {
-                let [f, g] = d.ends[e as usize];
-                let (x, y) = (out[f as usize], out[g as usize]);
-                (x == a && y == b) || (x == b && y == a)
-            })
-            .collect();
+        live.clear();
+        live.extend(piece.edges.iter().copied().filter(|&e| {
+            let [f, g] = d.ends[e as usize];
+            let (x, y) = (out[f as usize], out[g as usize]);
+            (x == a && y == b) || (x == b && y == a)
+        }));
         let length: f64 = live.iter().map(|&e| d.len(e as usize)).sum();
         let h = opts.width * length / std::f64::consts::TAU;
         if !(h > 0.0 && h.is_finite()) {
@@ -484,7 +535,7 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
         touched.clear();
         band.clear();
         heap.clear();
-        let (limit_a, limit_b) = (areas.limit(a, &out), areas.limit(b, &out));
+        let (limit_a, limit_b) = (areas.limit(a), areas.limit(b));
         let (mut held_a, mut held_b) = (0.0, 0.0);
         let (mut closed_a, mut closed_b) = (false, false);
         for &e in &live {
@@ -514,7 +565,7 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
                 continue;
             }
             if limit.is_finite() {
-                let area = d.area(fu);
+                let area = areas.face(fu).unwrap_or_else(|| d.area(fu));
                 if *held + area > limit {
                     *closed = true;
                     continue;
@@ -530,7 +581,7 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
                 if (out[g] != a && out[g] != b) || local[g] != u32::MAX {
                     continue;
                 }
-                let step = d.step(e as usize);
+                let step = cache.step(&d, e as usize);
                 let dg = df + if step.is_finite() { step } else { 0.0 };
                 if dg <= h && dg < distance[g] {
                     if distance[g].is_infinite() {
@@ -560,9 +611,9 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
         }
         // 3. The network: band faces, tied to a's and b's faces outside.
         let radius = length / std::f64::consts::TAU;
-        let cap = |e: usize| {
+        let mut cap = |e: usize| {
             if opts.curvature {
-                let step = d.step(e);
+                let step = cache.step(&d, e);
                 let (turn, concave) = d.crease(e);
                 let x = if step > 0.0 {
                     turn * radius / step
@@ -571,7 +622,7 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
                 };
                 d.len(e) * crease_cost(x, concave, opts.convex_factor)
             } else {
-                d.cap(e)
+                cache.cap(&d, e)
             }
         };
         net.reset(band.len());
@@ -590,7 +641,7 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
                     net.link_sink(x, cap(e as usize));
                 }
             }
-            let keep = opts.stay * d.area(fu) / h;
+            let keep = opts.stay * areas.face(fu).unwrap_or_else(|| d.area(fu)) / h;
             if out[fu] == a {
                 net.link_source(x, keep);
             } else {
@@ -612,64 +663,6 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
         }
     }
     out
-}
-
-/// Each segment's area, kept up to date as faces change sides, for
-/// [`SnapOptions::max_share`]. Dense by label when the labels are below
-/// the face count (every segmentation's are); otherwise (or with the limit
-/// off) a segment's area is summed when asked, O(F).
-struct SegmentAreas {
-    share: f64,
-    /// Area by label, or empty.
-    dense: Vec<f64>,
-    /// Face areas, when the limit is on.
-    face: Vec<f64>,
-}
-
-impl SegmentAreas {
-    fn new(mesh: &TriMesh, labels: &[u32], share: f64) -> SegmentAreas {
-        let on = share >= 0.0 && share.is_finite();
-        let face = if on { mesh.face_areas() } else { Vec::new() };
-        let max = labels.iter().copied().filter(|&l| l != NONE).max();
-        let mut dense = Vec::new();
-        if let (true, Some(m)) = (on, max) {
-            if (m as usize) < labels.len() {
-                dense = vec![0.0; m as usize + 1];
-                for (f, &l) in labels.iter().enumerate() {
-                    if l != NONE {
-                        dense[l as usize] += face[f];
-                    }
-                }
-            }
-        }
-        SegmentAreas { share, dense, face }
-    }
-
-    /// The most area segment `l` may put into a band (`+∞` with the limit
-    /// off).
-    fn limit(&self, l: u32, labels: &[u32]) -> f64 {
-        if self.face.is_empty() {
-            return f64::INFINITY;
-        }
-        let total = match self.dense.get(l as usize) {
-            Some(&a) => a,
-            None => labels
-                .iter()
-                .zip(&self.face)
-                .filter(|(&x, _)| x == l)
-                .map(|(_, &a)| a)
-                .sum(),
-        };
-        self.share * total
-    }
-
-    /// Face `f` goes from segment `from` to `to`.
-    fn moved(&mut self, f: usize, from: u32, to: u32) {
-        if from != to && !self.dense.is_empty() {
-            self.dense[from as usize] -= self.face[f];
-            self.dense[to as usize] += self.face[f];
-        }
-    }
 }
 
 #[cfg(test)]

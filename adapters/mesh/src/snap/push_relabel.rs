@@ -133,68 +133,255 @@ impl PushRelabel {
             v.clear();
             v.resize(n + 2, NIL);
         }
-        self.solve(n, tol);
-        // The smallest source side: the nodes that can still reach the
-        // drain (what a last global relabel would find below `dead`).
-        let (start, head, rev, cap) = (
-            &self.start[..],
-            &self.head[..],
-            &self.rev[..],
-            &self.cap[..],
-        );
-        let side = &mut self.side;
+        let mut side = std::mem::take(&mut self.side);
+        let mut parts = self.parts();
+        parts.solve(n, tol);
+        parts.source_side(n, tol, &mut side);
+        self.side = side;
+        &self.side
+    }
+
+    /// The solver's arrays as one set of slices, borrowed once for a
+    /// whole solve (the compiler keeps them in registers).
+    fn parts(&mut self) -> Parts<'_> {
+        Parts {
+            start: &self.start,
+            head: &self.head,
+            rev: &self.rev,
+            cap: &mut self.cap,
+            up: &mut self.up,
+            excess: &mut self.excess,
+            height: &mut self.height,
+            current: &mut self.current,
+            bucket: &mut self.bucket,
+            next: &mut self.next,
+            lists: Lists {
+                level: &mut self.level,
+                next: &mut self.level_next,
+                prev: &mut self.level_prev,
+            },
+            queue: &mut self.queue,
+        }
+    }
+}
+
+/// [`PushRelabel`]'s arrays, borrowed once by [`PushRelabel::parts`].
+struct Parts<'a> {
+    start: &'a [u32],
+    head: &'a [u32],
+    rev: &'a [u32],
+    cap: &'a mut [f64],
+    up: &'a mut [f64],
+    excess: &'a mut [f64],
+    height: &'a mut [u32],
+    current: &'a mut [u32],
+    bucket: &'a mut [u32],
+    next: &'a mut [u32],
+    lists: Lists<'a>,
+    queue: &'a mut Vec<u32>,
+}
+
+impl Parts<'_> {
+    /// The first phase: a maximum preflow, highest active node first.
+    fn solve(&mut self, n: usize, tol: f64) {
+        let dead = n as u32 + 1;
+        let mut work = 0usize;
+        let relabel_every = 6 * n + self.head.len() / 2;
+        // `high` bounds the heights of the live nodes from above.
+        let (mut top, mut high) = self.global(n, tol, true);
+        loop {
+            let Parts {
+                start,
+                head,
+                rev,
+                cap,
+                up,
+                excess,
+                height,
+                current,
+                bucket,
+                next,
+                lists,
+                ..
+            } = self;
+            // Plain local slices: the compiler keeps them in registers.
+            let (start, head, rev) = (*start, *head, *rev);
+            let (cap, up, excess) = (&mut **cap, &mut **up, &mut **excess);
+            let (height, current) = (&mut **height, &mut **current);
+            let (bucket, next) = (&mut **bucket, &mut **next);
+            while work <= relabel_every {
+                while top > 0 && bucket[top as usize] == NIL {
+                    top -= 1;
+                }
+                if top == 0 {
+                    return;
+                }
+                let u = bucket[top as usize] as usize;
+                bucket[top as usize] = next[u];
+                // A node the gap heuristic took out since it was queued.
+                if height[u] != top || excess[u] <= tol {
+                    continue;
+                }
+                // Discharge u. Its excess, height and current arc live in
+                // locals until it is done (no arc leads from u to u: a push
+                // needs a height one below u's, so `v != u`).
+                let mut ex = excess[u];
+                let mut hu = top;
+                let mut cur = current[u] as usize;
+                if up[u] > tol {
+                    // Height 1: drain straight to the original source.
+                    let d = ex.min(up[u]);
+                    up[u] -= d;
+                    ex -= d;
+                }
+                let end = start[u + 1] as usize;
+                while ex > tol {
+                    let mut pushed_all = false;
+                    while cur < end {
+                        let a = cur;
+                        let v = head[a] as usize;
+                        if cap[a] > tol && height[v] + 1 == hu {
+                            let d = ex.min(cap[a]);
+                            cap[a] -= d;
+                            cap[rev[a] as usize] += d;
+                            ex -= d;
+                            let was = excess[v];
+                            excess[v] += d;
+                            if was <= tol && excess[v] > tol {
+                                let hv = height[v] as usize;
+                                next[v] = bucket[hv];
+                                bucket[hv] = v as u32;
+                                // After a relabel u pushes above the old top.
+                                top = top.max(hv as u32);
+                            }
+                            if ex <= tol {
+                                pushed_all = true;
+                                break;
+                            }
+                        }
+                        cur += 1;
+                    }
+                    if pushed_all {
+                        break;
+                    }
+                    // Relabel: one above the lowest open neighbour (or the
+                    // drain).
+                    let s = start[u] as usize;
+                    work += 12 + (end - s);
+                    let mut h = if up[u] > tol { 1 } else { dead };
+                    for (&c, &v) in cap[s..end].iter().zip(&head[s..end]) {
+                        if c > tol {
+                            h = h.min(height[v as usize].saturating_add(1));
+                        }
+                    }
+                    let old = hu;
+                    lists.delist(old, u);
+                    if lists.level[old as usize] == NIL {
+                        // Gap: nothing between `old` and the top can reach
+                        // the drain.
+                        for k in old + 1..=high {
+                            let mut v = lists.level[k as usize];
+                            while v != NIL {
+                                height[v as usize] = dead;
+                                v = lists.next[v as usize];
+                            }
+                            lists.level[k as usize] = NIL;
+                        }
+                        high = old - 1;
+                        hu = dead;
+                        break;
+                    }
+                    if h >= dead {
+                        hu = dead;
+                        break;
+                    }
+                    hu = h;
+                    height[u] = h;
+                    lists.enlist(h, u);
+                    high = high.max(h);
+                    cur = s;
+                    if up[u] > tol {
+                        let d = ex.min(up[u]);
+                        up[u] -= d;
+                        ex -= d;
+                    }
+                }
+                height[u] = hu;
+                excess[u] = ex;
+                current[u] = cur as u32;
+                if hu < dead && ex > tol {
+                    next[u] = bucket[hu as usize];
+                    bucket[hu as usize] = u as u32;
+                }
+                if hu < dead {
+                    top = top.max(hu);
+                }
+            }
+            work = 0;
+            (top, high) = self.global(n, tol, false);
+        }
+    }
+
+    /// The smallest source side, into `side`: the nodes that can still
+    /// reach the drain (what a last global relabel would find below
+    /// `dead`). O(n + m).
+    fn source_side(&mut self, n: usize, tol: f64, side: &mut Vec<bool>) {
+        let (start, head, rev, cap) = (self.start, self.head, self.rev, &*self.cap);
+        // A local queue: its length is known not to alias the slices.
+        let mut queue = std::mem::take(&mut *self.queue);
         side.clear();
         side.resize(n, false);
-        self.queue.clear();
+        queue.clear();
         for u in 0..n {
             if self.up[u] > tol {
                 side[u] = true;
-                self.queue.push(u as u32);
+                queue.push(u as u32);
             }
         }
         let mut h = 0;
-        while h < self.queue.len() {
-            let w = self.queue[h] as usize;
+        while h < queue.len() {
+            let w = queue[h] as usize;
             h += 1;
             let (s, e) = (start[w] as usize, start[w + 1] as usize);
             for (&v, &r) in head[s..e].iter().zip(&rev[s..e]) {
                 // v → w open?
                 if !side[v as usize] && cap[r as usize] > tol {
                     side[v as usize] = true;
-                    self.queue.push(v);
+                    queue.push(v);
                 }
             }
         }
-        side
+        *self.queue = queue;
     }
 
     /// Global relabel: exact distances to the drain by BFS over arcs with
     /// residual towards it (heights 0 for the drain, `n + 1` for nodes that
     /// cannot reach it, 1 for nodes with an open `up`); rebuilds the
     /// buckets and the height lists. Returns the highest active height and
-    /// the highest live height.
-    fn global(&mut self, n: usize, tol: f64) -> (u32, u32) {
+    /// the highest live height. `fresh`: no flow has moved yet.
+    fn global(&mut self, n: usize, tol: f64, fresh: bool) -> (u32, u32) {
         let dead = n as u32 + 1;
-        // Local slices: the compiler keeps them in registers.
-        let (start, head, rev, cap) = (
-            &self.start[..],
-            &self.head[..],
-            &self.rev[..],
-            &self.cap[..],
-        );
-        let (up, excess) = (&self.up[..], &self.excess[..]);
-        let height = &mut self.height[..];
-        let (bucket, next, current) = (
-            &mut self.bucket[..],
-            &mut self.next[..],
-            &mut self.current[..],
-        );
-        let mut lists = Lists {
-            level: &mut self.level[..],
-            next: &mut self.level_next[..],
-            prev: &mut self.level_prev[..],
-        };
-        let queue = &mut self.queue;
+        let Parts {
+            start,
+            head,
+            rev,
+            cap,
+            up,
+            excess,
+            height,
+            current,
+            bucket,
+            next,
+            lists,
+            queue: slot,
+        } = self;
+        // Plain local slices: the compiler keeps them in registers.
+        let (start, head, rev, cap) = (*start, *head, *rev, &**cap);
+        let (up, excess) = (&**up, &**excess);
+        let (height, current) = (&mut **height, &mut **current);
+        let (bucket, next) = (&mut **bucket, &mut **next);
+        // A local queue: its length is known not to alias the slices.
+        let mut queue = std::mem::take(&mut **slot);
         height.fill(dead);
         bucket.fill(NIL);
         lists.level.fill(NIL);
@@ -211,12 +398,24 @@ impl PushRelabel {
             h += 1;
             let hw = height[w] + 1;
             let (s, e) = (start[w] as usize, start[w + 1] as usize);
-            for (&v, &r) in head[s..e].iter().zip(&rev[s..e]) {
-                let v = v as usize;
-                // v → w open?
-                if height[v] == dead && cap[r as usize] > tol {
-                    height[v] = hw;
-                    queue.push(v as u32);
+            if fresh {
+                // No flow yet: every arc's residual is its reverse's (both
+                // the edge's capacity), read in order.
+                for (&v, &c) in head[s..e].iter().zip(&cap[s..e]) {
+                    let v = v as usize;
+                    if height[v] == dead && c > tol {
+                        height[v] = hw;
+                        queue.push(v as u32);
+                    }
+                }
+            } else {
+                for (&v, &r) in head[s..e].iter().zip(&rev[s..e]) {
+                    let v = v as usize;
+                    // v → w open?
+                    if height[v] == dead && cap[r as usize] > tol {
+                        height[v] = hw;
+                        queue.push(v as u32);
+                    }
                 }
             }
         }
@@ -234,135 +433,8 @@ impl PushRelabel {
                 }
             }
         }
+        **slot = queue;
         (top, high)
-    }
-
-    /// The first phase: a maximum preflow, highest active node first.
-    fn solve(&mut self, n: usize, tol: f64) {
-        let dead = n as u32 + 1;
-        let mut work = 0usize;
-        let relabel_every = 6 * n + self.head.len() / 2;
-        // `high` bounds the heights of the live nodes from above.
-        let (mut top, mut high) = self.global(n, tol);
-        loop {
-            // Local slices: the compiler keeps them in registers.
-            let (start, head, rev) = (&self.start[..], &self.head[..], &self.rev[..]);
-            let cap = &mut self.cap[..];
-            let (up, excess) = (&mut self.up[..], &mut self.excess[..]);
-            let height = &mut self.height[..];
-            let (bucket, next, current) = (
-                &mut self.bucket[..],
-                &mut self.next[..],
-                &mut self.current[..],
-            );
-            let mut lists = Lists {
-                level: &mut self.level[..],
-                next: &mut self.level_next[..],
-                prev: &mut self.level_prev[..],
-            };
-            while work <= relabel_every {
-                while top > 0 && bucket[top as usize] == NIL {
-                    top -= 1;
-                }
-                if top == 0 {
-                    return;
-                }
-                let u = bucket[top as usize] as usize;
-                bucket[top as usize] = next[u];
-                // A node the gap heuristic took out since it was queued.
-                if height[u] != top || excess[u] <= tol {
-                    continue;
-                }
-                // Discharge u.
-                if up[u] > tol {
-                    // Height 1: drain straight to the original source.
-                    let d = excess[u].min(up[u]);
-                    up[u] -= d;
-                    excess[u] -= d;
-                }
-                while excess[u] > tol {
-                    let end = start[u + 1];
-                    let mut pushed_all = false;
-                    while current[u] < end {
-                        let a = current[u] as usize;
-                        let v = head[a] as usize;
-                        if cap[a] > tol && height[v] + 1 == height[u] {
-                            let d = excess[u].min(cap[a]);
-                            cap[a] -= d;
-                            cap[rev[a] as usize] += d;
-                            excess[u] -= d;
-                            let was = excess[v];
-                            excess[v] += d;
-                            if was <= tol && excess[v] > tol {
-                                let hv = height[v] as usize;
-                                next[v] = bucket[hv];
-                                bucket[hv] = v as u32;
-                                // After a relabel u pushes above the old top.
-                                top = top.max(hv as u32);
-                            }
-                            if excess[u] <= tol {
-                                pushed_all = true;
-                                break;
-                            }
-                        }
-                        current[u] += 1;
-                    }
-                    if pushed_all {
-                        break;
-                    }
-                    // Relabel: one above the lowest open neighbour (or the
-                    // drain).
-                    let s = start[u] as usize;
-                    work += 12 + (end as usize - s);
-                    let mut h = if up[u] > tol { 1 } else { dead };
-                    for (&c, &v) in cap[s..end as usize].iter().zip(&head[s..end as usize]) {
-                        if c > tol {
-                            h = h.min(height[v as usize].saturating_add(1));
-                        }
-                    }
-                    let old = height[u];
-                    lists.delist(old, u);
-                    if lists.level[old as usize] == NIL {
-                        // Gap: nothing between `old` and the top can reach
-                        // the drain.
-                        for k in old + 1..=high {
-                            let mut v = lists.level[k as usize];
-                            while v != NIL {
-                                height[v as usize] = dead;
-                                v = lists.next[v as usize];
-                            }
-                            lists.level[k as usize] = NIL;
-                        }
-                        high = old - 1;
-                        height[u] = dead;
-                        break;
-                    }
-                    if h >= dead {
-                        height[u] = dead;
-                        break;
-                    }
-                    height[u] = h;
-                    lists.enlist(h, u);
-                    high = high.max(h);
-                    current[u] = start[u];
-                    if up[u] > tol {
-                        let d = excess[u].min(up[u]);
-                        up[u] -= d;
-                        excess[u] -= d;
-                    }
-                }
-                let hu = height[u];
-                if hu < dead && excess[u] > tol {
-                    next[u] = bucket[hu as usize];
-                    bucket[hu as usize] = u as u32;
-                }
-                if hu < dead {
-                    top = top.max(hu);
-                }
-            }
-            work = 0;
-            (top, high) = self.global(n, tol);
-        }
     }
 }
 

@@ -362,8 +362,9 @@ fn a_band_holds_at_most_half_of_a_segment() {
     let to_fold: Vec<u32> = (0..32).map(|f| u32::from(f >= 2)).collect();
     assert_eq!(snap_boundaries(&m, &labels, &unlimited), to_fold);
     assert_eq!(snap_boundaries(&m, &labels, &wide), labels);
-    // Sparse label ids (not below the face count) take the summing path
-    // for the segments' areas: the same cuts under any names.
+    // Sparse label ids (not below the face count) are ranked once for the
+    // segments' areas (O(F log F), not a sum over all faces per piece):
+    // the same cuts under any names.
     let rename =
         |l: &[u32]| -> Vec<u32> { l.iter().map(|&x| [7, 1_000_000][x as usize]).collect() };
     assert_eq!(
