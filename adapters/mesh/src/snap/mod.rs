@@ -250,7 +250,10 @@ impl<'m> Dual<'m> {
 
     /// Edge `e`'s turning angle (0 for a degenerate or misoriented edge)
     /// and whether it is concave. O(1).
-    fn crease(&self, e: usize) -> (f64, bool) {
+    /// Edge `e`'s turning angle (0 for a degenerate or misoriented edge)
+    /// and whether it is concave, from the unit normals of its two faces
+    /// (`None`: degenerate). O(1).
+    fn crease_of(&self, e: usize, nf: Option<[f64; 3]>, ng: Option<[f64; 3]>) -> (f64, bool) {
         let p = self.p;
         let [f, g] = self.ends[e];
         let [kf, kg] = self.sides[e];
@@ -259,7 +262,7 @@ impl<'m> Dual<'m> {
         // Consistent orientation: f runs the edge one way, g the other.
         let oriented = tf[kf as usize] != tg[kg as usize];
         let opposite = |t: [u32; 3], k: u8| t[(k as usize + 2) % 3];
-        match (unit_normal(p, tf), unit_normal(p, tg), oriented) {
+        match (nf, ng, oriented) {
             (Some(nf), Some(ng), true) => {
                 let w = p[opposite(tg, kg) as usize];
                 (
@@ -272,9 +275,8 @@ impl<'m> Dual<'m> {
         }
     }
 
-    /// Edge `e`'s length × crease cost of its raw angle. O(1).
-    fn cap(&self, e: usize) -> f64 {
-        let (turn, concave) = self.crease(e);
+    /// Edge `e`'s length × crease cost of its raw angle `turn`. O(1).
+    fn cap(&self, e: usize, (turn, concave): (f64, bool)) -> f64 {
         self.len(e) * crease_cost(turn, concave, self.convex_factor)
     }
 
@@ -309,13 +311,11 @@ impl<'m> Dual<'m> {
         &self.adj[self.start[f] as usize..self.start[f + 1] as usize]
     }
 
+    /// The face across edge `e` from `f` (one of its two faces; a dual
+    /// edge never joins a face to itself). Branch-free.
     fn other(&self, e: usize, f: usize) -> usize {
         let [a, b] = self.ends[e];
-        if a as usize == f {
-            b as usize
-        } else {
-            a as usize
-        }
+        (a ^ b) as usize ^ f
     }
 }
 
@@ -329,22 +329,48 @@ const UNKNOWN: u64 = 0x7ff0_0000_0000_0001;
 /// as computing them again). Stored as `bits ^ UNKNOWN`, so a zeroed array
 /// (fresh pages from the allocator, touched only where a band reads) means
 /// nothing known.
+/// Each face's unit normal is kept the same way (a face has three edges):
+/// zero for not yet computed, NaN for none (a degenerate face), since a
+/// unit normal is never either.
 struct EdgeCache {
     cap: Vec<u64>,
     step: Vec<u64>,
+    normal: Vec<[f64; 3]>,
 }
 
 impl EdgeCache {
-    fn new(edges: usize) -> EdgeCache {
+    fn new(edges: usize, faces: usize) -> EdgeCache {
         EdgeCache {
             cap: vec![0; edges],
             step: vec![0; edges],
+            normal: vec![[0.0; 3]; faces],
         }
     }
 
     /// [`Dual::cap`] of edge `e`. O(1).
     fn cap(&mut self, d: &Dual<'_>, e: usize) -> f64 {
-        Self::get(&mut self.cap[e], || d.cap(e))
+        if self.cap[e] != 0 {
+            return f64::from_bits(self.cap[e] ^ UNKNOWN);
+        }
+        let c = d.cap(e, self.crease(d, e));
+        self.cap[e] = c.to_bits() ^ UNKNOWN;
+        c
+    }
+
+    /// [`Dual::crease_of`] edge `e`, with its faces' normals kept. O(1).
+    fn crease(&mut self, d: &Dual<'_>, e: usize) -> (f64, bool) {
+        let [f, g] = d.ends[e];
+        let (nf, ng) = (self.normal(d, f), self.normal(d, g));
+        d.crease_of(e, nf, ng)
+    }
+
+    /// Face `f`'s unit normal (`None`: degenerate). O(1).
+    fn normal(&mut self, d: &Dual<'_>, f: u32) -> Option<[f64; 3]> {
+        let slot = &mut self.normal[f as usize];
+        if *slot == [0.0; 3] {
+            *slot = unit_normal(d.p, d.tris[f as usize]).unwrap_or([f64::NAN; 3]);
+        }
+        Some(*slot).filter(|n| !n[0].is_nan())
     }
 
     /// [`Dual::step`] of edge `e`. O(1).
@@ -504,7 +530,7 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
     let d = Dual::new(mesh, opts.convex_factor);
     let nf = mesh.face_count();
     let mut areas = SegmentAreas::new(mesh, labels, opts.max_share);
-    let mut cache = EdgeCache::new(d.edge_count());
+    let mut cache = EdgeCache::new(d.edge_count(), nf);
     let mut live: Vec<u32> = Vec::new();
     let mut distance = vec![f64::INFINITY; nf];
     let mut local = vec![u32::MAX; nf];
@@ -614,7 +640,7 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
         let mut cap = |e: usize| {
             if opts.curvature {
                 let step = cache.step(&d, e);
-                let (turn, concave) = d.crease(e);
+                let (turn, concave) = cache.crease(&d, e);
                 let x = if step > 0.0 {
                     turn * radius / step
                 } else {

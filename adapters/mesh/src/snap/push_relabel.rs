@@ -237,10 +237,12 @@ impl Parts<'_> {
                 let end = start[u + 1] as usize;
                 while ex > tol {
                     let mut pushed_all = false;
+                    // An active node is above the drain: `hu ≥ 1`.
+                    let below = hu - 1;
                     while cur < end {
                         let a = cur;
                         let v = head[a] as usize;
-                        if cap[a] > tol && height[v] + 1 == hu {
+                        if cap[a] > tol && height[v] == below {
                             let d = ex.min(cap[a]);
                             cap[a] -= d;
                             cap[rev[a] as usize] += d;
