@@ -132,9 +132,12 @@ pub fn crease_cost(turn: f64, concave: bool, convex_factor: f64) -> f64 {
 /// band asks for them (the same arithmetic, so the same bits, as computing
 /// them all up front): the bands cover a small share of the faces, and
 /// the turning angle's `acos` and the cost's `ln` of every edge were a
-/// quarter of the snap. [`EdgeCache`] keeps an edge's cost and step for
-/// the bands that overlap; the share limit's face areas come from
-/// [`SegmentAreas`] when it holds them.
+/// quarter of the snap. (A per-mesh cache of edge costs,
+/// steps and face normals was measured and left out: bands overlap
+/// little, and its unpredictable "known yet?" branches and extra memory
+/// cost more than the few recomputations.) The share limit's and the stay
+/// term's face areas come from [`SegmentAreas`] when it holds them (the
+/// same bits).
 struct Dual<'m> {
     p: &'m [[f64; 3]],
     tris: &'m [[u32; 3]],
@@ -275,8 +278,17 @@ impl<'m> Dual<'m> {
         }
     }
 
-    /// Edge `e`'s length × crease cost of its raw angle `turn`. O(1).
-    fn cap(&self, e: usize, (turn, concave): (f64, bool)) -> f64 {
+    /// Edge `e`'s turning angle and whether it is concave
+    /// ([`Dual::crease_of`] its faces' normals). O(1).
+    fn crease(&self, e: usize) -> (f64, bool) {
+        let [f, g] = self.ends[e];
+        let normal = |f: u32| unit_normal(self.p, self.tris[f as usize]);
+        self.crease_of(e, normal(f), normal(g))
+    }
+
+    /// Edge `e`'s length × crease cost of its raw angle. O(1).
+    fn cap(&self, e: usize) -> f64 {
+        let (turn, concave) = self.crease(e);
         self.len(e) * crease_cost(turn, concave, self.convex_factor)
     }
 
@@ -303,10 +315,6 @@ impl<'m> Dual<'m> {
         0.5 * norm(cross(sub(b, a), sub(c, a)))
     }
 
-    fn edge_count(&self) -> usize {
-        self.ends.len()
-    }
-
     fn edges(&self, f: usize) -> &[u32] {
         &self.adj[self.start[f] as usize..self.start[f + 1] as usize]
     }
@@ -316,76 +324,6 @@ impl<'m> Dual<'m> {
     fn other(&self, e: usize, f: usize) -> usize {
         let [a, b] = self.ends[e];
         (a ^ b) as usize ^ f
-    }
-}
-
-/// The bit pattern of a signalling NaN, which no arithmetic result has
-/// (an operation on a signalling NaN returns a quiet one): a value not yet
-/// computed.
-const UNKNOWN: u64 = 0x7ff0_0000_0000_0001;
-
-/// [`Dual::cap`] and [`Dual::step`] of each dual edge, computed the first
-/// time a band asks and kept for the bands that overlap it (the same bits
-/// as computing them again). Stored as `bits ^ UNKNOWN`, so a zeroed array
-/// (fresh pages from the allocator, touched only where a band reads) means
-/// nothing known.
-/// Each face's unit normal is kept the same way (a face has three edges):
-/// zero for not yet computed, NaN for none (a degenerate face), since a
-/// unit normal is never either.
-struct EdgeCache {
-    cap: Vec<u64>,
-    step: Vec<u64>,
-    normal: Vec<[f64; 3]>,
-}
-
-impl EdgeCache {
-    fn new(edges: usize, faces: usize) -> EdgeCache {
-        EdgeCache {
-            cap: vec![0; edges],
-            step: vec![0; edges],
-            normal: vec![[0.0; 3]; faces],
-        }
-    }
-
-    /// [`Dual::cap`] of edge `e`. O(1).
-    fn cap(&mut self, d: &Dual<'_>, e: usize) -> f64 {
-        if self.cap[e] != 0 {
-            return f64::from_bits(self.cap[e] ^ UNKNOWN);
-        }
-        let c = d.cap(e, self.crease(d, e));
-        self.cap[e] = c.to_bits() ^ UNKNOWN;
-        c
-    }
-
-    /// [`Dual::crease_of`] edge `e`, with its faces' normals kept. O(1).
-    fn crease(&mut self, d: &Dual<'_>, e: usize) -> (f64, bool) {
-        let [f, g] = d.ends[e];
-        let (nf, ng) = (self.normal(d, f), self.normal(d, g));
-        d.crease_of(e, nf, ng)
-    }
-
-    /// Face `f`'s unit normal (`None`: degenerate). O(1).
-    fn normal(&mut self, d: &Dual<'_>, f: u32) -> Option<[f64; 3]> {
-        let slot = &mut self.normal[f as usize];
-        if *slot == [0.0; 3] {
-            *slot = unit_normal(d.p, d.tris[f as usize]).unwrap_or([f64::NAN; 3]);
-        }
-        Some(*slot).filter(|n| !n[0].is_nan())
-    }
-
-    /// [`Dual::step`] of edge `e`. O(1).
-    fn step(&mut self, d: &Dual<'_>, e: usize) -> f64 {
-        Self::get(&mut self.step[e], || d.step(e))
-    }
-
-    #[inline]
-    fn get(slot: &mut u64, compute: impl FnOnce() -> f64) -> f64 {
-        if *slot != 0 {
-            return f64::from_bits(*slot ^ UNKNOWN);
-        }
-        let v = compute();
-        *slot = v.to_bits() ^ UNKNOWN;
-        v
     }
 }
 
@@ -489,9 +427,8 @@ fn pieces(d: &Dual<'_>, labels: &[u32]) -> Vec<Piece> {
 /// O(B² √B) worst case, a few pushes per face in practice; on the 380 PSB
 /// meshes the snap is about 4.6× faster with it than with the Dinic in
 /// total, up to 16× on the largest bands). Positions are read only for the bands' faces and edges
-/// (crease angles, centroid steps, areas), each edge's cost and step at
-/// most once per mesh (kept for overlapping bands), and the network and
-/// solver arrays are reused from piece to piece.
+/// (crease angles, centroid steps, areas), and the network and solver
+/// arrays are reused from piece to piece.
 ///
 /// # Panics
 /// If `labels.len()` differs from `mesh.face_count()`.
@@ -530,7 +467,6 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
     let d = Dual::new(mesh, opts.convex_factor);
     let nf = mesh.face_count();
     let mut areas = SegmentAreas::new(mesh, labels, opts.max_share);
-    let mut cache = EdgeCache::new(d.edge_count(), nf);
     let mut live: Vec<u32> = Vec::new();
     let mut distance = vec![f64::INFINITY; nf];
     let mut local = vec![u32::MAX; nf];
@@ -607,7 +543,7 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
                 if (out[g] != a && out[g] != b) || local[g] != u32::MAX {
                     continue;
                 }
-                let step = cache.step(&d, e as usize);
+                let step = d.step(e as usize);
                 let dg = df + if step.is_finite() { step } else { 0.0 };
                 if dg <= h && dg < distance[g] {
                     if distance[g].is_infinite() {
@@ -637,10 +573,10 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
         }
         // 3. The network: band faces, tied to a's and b's faces outside.
         let radius = length / std::f64::consts::TAU;
-        let mut cap = |e: usize| {
+        let cap = |e: usize| {
             if opts.curvature {
-                let step = cache.step(&d, e);
-                let (turn, concave) = cache.crease(&d, e);
+                let step = d.step(e);
+                let (turn, concave) = d.crease(e);
                 let x = if step > 0.0 {
                     turn * radius / step
                 } else {
@@ -648,7 +584,7 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
                 };
                 d.len(e) * crease_cost(x, concave, opts.convex_factor)
             } else {
-                cache.cap(&d, e)
+                d.cap(e)
             }
         };
         net.reset(band.len());

@@ -363,27 +363,14 @@ impl Parts<'_> {
     /// the highest live height. `fresh`: no flow has moved yet.
     fn global(&mut self, n: usize, tol: f64, fresh: bool) -> (u32, u32) {
         let dead = n as u32 + 1;
-        let Parts {
-            start,
-            head,
-            rev,
-            cap,
-            up,
-            excess,
-            height,
-            current,
-            bucket,
-            next,
-            lists,
-            queue: slot,
-        } = self;
         // Plain local slices: the compiler keeps them in registers.
-        let (start, head, rev, cap) = (*start, *head, *rev, &**cap);
-        let (up, excess) = (&**up, &**excess);
-        let (height, current) = (&mut **height, &mut **current);
-        let (bucket, next) = (&mut **bucket, &mut **next);
+        let (start, head, rev, cap) = (self.start, self.head, self.rev, &*self.cap);
+        let (up, excess) = (&*self.up, &*self.excess);
+        let (height, current) = (&mut *self.height, &mut *self.current);
+        let (bucket, next) = (&mut *self.bucket, &mut *self.next);
+        let (lists, slot) = (&mut self.lists, &mut *self.queue);
         // A local queue: its length is known not to alias the slices.
-        let mut queue = std::mem::take(&mut **slot);
+        let mut queue = std::mem::take(slot);
         height.fill(dead);
         bucket.fill(NIL);
         lists.level.fill(NIL);
@@ -435,7 +422,7 @@ impl Parts<'_> {
                 }
             }
         }
-        **slot = queue;
+        *slot = queue;
         (top, high)
     }
 }

@@ -234,7 +234,6 @@ fn bfs_labels(m: &TriMesh, seeds: &[usize]) -> Vec<u32> {
 /// Σ length × crease cost over the edges between two labelled faces of
 /// different labels.
 fn cut_cost(d: &Dual<'_>, l: &[u32]) -> f64 {
-    let mut cache = EdgeCache::new(d.edge_count(), d.tris.len());
     d.ends
         .iter()
         .enumerate()
@@ -242,7 +241,7 @@ fn cut_cost(d: &Dual<'_>, l: &[u32]) -> f64 {
             let (x, y) = (l[e[0] as usize], l[e[1] as usize]);
             x != y && x != NONE && y != NONE
         })
-        .map(|(k, _)| cache.cap(d, k))
+        .map(|(k, _)| d.cap(k))
         .sum()
 }
 
@@ -382,37 +381,4 @@ fn a_band_holds_at_most_half_of_a_segment() {
         ..wide
     };
     assert_eq!(snap_boundaries(&m, &labels, &nan), to_fold);
-}
-
-/// The per-mesh cache returns, bit for bit, what the dual computes afresh,
-/// on first and later reads, degenerate faces (no normal: flat) included.
-#[test]
-fn edge_cache_keeps_the_same_bits() {
-    let mut m = crate::shapes::torus(24, 8, 3.0, 1.0);
-    // Collapse one triangle to a segment: its normal is None.
-    let t = m.triangles()[5];
-    let mut p = m.positions().to_vec();
-    p[t[2] as usize] = p[t[0] as usize];
-    m = TriMesh::new(p, m.triangles().to_vec()).unwrap();
-    let d = Dual::new(&m, 0.08);
-    let mut cache = EdgeCache::new(d.edge_count(), m.face_count());
-    let fresh = |e: usize| {
-        let [f, g] = d.ends[e];
-        let n = |f: u32| unit_normal(d.p, d.tris[f as usize]);
-        d.cap(e, d.crease_of(e, n(f), n(g)))
-    };
-    let mut flat = 0;
-    for round in 0..2 {
-        for e in (0..d.edge_count()).rev() {
-            assert_eq!(
-                cache.cap(&d, e).to_bits(),
-                fresh(e).to_bits(),
-                "{round} {e}"
-            );
-            assert_eq!(cache.step(&d, e).to_bits(), d.step(e).to_bits());
-            let [f, g] = d.ends[e];
-            flat += usize::from(cache.normal(&d, f).is_none() || cache.normal(&d, g).is_none());
-        }
-    }
-    assert!(flat > 0, "the collapsed face is read");
 }
