@@ -19,6 +19,7 @@
 
 mod maxflow;
 mod push_relabel;
+mod share;
 
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
@@ -28,6 +29,7 @@ use bfg::{UnionFind, NONE};
 
 use crate::TriMesh;
 use maxflow::Network;
+use share::SegmentAreas;
 
 /// Options of [`snap_boundaries`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -130,7 +132,12 @@ pub fn crease_cost(turn: f64, concave: bool, convex_factor: f64) -> f64 {
 /// band asks for them (the same arithmetic, so the same bits, as computing
 /// them all up front): the bands cover a small share of the faces, and
 /// the turning angle's `acos` and the cost's `ln` of every edge were a
-/// quarter of the snap.
+/// quarter of the snap. (A per-mesh cache of edge costs,
+/// steps and face normals was measured and left out: bands overlap
+/// little, and its unpredictable "known yet?" branches and extra memory
+/// cost more than the few recomputations.) The share limit's and the stay
+/// term's face areas come from [`SegmentAreas`] when it holds them (the
+/// same bits).
 struct Dual<'m> {
     p: &'m [[f64; 3]],
     tris: &'m [[u32; 3]],
@@ -246,7 +253,10 @@ impl<'m> Dual<'m> {
 
     /// Edge `e`'s turning angle (0 for a degenerate or misoriented edge)
     /// and whether it is concave. O(1).
-    fn crease(&self, e: usize) -> (f64, bool) {
+    /// Edge `e`'s turning angle (0 for a degenerate or misoriented edge)
+    /// and whether it is concave, from the unit normals of its two faces
+    /// (`None`: degenerate). O(1).
+    fn crease_of(&self, e: usize, nf: Option<[f64; 3]>, ng: Option<[f64; 3]>) -> (f64, bool) {
         let p = self.p;
         let [f, g] = self.ends[e];
         let [kf, kg] = self.sides[e];
@@ -255,7 +265,7 @@ impl<'m> Dual<'m> {
         // Consistent orientation: f runs the edge one way, g the other.
         let oriented = tf[kf as usize] != tg[kg as usize];
         let opposite = |t: [u32; 3], k: u8| t[(k as usize + 2) % 3];
-        match (unit_normal(p, tf), unit_normal(p, tg), oriented) {
+        match (nf, ng, oriented) {
             (Some(nf), Some(ng), true) => {
                 let w = p[opposite(tg, kg) as usize];
                 (
@@ -266,6 +276,14 @@ impl<'m> Dual<'m> {
             // Degenerate or misoriented: no crease can be read, flat.
             _ => (0.0, false),
         }
+    }
+
+    /// Edge `e`'s turning angle and whether it is concave
+    /// ([`Dual::crease_of`] its faces' normals). O(1).
+    fn crease(&self, e: usize) -> (f64, bool) {
+        let [f, g] = self.ends[e];
+        let normal = |f: u32| unit_normal(self.p, self.tris[f as usize]);
+        self.crease_of(e, normal(f), normal(g))
     }
 
     /// Edge `e`'s length × crease cost of its raw angle. O(1).
@@ -301,13 +319,11 @@ impl<'m> Dual<'m> {
         &self.adj[self.start[f] as usize..self.start[f + 1] as usize]
     }
 
+    /// The face across edge `e` from `f` (one of its two faces; a dual
+    /// edge never joins a face to itself). Branch-free.
     fn other(&self, e: usize, f: usize) -> usize {
         let [a, b] = self.ends[e];
-        if a as usize == f {
-            b as usize
-        } else {
-            a as usize
-        }
+        (a ^ b) as usize ^ f
     }
 }
 
@@ -451,6 +467,7 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
     let d = Dual::new(mesh, opts.convex_factor);
     let nf = mesh.face_count();
     let mut areas = SegmentAreas::new(mesh, labels, opts.max_share);
+    let mut live: Vec<u32> = Vec::new();
     let mut distance = vec![f64::INFINITY; nf];
     let mut local = vec![u32::MAX; nf];
     let mut touched: Vec<u32> = Vec::new();
@@ -461,16 +478,12 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
     for piece in pieces(&d, labels) {
         let (a, b) = (piece.a, piece.b);
         // The piece as the labels are now.
-        let live: Vec<u32> = piece
-            .edges
-            .iter()
-            .copied()
-            .filter(|&e| {
-                let [f, g] = d.ends[e as usize];
-                let (x, y) = (out[f as usize], out[g as usize]);
-                (x == a && y == b) || (x == b && y == a)
-            })
-            .collect();
+        live.clear();
+        live.extend(piece.edges.iter().copied().filter(|&e| {
+            let [f, g] = d.ends[e as usize];
+            let (x, y) = (out[f as usize], out[g as usize]);
+            (x == a && y == b) || (x == b && y == a)
+        }));
         let length: f64 = live.iter().map(|&e| d.len(e as usize)).sum();
         let h = opts.width * length / std::f64::consts::TAU;
         if !(h > 0.0 && h.is_finite()) {
@@ -484,7 +497,7 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
         touched.clear();
         band.clear();
         heap.clear();
-        let (limit_a, limit_b) = (areas.limit(a, &out), areas.limit(b, &out));
+        let (limit_a, limit_b) = (areas.limit(a), areas.limit(b));
         let (mut held_a, mut held_b) = (0.0, 0.0);
         let (mut closed_a, mut closed_b) = (false, false);
         for &e in &live {
@@ -514,7 +527,7 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
                 continue;
             }
             if limit.is_finite() {
-                let area = d.area(fu);
+                let area = areas.face(fu).unwrap_or_else(|| d.area(fu));
                 if *held + area > limit {
                     *closed = true;
                     continue;
@@ -590,7 +603,7 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
                     net.link_sink(x, cap(e as usize));
                 }
             }
-            let keep = opts.stay * d.area(fu) / h;
+            let keep = opts.stay * areas.face(fu).unwrap_or_else(|| d.area(fu)) / h;
             if out[fu] == a {
                 net.link_source(x, keep);
             } else {
@@ -612,64 +625,6 @@ pub fn snap_boundaries(mesh: &TriMesh, labels: &[u32], opts: &SnapOptions) -> Ve
         }
     }
     out
-}
-
-/// Each segment's area, kept up to date as faces change sides, for
-/// [`SnapOptions::max_share`]. Dense by label when the labels are below
-/// the face count (every segmentation's are); otherwise (or with the limit
-/// off) a segment's area is summed when asked, O(F).
-struct SegmentAreas {
-    share: f64,
-    /// Area by label, or empty.
-    dense: Vec<f64>,
-    /// Face areas, when the limit is on.
-    face: Vec<f64>,
-}
-
-impl SegmentAreas {
-    fn new(mesh: &TriMesh, labels: &[u32], share: f64) -> SegmentAreas {
-        let on = share >= 0.0 && share.is_finite();
-        let face = if on { mesh.face_areas() } else { Vec::new() };
-        let max = labels.iter().copied().filter(|&l| l != NONE).max();
-        let mut dense = Vec::new();
-        if let (true, Some(m)) = (on, max) {
-            if (m as usize) < labels.len() {
-                dense = vec![0.0; m as usize + 1];
-                for (f, &l) in labels.iter().enumerate() {
-                    if l != NONE {
-                        dense[l as usize] += face[f];
-                    }
-                }
-            }
-        }
-        SegmentAreas { share, dense, face }
-    }
-
-    /// The most area segment `l` may put into a band (`+∞` with the limit
-    /// off).
-    fn limit(&self, l: u32, labels: &[u32]) -> f64 {
-        if self.face.is_empty() {
-            return f64::INFINITY;
-        }
-        let total = match self.dense.get(l as usize) {
-            Some(&a) => a,
-            None => labels
-                .iter()
-                .zip(&self.face)
-                .filter(|(&x, _)| x == l)
-                .map(|(_, &a)| a)
-                .sum(),
-        };
-        self.share * total
-    }
-
-    /// Face `f` goes from segment `from` to `to`.
-    fn moved(&mut self, f: usize, from: u32, to: u32) {
-        if from != to && !self.dense.is_empty() {
-            self.dense[from as usize] -= self.face[f];
-            self.dense[to as usize] += self.face[f];
-        }
-    }
 }
 
 #[cfg(test)]
