@@ -247,7 +247,7 @@ struct AnalysisArgs {
     #[arg(long, conflicts_with_all = ["literal", "absorb_junctions"])]
     counted_refine: bool,
     /// Refinement: the size ratio that splits a chain without junctions or
-    /// between two (default 1.4; docs/segmentation.md#chain-split).
+    /// between two (default 1.3; docs/segmentation.md#chain-split).
     #[arg(long, value_name = "RATIO", conflicts_with_all = ["literal", "absorb_junctions"])]
     split_ratio: Option<f64>,
     /// Refinement: what a front's size is, its core vertex count, its

@@ -52,7 +52,7 @@ fn limit_one_on_three_classes() {
         "gallery.png",
         "seg/topo-primal-s1/21.seg",
         "seg/auto-primal-refine-counted/41.seg",
-        "seg/auto-primal-refine-split13/41.seg",
+        "seg/auto-primal-refine-split14/41.seg",
         "seg/auto-primal-refine-nosnap/41.seg",
         "seg/auto-primal-refine-front-size/41.seg",
         "seg/auto-primal-refine-nobridge/41.seg",
@@ -65,7 +65,7 @@ fn limit_one_on_three_classes() {
     let csv = std::fs::read_to_string(out.join("segmentation.csv")).unwrap();
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines[0], "method,class,CD,HD,Rm,Rf,RI,GCE,LCE");
-    // 20 literal AutoBFG + 3 refined + refine-split13 + refine-front-size
+    // 20 literal AutoBFG + 3 refined + refine-split14 + refine-front-size
     // + refine-nobridge + refine-counted + refine-sigma + refine-nosnap + refine-geodesic
     // + 3×2 TopoBFG seeds
     // + 3 TopoBFG means + None, Every, Human, each with 3 classes and ALL.

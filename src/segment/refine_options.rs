@@ -12,10 +12,11 @@ use super::front_measure::FrontMeasure;
 /// thin bridges of D96) count the windows in units of each
 /// chain's median front size ([`WindowScale::FrontSize`]`(14)`), so that the
 /// same surface meshed finer or coarser is cut in (nearly) the same places,
-/// with `tip_jump` 1.7, the thick-tip rule off and `split_ratio` 1.4; these
+/// with `tip_jump` 1.7 and the thick-tip rule off; these
 /// were chosen on half the Princeton benchmark's classes and reported on
-/// the other half (docs/segmentation.md#window-scale). `split_ratio` 1.3
-/// (grid 3, decision D44) was measured and not adopted.
+/// the other half (docs/segmentation.md#window-scale). `split_ratio` is
+/// 1.3 with the bridges (decision D98, both halves' choice) and 1.4 in the
+/// earlier defaults (decision D44).
 /// [`RefineOptions::counted`] is the refinement of decision D13 as it was
 /// tuned before (windows counted in fronts, on the whole benchmark). A NaN
 /// ratio or fraction turns its step off (no tip cut, no thick-tip join, no
@@ -50,8 +51,9 @@ pub struct RefineOptions {
     /// joins that body whole (default `f64::INFINITY`: off; 0.5 in
     /// [`RefineOptions::counted`]).
     pub thick_tip: f64,
-    /// Size ratio that splits a non-tip chain (default 1.3; 1.4 in
-    /// [`RefineOptions::front_size`] and [`RefineOptions::counted`]).
+    /// Size ratio that splits a non-tip chain (default 1.3, decision D98;
+    /// 1.4 in [`RefineOptions::limb_units`], [`RefineOptions::front_size`]
+    /// and [`RefineOptions::counted`]).
     /// `f64::INFINITY` turns chain splitting off.
     pub split_ratio: f64,
     /// Thin bridges (decision D96, docs/segmentation.md#thin-bridges): a
@@ -137,7 +139,7 @@ impl Default for RefineOptions {
     /// (decision D34; D44 says why `split_ratio` stays 1.4,
     /// docs/segmentation.md#how-the-default-was-chosen) with limb units on
     /// (`limb_share` 0.25, decision D70) and thin bridges (`bridge_ratio`
-    /// 0.5, decision D96).
+    /// 0.5, decision D96) and `split_ratio` 1.3 (decision D98).
     fn default() -> Self {
         RefineOptions::bridges()
     }
@@ -176,7 +178,8 @@ impl RefineOptions {
     /// ```
     /// use bfg::RefineOptions;
     /// let o = RefineOptions::limb_units();
-    /// assert_eq!(RefineOptions { bridge_ratio: 0.0, ..RefineOptions::default() }, o);
+    /// let d = RefineOptions::default();
+    /// assert_eq!(RefineOptions { bridge_ratio: 0.0, split_ratio: 1.4, ..d }, o);
     /// assert_eq!(RefineOptions { limb_share: 0.0, ..o }, RefineOptions::front_size());
     /// ```
     pub fn limb_units() -> RefineOptions {
@@ -186,22 +189,25 @@ impl RefineOptions {
         }
     }
 
-    /// The default (decision D96): [`RefineOptions::limb_units`] with thin
-    /// bridges at `bridge_ratio` 0.5 — a chain between two junctions whose
-    /// median front is at most half the smaller junction's core is a
-    /// segment of its own (a cup's handle, a chair's rung). Chosen on half
-    /// B of the Princeton benchmark's classes and reported on half A
+    /// The default (decisions D96, D98): [`RefineOptions::limb_units`] with
+    /// thin bridges at `bridge_ratio` 0.5 — a chain between two junctions
+    /// whose median front is at most half the smaller junction's core is a
+    /// segment of its own (a cup's handle, a chair's rung) — and chains
+    /// split at a size ratio of 1.3 instead of 1.4. The ratio was chosen on
+    /// half B of the Princeton benchmark's classes and reported on half A,
+    /// the split ratio chosen on both halves
     /// (docs/segmentation.md#thin-bridges).
     ///
     /// ```
     /// use bfg::RefineOptions;
     /// let o = RefineOptions::bridges();
     /// assert_eq!(o, RefineOptions::default());
-    /// assert_eq!((o.bridge_ratio, o.limb_share), (0.5, 0.25));
+    /// assert_eq!((o.bridge_ratio, o.split_ratio, o.limb_share), (0.5, 1.3, 0.25));
     /// ```
     pub fn bridges() -> RefineOptions {
         RefineOptions {
             bridge_ratio: 0.5,
+            split_ratio: 1.3,
             ..RefineOptions::limb_units()
         }
     }

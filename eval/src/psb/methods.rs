@@ -4,11 +4,11 @@
 //! |---|---|
 //! | `auto-<domain>[-<tips>][-absorb]` | AutoBFG on `primal` (vertex labels → faces by majority), `edge`, `fan` or `vertex` dual; tips `core` (default, no suffix), `vert`, `deepest`; `-absorb` = junction absorption |
 //! | `auto-<domain>-refine` | AutoBFG on the refined seeding (`bfg::SeedOptions::refined`), the literal parts re-cut by front sizes (`bfg::SegmentMethod::Refined`, the default options), face labels snapped (`bfg_mesh::snap`, the default since decision D95) |
-//! | `auto-primal-refine-split13` | the same with `split_ratio` 1.3 (decision D44, measured and not adopted) |
+//! | `auto-primal-refine-split14` | the same with `split_ratio` 1.4 (decision D96's bridges without D98's split ratio) |
 //! | `auto-primal-refine-counted` | the same with `bfg::RefineOptions::counted()` and SPEC §4 seeding: the refinement as tuned before issue 13, windows counted in fronts |
 //! | `auto-primal-refine-sigma` | the default segmentation on SPEC §4 seeding (the default before decision D62) |
 //! | `auto-primal-refine-nosnap` | the default without the boundary snap of its face labels (`--no-snap`): the default before decision D95 |
-//! | `auto-primal-refine-nobridge` | the default without thin bridges (`--bridge-ratio 0`): the default before decision D96 |
+//! | `auto-primal-refine-nobridge` | `bfg::RefineOptions::limb_units()`, no thin bridges and `split_ratio` 1.4 (`--bridge-ratio 0 --split-ratio 1.4`): the default before decisions D96 and D98 |
 //! | `auto-primal-refine-front-size` | the same with `bfg::RefineOptions::front_size()`: the default of decision D34, before limb units (D69, D70) and bridges (D96) |
 //! | `topo-<group>-s<k>` | TopoBFG with SplitMix64 seed `k` ([`topo_groups`]: `topo-fan`, `topo-primal` literal, `topo-vertex-refine`) |
 //! | `topo-<group>` | the mean over the seeds (an aggregate row, not run) |
@@ -114,11 +114,12 @@ pub fn topo_groups() -> [TopoGroup; 3] {
 /// - the refined segmentation ([`bfg::SegmentMethod::Refined`]) on the refined seeding
 ///   ([`SeedOptions::refined`]), AutoBFG on the primal graph,
 ///   fan and vertex duals (`auto-<domain>-refine`): 3;
-/// - `auto-primal-refine-split13`: the default with `split_ratio` 1.3
-///   (decision D44, measured and not adopted), for comparison;
-/// - `auto-primal-refine-nobridge`: the default without thin bridges
-///   (`bridge_ratio` 0, `--bridge-ratio 0`; the default before decision
-///   D96), for comparison;
+/// - `auto-primal-refine-split14`: the default with `split_ratio` 1.4
+///   (the thin bridges of decision D96 without D98's split ratio), for
+///   comparison;
+/// - `auto-primal-refine-nobridge`: the default before decisions D96 and
+///   D98 ([`RefineOptions::limb_units`]: no thin bridges, `split_ratio`
+///   1.4; `--bridge-ratio 0 --split-ratio 1.4`), for comparison;
 /// - `auto-primal-refine-front-size`: the default without limb units or
 ///   bridges ([`RefineOptions::front_size`], decision D34), for comparison;
 /// - `auto-primal-refine-counted`: the refinement as tuned before issue 13
@@ -193,10 +194,10 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
         });
     }
     out.push(Variant {
-        name: "auto-primal-refine-split13".into(),
+        name: "auto-primal-refine-split14".into(),
         options: AnalyseOptions {
             segment: SegmentMethod::Refined(RefineOptions {
-                split_ratio: 1.3,
+                split_ratio: 1.4,
                 ..RefineOptions::default()
             }),
             ..AnalyseOptions::default()
@@ -205,10 +206,7 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
     out.push(Variant {
         name: "auto-primal-refine-nobridge".into(),
         options: AnalyseOptions {
-            segment: SegmentMethod::Refined(RefineOptions {
-                bridge_ratio: 0.0,
-                ..RefineOptions::default()
-            }),
+            segment: SegmentMethod::Refined(RefineOptions::limb_units()),
             ..AnalyseOptions::default()
         },
     });
