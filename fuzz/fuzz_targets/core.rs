@@ -46,6 +46,7 @@ fuzz_target!(|data: &[u8]| {
         min_fraction: d.coord(),
         limb_share: d.coord(),
         limb_whole: d.below(2) == 1,
+        bridge_ratio: d.coord(),
         // Any unit, with a drawn (possibly zero, negative or non-finite)
         // reference.
         scale: match d.below(3) {
