@@ -139,22 +139,27 @@ fn median_f64(v: impl Iterator<Item = f64>) -> f64 {
     s.get(s.len() / 2).copied().unwrap_or(1.0).max(0.1)
 }
 
-/// Whether chain `c` is a thin bridge (decision D96): it has a junction at
-/// both ends and its fronts' median core size is at most `ratio` times the
-/// smaller junction's core size. False when `ratio` is NaN or ≤ 0.
-/// O(len log len).
-fn is_bridge(bfg: &Bfg, c: &Chain, ratio: f64, scratch: &mut Vec<usize>) -> bool {
-    let [e0, e1] = c.ends;
-    if e0 == NONE || e1 == NONE || ratio.is_nan() || ratio <= 0.0 {
-        return false;
-    }
-    let ends = bfg.core(e0 as usize).len().min(bfg.core(e1 as usize).len());
+/// The (upper) median core size of chain `c`'s fronts. O(len log len).
+fn core_median(bfg: &Bfg, c: &Chain, scratch: &mut Vec<usize>) -> f64 {
     let core: Vec<usize> = c
         .fronts
         .iter()
         .map(|&x| bfg.core(x as usize).len())
         .collect();
-    median(&core, scratch) <= ratio * ends as f64
+    median(&core, scratch)
+}
+
+/// Whether chain `c`, whose fronts' median core size is `core_m`
+/// ([`core_median`]), is a thin bridge (decision D96): it has a junction at
+/// both ends and `core_m` is at most `ratio` times the smaller junction's
+/// core size. False when `ratio` is NaN or ≤ 0. O(1).
+fn is_bridge(bfg: &Bfg, c: &Chain, core_m: f64, ratio: f64) -> bool {
+    let [e0, e1] = c.ends;
+    if e0 == NONE || e1 == NONE || ratio.is_nan() || ratio <= 0.0 {
+        return false;
+    }
+    let ends = bfg.core(e0 as usize).len().min(bfg.core(e1 as usize).len());
+    core_m <= ratio * ends as f64
 }
 
 /// The first tip-cut position of a size profile (cap first), if any.
@@ -328,16 +333,10 @@ pub(super) fn refine<G: Graph + ?Sized>(
     let (measured, girth) =
         super::front_measure::sizes_and_windows(graph, bfg, geometry, opts.measure);
     for (ci, c) in chains.iter().enumerate() {
+        let core_m = core_median(bfg, c, &mut scratch);
         let m = match &girth {
             Some(g) => median_f64(c.fronts.iter().map(|&x| g[x as usize])),
-            None => {
-                let counts: Vec<usize> = c
-                    .fronts
-                    .iter()
-                    .map(|&x| bfg.core(x as usize).len())
-                    .collect();
-                median(&counts, &mut scratch)
-            }
+            None => core_m,
         };
         let opts = &base.for_chain(m);
         let mut sizes: Vec<usize> = c.fronts.iter().map(|&x| measured[x as usize]).collect();
@@ -388,7 +387,7 @@ pub(super) fn refine<G: Graph + ?Sized>(
                 cuts = super::refine_free::fallback_cut(&sizes, opts, &mut scratch);
             }
             let mut bounds = cuts;
-            if is_bridge(bfg, c, opts.bridge_ratio, &mut scratch) {
+            if is_bridge(bfg, c, core_m, opts.bridge_ratio) {
                 // Its first piece leaves the body too.
                 bounds.insert(0, 0);
             }

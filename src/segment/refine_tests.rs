@@ -106,16 +106,7 @@ fn front_size_scale_cuts_the_broom_at_both_resolutions() {
         let len = 12 * w;
         let mut e: Vec<(usize, usize)> = Vec::new();
         let h = |i: usize, j: usize| i * w + j; // handle vertex (level i, column j)
-        for i in 0..len {
-            for j in 0..w {
-                if j + 1 < w {
-                    e.push((h(i, j), h(i, j + 1)));
-                }
-                if i + 1 < len {
-                    e.push((h(i, j), h(i + 1, j)));
-                }
-            }
-        }
+        lattice_edges(&mut e, len, w, h);
         let side = 5 * w;
         let head = |r: usize, c: usize| len * w + side * r + c;
         for r in 0..side {
@@ -333,6 +324,26 @@ fn free_chain_fallback_splits_a_junction_free_path() {
     assert_eq!(refine(&g, &b, &s, None, &fallback).segment_count(), 2);
 }
 
+/// Pushes the edges of a `rows × cols` lattice (each vertex to its right
+/// and lower neighbour) onto `e`, vertex `(r, c)` numbered by `at`.
+fn lattice_edges(
+    e: &mut Vec<(usize, usize)>,
+    rows: usize,
+    cols: usize,
+    at: impl Fn(usize, usize) -> usize,
+) {
+    for r in 0..rows {
+        for c in 0..cols {
+            if c + 1 < cols {
+                e.push((at(r, c), at(r, c + 1)));
+            }
+            if r + 1 < rows {
+                e.push((at(r, c), at(r + 1, c)));
+            }
+        }
+    }
+}
+
 /// A wide strip (6 columns × 12 rows, every vertex of row 0 next to the
 /// seed 0) with a thin path of 12 vertices from row 1 to row 9 of column 0:
 /// a handle. Vertex `1 + 6r + c` is row `r`, column `c`; the handle is
@@ -341,16 +352,7 @@ fn strip_with_handle() -> Csr {
     let (w, l, p) = (6usize, 12usize, 12usize);
     let at = |r: usize, c: usize| 1 + r * w + c;
     let mut e: Vec<(usize, usize)> = (0..w).map(|c| (0, at(0, c))).collect();
-    for r in 0..l {
-        for c in 0..w {
-            if c + 1 < w {
-                e.push((at(r, c), at(r, c + 1)));
-            }
-            if r + 1 < l {
-                e.push((at(r, c), at(r + 1, c)));
-            }
-        }
-    }
+    lattice_edges(&mut e, l, w, at);
     let first = 1 + w * l;
     e.push((at(1, 0), first));
     e.extend((first..first + p - 1).map(|v| (v, v + 1)));
@@ -381,12 +383,13 @@ fn a_thin_chain_between_junctions_is_a_bridge() {
     let mut sc = Vec::new();
     let thin: Vec<bool> = between
         .iter()
-        .map(|c| is_bridge(&b, c, 0.3, &mut sc))
+        .map(|c| is_bridge(&b, c, core_median(&b, c, &mut sc), 0.3))
         .collect();
     assert_eq!(thin.iter().filter(|&&t| t).count(), 1);
     for c in &between {
-        assert!(!is_bridge(&b, c, 0.0, &mut sc));
-        assert!(!is_bridge(&b, c, f64::NAN, &mut sc));
+        let core_m = core_median(&b, c, &mut sc);
+        assert!(!is_bridge(&b, c, core_m, 0.0));
+        assert!(!is_bridge(&b, c, core_m, f64::NAN));
     }
 
     let s = literal(&b);
