@@ -48,7 +48,7 @@ pub struct SnapOptions {
     /// Weight of keeping the current labels: a face that changes sides pays
     /// `stay · area / h` (`h` the band's half-width), so among equally cheap
     /// cuts the current one wins and a cut moves only for a clear crease.
-    /// Default 0.5 (decision D66).
+    /// Default 1.0 (decision D99; 0.5 before, D66).
     pub stay: f64,
     /// Read an edge's turning angle per unit of the boundary's radius
     /// instead of as it is (decision D65): `x = θ · r / d` with `d` the
@@ -64,7 +64,7 @@ pub struct SnapOptions {
     /// far into a segment and can never shrink one to the few faces a
     /// wide band leaves outside. A share of area, the same on any mesh of
     /// the same surface. `f64::INFINITY` (or NaN) turns the limit off (the
-    /// band is then `width` alone). Default 0.5.
+    /// band is then `width` alone). Default 0.6 (decision D99; 0.5 before).
     pub max_share: f64,
     /// The max-flow that finds each band's minimum cut. Both give the same
     /// cut (the smallest source side of the minimum cuts, up to float
@@ -88,15 +88,15 @@ pub enum MaxFlow {
 }
 
 impl SnapOptions {
-    /// The defaults (decisions D65, D66, D73, D94): width 0.75, convex
-    /// factor 0.08, stay 0.5, raw angles, bands of at most half of each
+    /// The defaults (decisions D65, D66, D73, D94, D99): width 0.75, convex
+    /// factor 0.08, stay 1.0, raw angles, bands of at most 0.6 of each
     /// segment, push–relabel.
     pub const DEFAULT: SnapOptions = SnapOptions {
         width: 0.75,
         convex_factor: 0.08,
-        stay: 0.5,
+        stay: 1.0,
         curvature: false,
-        max_share: 0.5,
+        max_share: 0.6,
         solver: MaxFlow::PushRelabel,
     };
 }
