@@ -214,9 +214,10 @@ proptest! {
         }
     }
 
-    /// Limb units (D69) keep the refined segmentation a partition of the
-    /// reached vertices (§5.1 invariants), with every vertex labelled as
-    /// its front's segment, and are deterministic; on sparse tree-like
+    /// Limb units (D69) and trimmed branches (D100) keep the refined
+    /// segmentation a partition of the reached vertices (§5.1 invariants),
+    /// with every core vertex labelled as its front's segment (every
+    /// vertex, without trimmed branches), and are deterministic; on sparse tree-like
     /// graphs, with many junctions and inter-junction chains, distilled or
     /// not.
     #[test]
@@ -226,6 +227,7 @@ proptest! {
         whole in any::<bool>(),
         min_fraction in prop_oneof![Just(0.0), Just(0.015), Just(0.1)],
         distil in any::<bool>(),
+        trimmed in prop_oneof![Just(f64::INFINITY), Just(0.0), Just(0.9), Just(f64::NAN)],
     ) {
         let g = Csr::from_edges(n, e.iter().copied()).unwrap();
         let raw = Bfg::new(&g, &s).unwrap();
@@ -234,13 +236,22 @@ proptest! {
             limb_share: share,
             limb_whole: whole,
             min_fraction,
+            trimmed_elongation: trimmed,
             ..bfg::RefineOptions::default()
         });
         let r = bfg::segment(&g, &b, &m);
         crate::invariants::check_segmentation(&b, &r);
-        for v in 0..n {
-            if let Some(f) = b.front_of(v) {
-                prop_assert_eq!(r.labels[v], r.front_segment[f]);
+        // Core vertices always take their front's segment; absorbed ones
+        // too unless trimmed branches (D100) are on.
+        let on = trimmed.is_finite();
+        for f in 0..b.front_count() {
+            for &v in b.core(f) {
+                prop_assert_eq!(r.labels[v as usize], r.front_segment[f]);
+            }
+            if !on {
+                for &v in b.absorbed(f) {
+                    prop_assert_eq!(r.labels[v as usize], r.front_segment[f]);
+                }
             }
         }
         prop_assert_eq!(&r, &bfg::segment(&g, &b, &m));

@@ -278,6 +278,15 @@ struct AnalysisArgs {
     /// (its length / 2π); implies --snap (default 0.75).
     #[arg(long, value_name = "W", conflicts_with = "no_snap")]
     snap_width: Option<f64>,
+    /// The largest share of each segment's area a snapping band may hold;
+    /// implies --snap (default 0.6, 0.5 before decision D99;
+    /// docs/segmentation.md#boundary-snapping).
+    #[arg(long, value_name = "SHARE", conflicts_with = "no_snap")]
+    snap_share: Option<f64>,
+    /// Weight of keeping the current labels in the snap's cut; implies
+    /// --snap (default 1.0, 0.5 before decision D99).
+    #[arg(long, value_name = "STAY", conflicts_with = "no_snap")]
+    snap_stay: Option<f64>,
     /// Refinement: limb units — a limb that ends in a small junction (a hand
     /// with fingers, a foot with toes) is cut like a tip when its far side
     /// holds at most this share of its component's vertices (default 0.25;
@@ -291,6 +300,12 @@ struct AnalysisArgs {
     /// docs/segmentation.md#thin-bridges).
     #[arg(long, value_name = "RATIO", conflicts_with_all = ["literal", "absorb_junctions"])]
     bridge_ratio: Option<f64>,
+    /// Refinement: trimmed branches — a short limb that distillation
+    /// trimmed (its vertices given to the body) is a segment again when it
+    /// is at least this elongated, length over diameter (default 0.9;
+    /// `inf` turns it off; docs/segmentation.md#trimmed-branches).
+    #[arg(long, value_name = "E", conflicts_with_all = ["literal", "absorb_junctions"])]
+    trimmed_elongation: Option<f64>,
     /// Skeleton node placement.
     #[arg(long, value_enum, default_value = "core")]
     centroid: CentroidArg,
@@ -411,6 +426,7 @@ impl AnalysisArgs {
                     split_ratio: self.split_ratio.unwrap_or(base.split_ratio),
                     limb_share: self.limb_share.unwrap_or(base.limb_share),
                     bridge_ratio: self.bridge_ratio.unwrap_or(base.bridge_ratio),
+                    trimmed_elongation: self.trimmed_elongation.unwrap_or(base.trimmed_elongation),
                     ..base
                 })
             },
@@ -425,10 +441,16 @@ impl AnalysisArgs {
             loop_bridges: !self.no_loop_bridges,
             snap: if self.no_snap {
                 None
-            } else if self.snap || self.snap_width.is_some() {
+            } else if self.snap
+                || self.snap_width.is_some()
+                || self.snap_share.is_some()
+                || self.snap_stay.is_some()
+            {
                 let d = bfg_mesh::snap::SnapOptions::default();
                 Some(bfg_mesh::snap::SnapOptions {
                     width: self.snap_width.unwrap_or(d.width),
+                    max_share: self.snap_share.unwrap_or(d.max_share),
+                    stay: self.snap_stay.unwrap_or(d.stay),
                     ..d
                 })
             } else if self.literal || self.absorb_junctions {

@@ -52,7 +52,8 @@ fn limit_one_on_three_classes() {
         "gallery.png",
         "seg/topo-primal-s1/21.seg",
         "seg/auto-primal-refine-counted/41.seg",
-        "seg/auto-primal-refine-split14/41.seg",
+        "seg/auto-primal-refine-notrim/41.seg",
+        "seg/auto-primal-refine-snap05/41.seg",
         "seg/auto-primal-refine-nosnap/41.seg",
         "seg/auto-primal-refine-front-size/41.seg",
         "seg/auto-primal-refine-nobridge/41.seg",
@@ -65,11 +66,11 @@ fn limit_one_on_three_classes() {
     let csv = std::fs::read_to_string(out.join("segmentation.csv")).unwrap();
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines[0], "method,class,CD,HD,Rm,Rf,RI,GCE,LCE");
-    // 20 literal AutoBFG + 3 refined + refine-split14 + refine-front-size
+    // 20 literal AutoBFG + 3 refined + refine-notrim + refine-snap05 + refine-front-size
     // + refine-nobridge + refine-counted + refine-sigma + refine-nosnap + refine-geodesic
     // + 3×2 TopoBFG seeds
     // + 3 TopoBFG means + None, Every, Human, each with 3 classes and ALL.
-    assert_eq!(lines.len(), 1 + (20 + 3 + 7 + 6 + 3 + 3) * 4);
+    assert_eq!(lines.len(), 1 + (20 + 3 + 8 + 6 + 3 + 3) * 4);
     let rows = |m: &str| -> Vec<Vec<&str>> {
         lines
             .iter()
@@ -104,7 +105,7 @@ fn limit_one_on_three_classes() {
     assert_eq!(timing.lines().count(), 4);
     assert_eq!(
         fields(timing.lines().next().unwrap()).len(),
-        3 + 20 + 3 + 7 + 6
+        3 + 20 + 3 + 8 + 6
     );
     let loops = std::fs::read_to_string(out.join("loops.csv")).unwrap();
     assert_eq!(loops.lines().count(), 4);
@@ -145,7 +146,7 @@ fn resolution_on_one_mesh() {
         lines[0],
         "method,copy,CD,HD,Rm,Rf,RI,GCE,LCE,RI_vs_original"
     );
-    let variants = 20 + 3 + 7 + 3;
+    let variants = 20 + 3 + 8 + 3;
     assert_eq!(lines.len(), 1 + 3 * variants);
     // The original row of each variant equals its segmentation.csv ALL row.
     let seg = std::fs::read_to_string(out.join("segmentation.csv")).unwrap();

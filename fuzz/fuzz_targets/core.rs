@@ -47,6 +47,7 @@ fuzz_target!(|data: &[u8]| {
         limb_share: d.coord(),
         limb_whole: d.below(2) == 1,
         bridge_ratio: d.coord(),
+        trimmed_elongation: d.coord(),
         // Any unit, with a drawn (possibly zero, negative or non-finite)
         // reference.
         scale: match d.below(3) {

@@ -25,6 +25,7 @@ mod refine;
 mod refine_free;
 mod refine_limb;
 mod refine_options;
+mod refine_trimmed;
 mod types;
 
 pub use front_measure::FrontMeasure;

@@ -409,6 +409,16 @@ pub(super) fn refine<G: Graph + ?Sized>(
         .map(|&o| if o == NONE { NONE } else { seg[o as usize] })
         .collect();
     let reached = labels.iter().filter(|&&l| l != NONE).count();
+    if opts.trimmed_elongation.is_finite() {
+        // Trimmed branches (refine_trimmed.rs): each elongated piece a tip.
+        for piece in super::refine_trimmed::pieces(graph, bfg, opts.trimmed_elongation) {
+            let id = kind.len() as u32;
+            kind.push(PartKind::Tip);
+            for &v in &piece {
+                labels[v as usize] = id;
+            }
+        }
+    }
     let min = (opts.min_fraction.max(0.0) * reached as f64).ceil() as usize;
     let k = kind.len();
     let root = merge_small(graph, &labels, k, min);

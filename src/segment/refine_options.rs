@@ -67,6 +67,20 @@ pub struct RefineOptions {
     /// [`RefineOptions::front_size`] and [`RefineOptions::counted`]. NaN or
     /// ≤ 0 is off.
     pub bridge_ratio: f64,
+    /// Trimmed branches (decision D100, docs/segmentation.md#trimmed-branches):
+    /// the vertices a front absorbed from the cap segments distillation
+    /// trimmed off it (SPEC §3) fall into connected pieces, one per trimmed
+    /// branch — a short limb, an ear, or a flat patch where fronts met on a
+    /// plate. A piece whose elongation `π · span² / size` is at least this
+    /// value becomes a `Tip` segment of its own instead of taking its
+    /// front's segment (`span`: the BFS levels it covers, `size`: its
+    /// vertex count; with ring-shaped fronts of `c` vertices, about `c / π`
+    /// edges across, it is the piece's length over its diameter: a ratio of
+    /// two lengths in edges, the same on a finer mesh). Pieces below
+    /// `min_fraction` merge back in step 4 as any small segment. Default
+    /// 0.9 ([`RefineOptions::trimmed`]); `f64::INFINITY` (NaN) is off, as in
+    /// every other preset.
+    pub trimmed_elongation: f64,
     /// Fallback cut of a *junction-free* chain (a cap-to-cap path or a
     /// cycle, decision D43): when no boundary of it reaches `split_ratio`,
     /// it is cut once at its strongest boundary if that reaches this ratio
@@ -135,13 +149,13 @@ pub enum WindowScale {
 }
 
 impl Default for RefineOptions {
-    /// [`RefineOptions::bridges`]: [`RefineOptions::front_size`]
-    /// (decision D34; D44 says why `split_ratio` stays 1.4,
-    /// docs/segmentation.md#how-the-default-was-chosen) with limb units on
-    /// (`limb_share` 0.25, decision D70) and thin bridges (`bridge_ratio`
-    /// 0.5, decision D96) and `split_ratio` 1.3 (decision D98).
+    /// [`RefineOptions::trimmed`]: [`RefineOptions::front_size`]
+    /// (decision D34) with limb units on (`limb_share` 0.25, decision D70),
+    /// thin bridges (`bridge_ratio` 0.5, decision D96), `split_ratio` 1.3
+    /// (decision D98) and trimmed branches (`trimmed_elongation` 0.9,
+    /// decision D100).
     fn default() -> Self {
-        RefineOptions::bridges()
+        RefineOptions::trimmed()
     }
 }
 
@@ -159,6 +173,7 @@ impl RefineOptions {
             ahead: 3,
             split_ratio: 1.4,
             bridge_ratio: 0.0,
+            trimmed_elongation: f64::INFINITY,
             free_split_ratio: f64::INFINITY,
             split_window: 4,
             split_min_fronts: 4,
@@ -179,7 +194,7 @@ impl RefineOptions {
     /// use bfg::RefineOptions;
     /// let o = RefineOptions::limb_units();
     /// let d = RefineOptions::default();
-    /// assert_eq!(RefineOptions { bridge_ratio: 0.0, split_ratio: 1.4, ..d }, o);
+    /// assert_eq!(RefineOptions { bridge_ratio: 0.0, split_ratio: 1.4, trimmed_elongation: f64::INFINITY, ..d }, o);
     /// assert_eq!(RefineOptions { limb_share: 0.0, ..o }, RefineOptions::front_size());
     /// ```
     pub fn limb_units() -> RefineOptions {
@@ -189,7 +204,7 @@ impl RefineOptions {
         }
     }
 
-    /// The default (decisions D96, D98): [`RefineOptions::limb_units`] with
+    /// The default before decision D100 (decisions D96, D98): [`RefineOptions::limb_units`] with
     /// thin bridges at `bridge_ratio` 0.5 — a chain between two junctions
     /// whose median front is at most half the smaller junction's core is a
     /// segment of its own (a cup's handle, a chair's rung) — and chains
@@ -201,7 +216,7 @@ impl RefineOptions {
     /// ```
     /// use bfg::RefineOptions;
     /// let o = RefineOptions::bridges();
-    /// assert_eq!(o, RefineOptions::default());
+    /// assert_eq!(RefineOptions { trimmed_elongation: f64::INFINITY, ..RefineOptions::default() }, o);
     /// assert_eq!((o.bridge_ratio, o.split_ratio, o.limb_share), (0.5, 1.3, 0.25));
     /// ```
     pub fn bridges() -> RefineOptions {
@@ -209,6 +224,26 @@ impl RefineOptions {
             bridge_ratio: 0.5,
             split_ratio: 1.3,
             ..RefineOptions::limb_units()
+        }
+    }
+
+    /// The default (decision D100): [`RefineOptions::bridges`] with trimmed
+    /// branches at `trimmed_elongation` 0.9 — a limb that distillation
+    /// trimmed as a short cap segment (a teddy's arm on a BFG that distilled
+    /// to a path) is a segment again when it is about as long as it is
+    /// wide. Both halves of the Princeton benchmark's classes chose 0.9, each
+    /// reported on the other (docs/segmentation.md#trimmed-branches).
+    ///
+    /// ```
+    /// use bfg::RefineOptions;
+    /// let o = RefineOptions::trimmed();
+    /// assert_eq!(o, RefineOptions::default());
+    /// assert_eq!(RefineOptions { trimmed_elongation: f64::INFINITY, ..o }, RefineOptions::bridges());
+    /// ```
+    pub fn trimmed() -> RefineOptions {
+        RefineOptions {
+            trimmed_elongation: 0.9,
+            ..RefineOptions::bridges()
         }
     }
 

@@ -422,3 +422,54 @@ fn a_thin_chain_between_junctions_is_a_bridge() {
         }
     }
 }
+
+/// A path 0..=20 seeded at 0 with a 3-vertex branch 21–23 off vertex 10:
+/// cap segments of 10, 3 and 10 fronts, σ = 3.30 (population), so round 1
+/// trims the branch and front {10} absorbs 21, 22, 23.
+fn path_with_branch() -> (Csr, Bfg) {
+    let mut e: Vec<(usize, usize)> = (0..20).map(|i| (i, i + 1)).collect();
+    e.extend([(10, 21), (21, 22), (22, 23)]);
+    let g = Csr::from_edges(24, e).unwrap();
+    let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
+    (g, b)
+}
+
+#[test]
+fn trimmed_branches_are_the_absorbed_pieces() {
+    let (g, b) = path_with_branch();
+    let f = b.front_of(10).unwrap();
+    assert_eq!(b.absorbed(f), &[21, 22, 23]);
+    use crate::segment::refine_trimmed::pieces;
+    // Span 3 levels (11..=13), 3 vertices: elongation π · 9 / 3 = 9.42.
+    assert_eq!(pieces(&g, &b, 0.0), vec![vec![21, 22, 23]]);
+    assert_eq!(pieces(&g, &b, 9.4), vec![vec![21, 22, 23]]);
+    assert!(pieces(&g, &b, 9.5).is_empty());
+}
+
+#[test]
+fn a_large_trimmed_branch_is_its_own_tip() {
+    let (g, b) = path_with_branch();
+    let s = literal(&b);
+    let run = |trimmed_elongation: f64, min_fraction: f64| {
+        let o = RefineOptions {
+            trimmed_elongation,
+            min_fraction,
+            ..RefineOptions::default()
+        };
+        refine(&g, &b, &s, None, &o)
+    };
+    let off = run(f64::INFINITY, 0.0);
+    assert_eq!(off.labels[21], off.labels[10]);
+    // Elongation 9.42 (π · 3² / 3): a segment at 9, not at 10.
+    let on = run(9.0, 0.0);
+    assert_ne!(on.labels[21], on.labels[10]);
+    assert_eq!(on.labels[21], on.labels[23]);
+    assert_eq!(on.kinds[on.labels[21] as usize], PartKind::Tip);
+    // Everything else is labelled as without the rule.
+    let same = (0..21).all(|v| (on.labels[v] == on.labels[0]) == (off.labels[v] == off.labels[0]));
+    assert!(same);
+    assert_eq!(run(10.0, 0.0).labels, off.labels);
+    assert_eq!(run(f64::NAN, 0.0).labels, off.labels);
+    // 3 of 24 vertices (0.125) is below a min_fraction of 0.2: merged back.
+    assert_eq!(run(9.0, 0.2).labels, run(f64::INFINITY, 0.2).labels);
+}

@@ -42,8 +42,11 @@ pub struct Segmentation {
     pub labels: Vec<u32>,
     /// Kind of every segment.
     pub kinds: Vec<PartKind>,
-    /// Segment of every front of the BFG; [`NONE`](crate::NONE) for a junction front whose
-    /// vertices were all absorbed.
+    /// Segment of every front of the BFG (the segment of its core vertices;
+    /// a refined segmentation's trimmed branches, decision D100, give some
+    /// of its absorbed vertices a segment of their own);
+    /// [`NONE`](crate::NONE) for a junction front whose vertices were all
+    /// absorbed.
     pub front_segment: Vec<u32>,
 }
 

@@ -16,7 +16,7 @@ use pyo3::types::PyDict;
 use crate::errors::bad_option;
 
 /// The keyword arguments of the analysis, in the CLI's spelling.
-pub const ANALYSIS_KEYS: [&str; 14] = [
+pub const ANALYSIS_KEYS: [&str; 15] = [
     "dual",
     "method",
     "seed",
@@ -30,6 +30,7 @@ pub const ANALYSIS_KEYS: [&str; 14] = [
     "levels",
     "limb_share",
     "bridge_ratio",
+    "trimmed_elongation",
     "snap",
 ];
 
@@ -167,7 +168,12 @@ pub fn analyse_options(
     };
     let limb_share: Option<f64> = get(kwargs, "limb_share")?;
     let bridge_ratio: Option<f64> = get(kwargs, "bridge_ratio")?;
-    for (key, set) in [("limb_share", limb_share), ("bridge_ratio", bridge_ratio)] {
+    let trimmed_elongation: Option<f64> = get(kwargs, "trimmed_elongation")?;
+    for (key, set) in [
+        ("limb_share", limb_share),
+        ("bridge_ratio", bridge_ratio),
+        ("trimmed_elongation", trimmed_elongation),
+    ] {
         if set.is_some() && (literal || absorb) {
             return Err(bad_option(format!(
                 "{key} refines the segmentation: not with literal or absorb_junctions"
@@ -198,6 +204,7 @@ pub fn analyse_options(
             SegmentMethod::Refined(RefineOptions {
                 limb_share: limb_share.unwrap_or(d.limb_share),
                 bridge_ratio: bridge_ratio.unwrap_or(d.bridge_ratio),
+                trimmed_elongation: trimmed_elongation.unwrap_or(d.trimmed_elongation),
                 ..d
             })
         },

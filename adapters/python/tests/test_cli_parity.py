@@ -19,6 +19,7 @@ VARIANTS = [
     ({"cap_rule": "persist:0.15", "snap": True}, ["--cap-rule", "persist:0.15", "--snap"]),
     ({"snap": False}, ["--no-snap"]),
     ({"bridge_ratio": 0.0}, ["--bridge-ratio", "0"]),
+    ({"trimmed_elongation": float("inf")}, ["--trimmed-elongation", "inf"]),
     ({"literal": True, "snap": True}, ["--literal", "--snap"]),
     ({"levels": "geodesic:10"}, ["--levels", "geodesic:10"]),
 ]
@@ -32,6 +33,8 @@ def test_bad_cap_rule_and_limb_share_are_refused():
         mesh.analyse(literal=True, limb_share=0.2)
     with pytest.raises(ValueError, match="bridge_ratio"):
         mesh.analyse(absorb_junctions=True, bridge_ratio=0.3)
+    with pytest.raises(ValueError, match="trimmed_elongation"):
+        mesh.analyse(literal=True, trimmed_elongation=0.9)
     with pytest.raises(ValueError, match="geodesic:K"):
         mesh.analyse(levels="geodesic:0")
 

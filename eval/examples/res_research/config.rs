@@ -112,6 +112,7 @@ pub fn parse(spec: &str) -> SegmentMethod {
             "thick" => o.thick_tip = f,
             "split_ratio" => o.split_ratio = f,
             "bridge" => o.bridge_ratio = f,
+            "elong" => o.trimmed_elongation = f,
             "perimeter" => {
                 o.measure = if f > 0.0 {
                     bfg::FrontMeasure::Perimeter

@@ -4,11 +4,12 @@
 //! |---|---|
 //! | `auto-<domain>[-<tips>][-absorb]` | AutoBFG on `primal` (vertex labels → faces by majority), `edge`, `fan` or `vertex` dual; tips `core` (default, no suffix), `vert`, `deepest`; `-absorb` = junction absorption |
 //! | `auto-<domain>-refine` | AutoBFG on the refined seeding (`bfg::SeedOptions::refined`), the literal parts re-cut by front sizes (`bfg::SegmentMethod::Refined`, the default options), face labels snapped (`bfg_mesh::snap`, the default since decision D95) |
-//! | `auto-primal-refine-split14` | the same with `split_ratio` 1.4 (decision D96's bridges without D98's split ratio) |
+//! | `auto-primal-refine-notrim` | the same without trimmed branches (`bfg::RefineOptions::bridges()`, `--trimmed-elongation inf`): the default before decision D100 |
+//! | `auto-primal-refine-snap05` | that, with the snap's share and stay at 0.5 (`--trimmed-elongation inf --snap-share 0.5 --snap-stay 0.5`): the default before decisions D99 and D100 (session 10's) |
 //! | `auto-primal-refine-counted` | the same with `bfg::RefineOptions::counted()` and SPEC §4 seeding: the refinement as tuned before issue 13, windows counted in fronts |
 //! | `auto-primal-refine-sigma` | the default segmentation on SPEC §4 seeding (the default before decision D62) |
 //! | `auto-primal-refine-nosnap` | the default without the boundary snap of its face labels (`--no-snap`): the default before decision D95 |
-//! | `auto-primal-refine-nobridge` | `bfg::RefineOptions::limb_units()`, no thin bridges and `split_ratio` 1.4 (`--bridge-ratio 0 --split-ratio 1.4`): the default before decisions D96 and D98 |
+//! | `auto-primal-refine-nobridge` | `bfg::RefineOptions::limb_units()`, no thin bridges, no trimmed branches and `split_ratio` 1.4 (`--bridge-ratio 0 --split-ratio 1.4 --trimmed-elongation inf`): the refinement before decisions D96, D98 and D100 |
 //! | `auto-primal-refine-front-size` | the same with `bfg::RefineOptions::front_size()`: the default of decision D34, before limb units (D69, D70) and bridges (D96) |
 //! | `topo-<group>-s<k>` | TopoBFG with SplitMix64 seed `k` ([`topo_groups`]: `topo-fan`, `topo-primal` literal, `topo-vertex-refine`) |
 //! | `topo-<group>` | the mean over the seeds (an aggregate row, not run) |
@@ -114,12 +115,14 @@ pub fn topo_groups() -> [TopoGroup; 3] {
 /// - the refined segmentation ([`bfg::SegmentMethod::Refined`]) on the refined seeding
 ///   ([`SeedOptions::refined`]), AutoBFG on the primal graph,
 ///   fan and vertex duals (`auto-<domain>-refine`): 3;
-/// - `auto-primal-refine-split14`: the default with `split_ratio` 1.4
-///   (the thin bridges of decision D96 without D98's split ratio), for
-///   comparison;
-/// - `auto-primal-refine-nobridge`: the default before decisions D96 and
-///   D98 ([`RefineOptions::limb_units`]: no thin bridges, `split_ratio`
-///   1.4; `--bridge-ratio 0 --split-ratio 1.4`), for comparison;
+/// - `auto-primal-refine-notrim`: the default without the trimmed branches
+///   of decision D100 ([`RefineOptions::bridges`]), for comparison;
+/// - `auto-primal-refine-snap05`: that with the snap's `max_share` and
+///   `stay` at 0.5, session 10's default (before decisions D99 and D100),
+///   for comparison;
+/// - `auto-primal-refine-nobridge`: the refinement before decisions D96,
+///   D98 and D100 ([`RefineOptions::limb_units`]: no thin bridges, no
+///   trimmed branches, `split_ratio` 1.4), for comparison;
 /// - `auto-primal-refine-front-size`: the default without limb units or
 ///   bridges ([`RefineOptions::front_size`], decision D34), for comparison;
 /// - `auto-primal-refine-counted`: the refinement as tuned before issue 13
@@ -140,7 +143,7 @@ pub fn topo_groups() -> [TopoGroup; 3] {
 ///
 /// ```
 /// let v = bfg_eval::psb::methods::variants(6);
-/// assert_eq!(v.len(), 20 + 3 + 7 + 18);
+/// assert_eq!(v.len(), 20 + 3 + 8 + 18);
 /// assert_eq!(v[0].name, "auto-primal");
 /// assert!(v.iter().any(|x| x.name == "topo-fan-s5"));
 /// assert!(v.iter().any(|x| x.name == "auto-vertex-refine"));
@@ -194,11 +197,20 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
         });
     }
     out.push(Variant {
-        name: "auto-primal-refine-split14".into(),
+        name: "auto-primal-refine-notrim".into(),
         options: AnalyseOptions {
-            segment: SegmentMethod::Refined(RefineOptions {
-                split_ratio: 1.4,
-                ..RefineOptions::default()
+            segment: SegmentMethod::Refined(RefineOptions::bridges()),
+            ..AnalyseOptions::default()
+        },
+    });
+    out.push(Variant {
+        name: "auto-primal-refine-snap05".into(),
+        options: AnalyseOptions {
+            segment: SegmentMethod::Refined(RefineOptions::bridges()),
+            snap: Some(bfg_mesh::snap::SnapOptions {
+                max_share: 0.5,
+                stay: 0.5,
+                ..bfg_mesh::snap::SnapOptions::DEFAULT
             }),
             ..AnalyseOptions::default()
         },
@@ -278,7 +290,7 @@ mod tests {
         let mut names: Vec<&str> = v.iter().map(|x| x.name.as_str()).collect();
         names.sort();
         names.dedup();
-        assert_eq!(names.len(), 48);
+        assert_eq!(names.len(), 49);
         let nobridge = v.iter().find(|x| x.name == "auto-primal-refine-nobridge");
         assert_eq!(
             nobridge.unwrap().options.segment,

@@ -62,6 +62,7 @@ class _AnalysisOptions(TypedDict, total=False):
     levels: str
     limb_share: float
     bridge_ratio: float
+    trimmed_elongation: float
     snap: bool | None
 
 class _AlignOptions(TypedDict, total=False):
