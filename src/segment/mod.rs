@@ -10,9 +10,10 @@
 //! - [`SegmentMethod::Refined`] — the literal parts re-cut where the size of
 //!   the fronts changes, limbs that end in small junctions (hands with
 //!   fingers) cut like tips (`refine_limb.rs`), thin bridges between
-//!   junctions (handles, rungs) kept apart, then small segments merged
-//!   (`refine.rs`): the setting that measured best on the Princeton
-//!   benchmark.
+//!   junctions (handles, rungs) kept apart, elongated branches that
+//!   distillation trimmed made parts again (`refine_trimmed.rs`), then small
+//!   segments merged (`refine.rs`): the setting that measured best on the
+//!   Princeton benchmark.
 //!
 //! Every method starts from the literal parts; the files import only
 //! downwards (`mod.rs` → a method → `types.rs`), and a [`Segmentation`] is

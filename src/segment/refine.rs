@@ -33,6 +33,12 @@
 //! its chain read from the far end as a tip chain (step 2) and not split
 //! (step 3), so a hand with fingers and its arm is a limb, not body.
 //!
+//! Before step 4, **trimmed branches** (`refine_trimmed.rs`, decision
+//! D100, `trimmed_elongation`): each connected piece of a front's absorbed
+//! vertices — a cap segment distillation trimmed — whose elongation
+//! `π · span² / size` reaches the threshold becomes a tip segment, so a
+//! short limb on a BFG that distilled to a path is not body.
+//!
 //! 4. **Small segments** with fewer than `min_fraction · n` vertices merge
 //!    into the neighbouring segment they share most graph edges with,
 //!    smallest first.
