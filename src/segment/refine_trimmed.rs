@@ -1,14 +1,13 @@
-//! Trimmed branches of the refined segmentation (decision D99,
-//! docs/segmentation.md#trimmed-branches, [`RefineOptions::trimmed_share`](super::RefineOptions::trimmed_share)).
+//! Trimmed branches of the refined segmentation (decision D100,
+//! docs/segmentation.md#trimmed-branches, `RefineOptions::trimmed_elongation`).
 //!
 //! Distillation (SPEC §3) gives the vertices of every cap segment it trims
-//! to the anchor junction, so a short limb the σ rule judged a hair — a
-//! teddy's arm, a bird's wing on a BFG that distilled to a path — is
-//! labelled with the body. Those vertices are still told apart: they are the
-//! front's *absorbed* vertices, and each trimmed branch is a connected piece
-//! of them. This step finds the pieces; the refinement makes each large
-//! elongated piece a segment of its own. It reads the graph and the BFG only,
-//! never positions.
+//! to the anchor junction, so a short limb the σ rule trimmed — a teddy's
+//! leg on a BFG that distilled to a path — is labelled with the body. Those
+//! vertices are still told apart: they are the front's *absorbed* vertices,
+//! and each trimmed branch is a connected piece of them. This step finds the
+//! elongated pieces; the refinement makes each a segment of its own. It
+//! reads the graph and the BFG only, never positions.
 
 use crate::bfg::Bfg;
 use crate::graph::Graph;
@@ -16,8 +15,8 @@ use crate::graph::Graph;
 /// The connected pieces of every front's absorbed vertices (connected
 /// through graph edges between absorbed vertices of the same front) with an
 /// elongation `π · span² / size` of at least `elongation` (`span`: the BFS
-/// levels it covers, `size`: its vertex count), each as its vertex list (the first vertex is the
-/// smallest absorbed id of the piece in its front's order), in front order.
+/// levels it covers, `size`: its vertex count), each as its vertex list in
+/// the order found; pieces in front order, deterministic.
 ///
 /// Cost O(V + E); one `u8` a vertex and the pieces themselves.
 pub(super) fn pieces<G: Graph + ?Sized>(graph: &G, bfg: &Bfg, elongation: f64) -> Vec<Vec<u32>> {
