@@ -109,16 +109,7 @@ fn front_size_scale_cuts_the_broom_at_both_resolutions() {
         lattice_edges(&mut e, len, w, h);
         let side = 5 * w;
         let head = |r: usize, c: usize| len * w + side * r + c;
-        for r in 0..side {
-            for c in 0..side {
-                if c + 1 < side {
-                    e.push((head(r, c), head(r, c + 1)));
-                }
-                if r + 1 < side {
-                    e.push((head(r, c), head(r + 1, c)));
-                }
-            }
-        }
+        lattice_edges(&mut e, side, side, head);
         for c in 0..side {
             e.push((h(len - 1, c % w), head(0, c)));
         }
@@ -193,16 +184,7 @@ fn junction_free_chain_splits_where_the_size_jumps() {
     // Head: 5 rows of 5 vertices, each row a path, rows joined
     // vertex-to-vertex; row 0 joined to vertex 11 at every vertex.
     let row = |r: usize, c: usize| 12 + 5 * r + c;
-    for r in 0..5 {
-        for c in 0..5 {
-            if c + 1 < 5 {
-                e.push((row(r, c), row(r, c + 1)));
-            }
-            if r + 1 < 5 {
-                e.push((row(r, c), row(r + 1, c)));
-            }
-        }
-    }
+    lattice_edges(&mut e, 5, 5, row);
     for c in 0..5 {
         e.push((11, row(0, c)));
     }

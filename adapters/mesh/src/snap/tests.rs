@@ -341,8 +341,9 @@ proptest! {
 /// wall at `s = 1` and cut at `s = 4`: segment `a` is squares 0–3 (area
 /// 4), `b` the rest. A band of half-width 3 holds squares 1–3 of `a`, so
 /// without the share limit the cut moves to the fold and leaves `a` one
-/// square; with the default limit (half of each segment) `a`'s side of the
-/// band holds at most squares 2–3, the fold is out of reach, and on flat
+/// square; with the default limit (0.6 of each segment since D99, 0.5
+/// before: 2.4 or 2 of `a`'s 4 squares) `a`'s side of the band holds at
+/// most squares 2–3, the fold is out of reach, and on flat
 /// strip every crossing costs the same, so the cut stays.
 #[test]
 fn a_band_holds_at_most_half_of_a_segment() {
