@@ -306,6 +306,13 @@ struct AnalysisArgs {
     /// `inf` turns it off; docs/segmentation.md#trimmed-branches).
     #[arg(long, value_name = "E", conflicts_with_all = ["literal", "absorb_junctions"])]
     trimmed_elongation: Option<f64>,
+    /// Refinement: limb rests — the part of a limb between its tip cut
+    /// (the end of a hand or finger) and the body stays a segment of its
+    /// own when it is at least this long, in fronts of a chain whose fronts
+    /// have 14 vertices: units of its own girth (default 6; `inf` turns it
+    /// off; docs/segmentation.md#limb-rests).
+    #[arg(long, value_name = "FRONTS", conflicts_with_all = ["literal", "absorb_junctions"])]
+    limb_rest: Option<f64>,
     /// Skeleton node placement.
     #[arg(long, value_enum, default_value = "core")]
     centroid: CentroidArg,
@@ -427,6 +434,7 @@ impl AnalysisArgs {
                     limb_share: self.limb_share.unwrap_or(base.limb_share),
                     bridge_ratio: self.bridge_ratio.unwrap_or(base.bridge_ratio),
                     trimmed_elongation: self.trimmed_elongation.unwrap_or(base.trimmed_elongation),
+                    limb_rest: self.limb_rest.unwrap_or(base.limb_rest),
                     ..base
                 })
             },

@@ -13,7 +13,10 @@
 //!    junction, the chain is cut at the first front `i ≥ tip_min_fronts`
 //!    where the median size of the `ahead` fronts from `i` exceeds
 //!    `tip_jump` times the median size of the `behind` fronts before `i`;
-//!    fronts `i..` join the anchor's body. A tip part as thick as its
+//!    fronts `i..` join the anchor's body — unless they are a *limb rest*
+//!    (decision D101, `limb_rest`): at least `limb_rest` fronts long in
+//!    units of their own girth, an arm whose hand the cut ended, which is
+//!    a tip segment of its own. A tip part as thick as its
 //!    anchor (median of its last `behind` fronts ≥ `thick_tip` × the
 //!    anchor's core size) joins the body whole.
 //! 3. **Chain split.** Every chain of non-junction fronts that is not a tip
@@ -166,6 +169,32 @@ fn is_bridge(bfg: &Bfg, c: &Chain, core_m: f64, ratio: f64) -> bool {
     }
     let ends = bfg.core(e0 as usize).len().min(bfg.core(e1 as usize).len());
     core_m <= ratio * ends as f64
+}
+
+/// Whether the fronts `rest` of a tip chain after its cut (cut first,
+/// anchor last) are a limb's rest (decision D101,
+/// docs/segmentation.md#limb-rests): at least `limb_rest` fronts long in
+/// the unit of `scale`, converted with the rest's *own* median front size
+/// (`girth` where the measure has one, else core counts), i.e. long for
+/// its own girth. False when `limb_rest` is NaN or infinite. O(len log len).
+fn is_limb_rest(
+    bfg: &Bfg,
+    rest: &[u32],
+    girth: Option<&[f64]>,
+    base: &RefineOptions,
+    scratch: &mut Vec<usize>,
+) -> bool {
+    if !base.limb_rest.is_finite() {
+        return false;
+    }
+    let m = match girth {
+        Some(g) => median_f64(rest.iter().map(|&x| g[x as usize])),
+        None => {
+            let core: Vec<usize> = rest.iter().map(|&x| bfg.core(x as usize).len()).collect();
+            median(&core, scratch)
+        }
+    };
+    rest.len() as f64 >= base.for_chain(m).limb_rest.max(1.0)
 }
 
 /// The first tip-cut position of a size profile (cap first), if any.
@@ -370,9 +399,20 @@ pub(super) fn refine<G: Graph + ?Sized>(
             // With `limb_whole`, a tip chain of a unit (a finger) joins it.
             let whole = opts.limb_whole && !unit_chain && limbs.front_unit[anchor] != NONE;
             let from = if thick || whole { 0 } else { cut };
-            let body = seg[anchor];
-            for &x in &fronts[from..] {
-                seg[x as usize] = body;
+            // The rest joins the anchor's body, unless it is a limb rest
+            // (D101): long for its girth, a segment of its own.
+            let rest = &fronts[from..];
+            let to = if from > 0
+                && !rest.is_empty()
+                && is_limb_rest(bfg, rest, girth.as_deref(), &base, &mut scratch)
+            {
+                kind.push(PartKind::Tip);
+                kind.len() as u32 - 1
+            } else {
+                seg[anchor]
+            };
+            for &x in rest {
+                seg[x as usize] = to;
             }
             if unit_chain {
                 // The fronts before the cut belong to the unit.

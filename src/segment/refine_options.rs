@@ -7,9 +7,10 @@ use super::front_measure::FrontMeasure;
 /// Parameters of [`SegmentMethod::Refined`](crate::SegmentMethod::Refined)
 /// (the four steps are in the module documentation of `segment/refine.rs`,
 /// summarised at [`crate::segment`]). The defaults
-/// ([`RefineOptions::bridges`]: decision D34's
-/// [`RefineOptions::front_size`] with the limb units of D69/D70 and the
-/// thin bridges of D96) count the windows in units of each
+/// ([`RefineOptions::limb_rests`]: decision D34's
+/// [`RefineOptions::front_size`] with the limb units of D69/D70, the
+/// thin bridges of D96, the trimmed branches of D100 and the limb rests of
+/// D101) count the windows in units of each
 /// chain's median front size ([`WindowScale::FrontSize`]`(14)`), so that the
 /// same surface meshed finer or coarser is cut in (nearly) the same places,
 /// with `tip_jump` 1.7 and the thick-tip rule off; these
@@ -81,6 +82,18 @@ pub struct RefineOptions {
     /// 0.9 ([`RefineOptions::trimmed`]); `f64::INFINITY` (NaN) is off, as in
     /// every other preset.
     pub trimmed_elongation: f64,
+    /// Limb rests (decision D101, docs/segmentation.md#limb-rests): the
+    /// fronts of a tip chain after its tip cut — between the part the cut
+    /// ended (a hand, a finger) and the junction the chain meets — join
+    /// that junction's body unless they are at least this many fronts long,
+    /// in the unit of `scale` converted with *their own* median front size
+    /// (under [`WindowScale::FrontSize`]`(r)`: `limb_rest · m / r` fronts
+    /// for a rest of median size `m`, a length in units of its own girth,
+    /// the same on a finer mesh); then they are a `Tip` segment of their
+    /// own (the arm whose hand the cut ended). Default 6
+    /// ([`RefineOptions::limb_rests`]); `f64::INFINITY` (NaN) is off, as in
+    /// every other preset.
+    pub limb_rest: f64,
     /// Fallback cut of a *junction-free* chain (a cap-to-cap path or a
     /// cycle, decision D43): when no boundary of it reaches `split_ratio`,
     /// it is cut once at its strongest boundary if that reaches this ratio
@@ -149,13 +162,13 @@ pub enum WindowScale {
 }
 
 impl Default for RefineOptions {
-    /// [`RefineOptions::trimmed`]: [`RefineOptions::front_size`]
+    /// [`RefineOptions::limb_rests`]: [`RefineOptions::front_size`]
     /// (decision D34) with limb units on (`limb_share` 0.25, decision D70),
     /// thin bridges (`bridge_ratio` 0.5, decision D96), `split_ratio` 1.3
-    /// (decision D98) and trimmed branches (`trimmed_elongation` 0.9,
-    /// decision D100).
+    /// (decision D98), trimmed branches (`trimmed_elongation` 0.9,
+    /// decision D100) and limb rests (`limb_rest` 6, decision D101).
     fn default() -> Self {
-        RefineOptions::trimmed()
+        RefineOptions::limb_rests()
     }
 }
 
@@ -174,6 +187,7 @@ impl RefineOptions {
             split_ratio: 1.4,
             bridge_ratio: 0.0,
             trimmed_elongation: f64::INFINITY,
+            limb_rest: f64::INFINITY,
             free_split_ratio: f64::INFINITY,
             split_window: 4,
             split_min_fronts: 4,
@@ -194,7 +208,7 @@ impl RefineOptions {
     /// use bfg::RefineOptions;
     /// let o = RefineOptions::limb_units();
     /// let d = RefineOptions::default();
-    /// assert_eq!(RefineOptions { bridge_ratio: 0.0, split_ratio: 1.4, trimmed_elongation: f64::INFINITY, ..d }, o);
+    /// assert_eq!(RefineOptions { bridge_ratio: 0.0, split_ratio: 1.4, trimmed_elongation: f64::INFINITY, limb_rest: f64::INFINITY, ..d }, o);
     /// assert_eq!(RefineOptions { limb_share: 0.0, ..o }, RefineOptions::front_size());
     /// ```
     pub fn limb_units() -> RefineOptions {
@@ -216,7 +230,7 @@ impl RefineOptions {
     /// ```
     /// use bfg::RefineOptions;
     /// let o = RefineOptions::bridges();
-    /// assert_eq!(RefineOptions { trimmed_elongation: f64::INFINITY, ..RefineOptions::default() }, o);
+    /// assert_eq!(RefineOptions::trimmed(), RefineOptions { trimmed_elongation: 0.9, ..o });
     /// assert_eq!((o.bridge_ratio, o.split_ratio, o.limb_share), (0.5, 1.3, 0.25));
     /// ```
     pub fn bridges() -> RefineOptions {
@@ -227,7 +241,7 @@ impl RefineOptions {
         }
     }
 
-    /// The default (decision D100): [`RefineOptions::bridges`] with trimmed
+    /// The default before decision D101 (decision D100): [`RefineOptions::bridges`] with trimmed
     /// branches at `trimmed_elongation` 0.9 — a limb that distillation
     /// trimmed as a short cap segment (a teddy's arm on a BFG that distilled
     /// to a path) is a segment again when it is about as long as it is
@@ -237,13 +251,35 @@ impl RefineOptions {
     /// ```
     /// use bfg::RefineOptions;
     /// let o = RefineOptions::trimmed();
-    /// assert_eq!(o, RefineOptions::default());
+    /// assert_eq!(RefineOptions { limb_rest: f64::INFINITY, ..RefineOptions::default() }, o);
     /// assert_eq!(RefineOptions { trimmed_elongation: f64::INFINITY, ..o }, RefineOptions::bridges());
     /// ```
     pub fn trimmed() -> RefineOptions {
         RefineOptions {
             trimmed_elongation: 0.9,
             ..RefineOptions::bridges()
+        }
+    }
+
+    /// The default (decision D101): [`RefineOptions::trimmed`] with limb
+    /// rests at `limb_rest` 6 — the fronts of a tip chain between its tip
+    /// cut and the junction it meets stay a segment of their own, instead of
+    /// joining the body, when they are at least 6 fronts of a chain whose
+    /// fronts have 14 core vertices long (about 1.3 of their own diameters):
+    /// an arm whose hand or finger the cut ended. Chosen on half A of the
+    /// Princeton benchmark's classes and reported on half B
+    /// (docs/segmentation.md#limb-rests).
+    ///
+    /// ```
+    /// use bfg::RefineOptions;
+    /// let o = RefineOptions::limb_rests();
+    /// assert_eq!(o, RefineOptions::default());
+    /// assert_eq!(RefineOptions { limb_rest: f64::INFINITY, ..o }, RefineOptions::trimmed());
+    /// ```
+    pub fn limb_rests() -> RefineOptions {
+        RefineOptions {
+            limb_rest: 6.0,
+            ..RefineOptions::trimmed()
         }
     }
 
@@ -329,6 +365,7 @@ impl RefineOptions {
             ahead: w(self.ahead),
             split_window: w(self.split_window),
             split_min_fronts: w(self.split_min_fronts),
+            limb_rest: self.limb_rest * k,
             scale: WindowScale::Fronts,
             ..*self
         }

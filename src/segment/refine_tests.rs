@@ -75,6 +75,12 @@ fn window_scales_convert_counts_by_hand() {
     );
     // Tiny fronts: never below one front.
     assert_eq!(o.for_chain(1.0).ahead, 1);
+    // The limb rest's length (D101) is converted too, unrounded: 6 × 2.5.
+    let rest = RefineOptions {
+        limb_rest: 6.0,
+        ..o
+    };
+    assert_eq!(rest.for_chain(25.0).limb_rest, 15.0);
     // FrontSize is per chain: the depth conversion leaves it alone.
     assert_eq!(o.in_fronts(1000), o);
     // Fronts is unchanged by either; a bad reference is Fronts.
@@ -454,4 +460,100 @@ fn a_large_trimmed_branch_is_its_own_tip() {
     assert_eq!(run(f64::NAN, 0.0).labels, off.labels);
     // 3 of 24 vertices (0.125) is below a min_fraction of 0.2: merged back.
     assert_eq!(run(9.0, 0.2).labels, run(f64::INFINITY, 0.2).labels);
+}
+
+/// Three limbs on a centre (decision D101's shape): each limb is rows of
+/// a lattice strip, a finger 2 wide and 6 rows long, a hand 8 wide and 3
+/// rows, an arm 4 wide and 12 rows; every vertex of a row is tied to one
+/// of the next, and each arm's last row to a centre of 4 vertices. Seeded
+/// at every fingertip row, so a front is a row: sizes 2 ×6, 8 ×3, 4 ×12
+/// along each limb, then the centre is one junction front of 4. Returns
+/// the graph and the first vertex of each limb.
+fn three_limbs() -> (Csr, Vec<usize>, Vec<usize>) {
+    let rows: Vec<usize> = [[2; 6].as_slice(), &[8; 3], &[4; 12]].concat();
+    let per: usize = rows.iter().sum();
+    let mut e: Vec<(usize, usize)> = Vec::new();
+    let centre = 3 * per;
+    let mut seeds = Vec::new();
+    let mut firsts = Vec::new();
+    for k in 0..3 {
+        let mut start = k * per;
+        firsts.push(start);
+        seeds.extend(start..start + rows[0]);
+        for (i, &w) in rows.iter().enumerate() {
+            e.extend((start..start + w - 1).map(|v| (v, v + 1)));
+            let next = start + w;
+            match rows.get(i + 1) {
+                // Each vertex of the wider row meets one of the narrower.
+                Some(&u) => e.extend(
+                    (0..w.max(u)).map(|j| (start + j * w / w.max(u), next + j * u / w.max(u))),
+                ),
+                None => e.extend((0..w).map(|j| (start + j, centre + j))),
+            }
+            start = next;
+        }
+    }
+    e.extend((centre..centre + 3).map(|v| (v, v + 1)));
+    (Csr::from_edges(centre + 4, e).unwrap(), seeds, firsts)
+}
+
+#[test]
+fn a_long_rest_after_the_tip_cut_is_a_limb() {
+    let (g, seeds, firsts) = three_limbs();
+    let b = Bfg::new(&g, &seeds).unwrap();
+    let sizes: Vec<usize> = (0..22)
+        .map(|l| {
+            (0..b.front_count())
+                .filter(|&f| b.front_level(f) == l)
+                .map(|f| b.core(f).len())
+                .max()
+                .unwrap()
+        })
+        .collect();
+    // Rows are fronts; the centre (level 21) is one junction front.
+    assert_eq!(
+        sizes[..21],
+        [[2; 6].as_slice(), &[8; 3], &[4; 12]].concat()[..]
+    );
+    assert_eq!(b.kind(b.front_of(3 * 84).unwrap()), FrontKind::Junction);
+    let s = literal(&b);
+    let run = |limb_rest: f64| {
+        let o = RefineOptions {
+            scale: WindowScale::Fronts,
+            tip_min_fronts: 2,
+            behind: 2,
+            ahead: 2,
+            tip_jump: 1.5,
+            min_fraction: 0.0,
+            limb_rest,
+            ..RefineOptions::default()
+        };
+        refine(&g, &b, &s, None, &o)
+    };
+    // The tip cut: at i = 5 the upper median of the 2 fronts ahead, (2,
+    // 8), is 8 > 1.5 · 2. The rest, fronts 5..21 — a finger row, the hand
+    // and the arm — is 16 fronts long.
+    let finger = |r: &Segmentation, k: usize| r.labels[firsts[k]];
+    let hand = |r: &Segmentation, k: usize| r.labels[firsts[k] + 12]; // row 6
+    let arm = |r: &Segmentation, k: usize| r.labels[firsts[k] + 80]; // last row
+    let centre = |r: &Segmentation| r.labels[3 * 84];
+    for off in [run(f64::INFINITY), run(17.0), run(f64::NAN)] {
+        assert_eq!(off.segment_count(), 4);
+        for k in 0..3 {
+            assert_ne!(finger(&off, k), centre(&off));
+            assert_eq!((hand(&off, k), arm(&off, k)), (centre(&off), centre(&off)));
+        }
+    }
+    // 16 fronts are enough at 16, not at 17.
+    let on = run(16.0);
+    assert_eq!(on.segment_count(), 7);
+    for k in 0..3 {
+        assert_eq!(hand(&on, k), arm(&on, k));
+        assert_ne!(arm(&on, k), centre(&on));
+        assert_ne!(arm(&on, k), finger(&on, k));
+        assert_eq!(on.kinds[arm(&on, k) as usize], PartKind::Tip);
+        // The cut itself is where it was: row 5 is the rest's first.
+        assert_eq!(on.labels[firsts[k] + 10], arm(&on, k));
+        assert_eq!(on.labels[firsts[k] + 8], finger(&on, k));
+    }
 }

@@ -16,7 +16,7 @@ use pyo3::types::PyDict;
 use crate::errors::bad_option;
 
 /// The keyword arguments of the analysis, in the CLI's spelling.
-pub const ANALYSIS_KEYS: [&str; 15] = [
+pub const ANALYSIS_KEYS: [&str; 16] = [
     "dual",
     "method",
     "seed",
@@ -31,6 +31,7 @@ pub const ANALYSIS_KEYS: [&str; 15] = [
     "limb_share",
     "bridge_ratio",
     "trimmed_elongation",
+    "limb_rest",
     "snap",
 ];
 
@@ -169,10 +170,12 @@ pub fn analyse_options(
     let limb_share: Option<f64> = get(kwargs, "limb_share")?;
     let bridge_ratio: Option<f64> = get(kwargs, "bridge_ratio")?;
     let trimmed_elongation: Option<f64> = get(kwargs, "trimmed_elongation")?;
+    let limb_rest: Option<f64> = get(kwargs, "limb_rest")?;
     for (key, set) in [
         ("limb_share", limb_share),
         ("bridge_ratio", bridge_ratio),
         ("trimmed_elongation", trimmed_elongation),
+        ("limb_rest", limb_rest),
     ] {
         if set.is_some() && (literal || absorb) {
             return Err(bad_option(format!(
@@ -205,6 +208,7 @@ pub fn analyse_options(
                 limb_share: limb_share.unwrap_or(d.limb_share),
                 bridge_ratio: bridge_ratio.unwrap_or(d.bridge_ratio),
                 trimmed_elongation: trimmed_elongation.unwrap_or(d.trimmed_elongation),
+                limb_rest: limb_rest.unwrap_or(d.limb_rest),
                 ..d
             })
         },

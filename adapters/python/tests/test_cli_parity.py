@@ -20,6 +20,7 @@ VARIANTS = [
     ({"snap": False}, ["--no-snap"]),
     ({"bridge_ratio": 0.0}, ["--bridge-ratio", "0"]),
     ({"trimmed_elongation": float("inf")}, ["--trimmed-elongation", "inf"]),
+    ({"limb_rest": float("inf")}, ["--limb-rest", "inf"]),
     ({"literal": True, "snap": True}, ["--literal", "--snap"]),
     ({"levels": "geodesic:10"}, ["--levels", "geodesic:10"]),
 ]
@@ -35,6 +36,8 @@ def test_bad_cap_rule_and_limb_share_are_refused():
         mesh.analyse(absorb_junctions=True, bridge_ratio=0.3)
     with pytest.raises(ValueError, match="trimmed_elongation"):
         mesh.analyse(literal=True, trimmed_elongation=0.9)
+    with pytest.raises(ValueError, match="limb_rest"):
+        mesh.analyse(absorb_junctions=True, limb_rest=6.0)
     with pytest.raises(ValueError, match="geodesic:K"):
         mesh.analyse(levels="geodesic:0")
 

@@ -113,6 +113,7 @@ pub fn parse(spec: &str) -> SegmentMethod {
             "split_ratio" => o.split_ratio = f,
             "bridge" => o.bridge_ratio = f,
             "elong" => o.trimmed_elongation = f,
+            "rest" => o.limb_rest = f,
             "perimeter" => {
                 o.measure = if f > 0.0 {
                     bfg::FrontMeasure::Perimeter

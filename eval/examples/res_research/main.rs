@@ -17,7 +17,7 @@
 //! (WindowScale::FrontSize reference), `tip_jump`,
 //! `tip_min`, `behind`, `ahead`, `thick`, `split_ratio`, `split_window`,
 //! `split_min`, `min_fraction`, `free_split` (free_split_ratio), `perimeter`
-//! (1: FrontMeasure::Perimeter), `area` (1: FrontMeasure::Area, D90), `limb` (limb_share, D69; 0 = off), `limb_whole` (1: limb_whole), `bridge` (bridge_ratio, D96; 0 = off). `literal` is the literal segmentation,
+//! (1: FrontMeasure::Perimeter), `area` (1: FrontMeasure::Area, D90), `limb` (limb_share, D69; 0 = off), `limb_whole` (1: limb_whole), `bridge` (bridge_ratio, D96; 0 = off), `elong` (trimmed_elongation, D100; `inf` = off), `rest` (limb_rest, D101; `inf` = off). `literal` is the literal segmentation,
 //! `counted` RefineOptions::counted(), `front_size` RefineOptions::front_size()
 //! (the default of D34), `default` RefineOptions::default(); inside a list,
 //! `default`, `counted` or `front_size` first sets the base the keys change

@@ -63,6 +63,7 @@ class _AnalysisOptions(TypedDict, total=False):
     limb_share: float
     bridge_ratio: float
     trimmed_elongation: float
+    limb_rest: float
     snap: bool | None
 
 class _AlignOptions(TypedDict, total=False):
