@@ -122,9 +122,11 @@ fn default_face_labels(mesh: &TriMesh) -> Vec<u32> {
 /// difference, the copy's labels carried to the original faces. Measured
 /// (round trip, ¼ vs original): figure 10k 0.0033, 0.0282; star 10k
 /// 0.0042, 0.0441. Not the detailed figure: its lattice triangulation
-/// gives a hop metric the near-uniform copy does not have, and at 20k and
-/// 80k its ¼ copy differs by 0.57 and 0.55 (a round trip of 0.008 and
-/// 0.004; both copies closed, genus 0; the D80 finding).
+/// gives a hop metric the near-uniform copy does not have, and before
+/// the limb rests (D101) at 20k and 80k its ¼ copy differed by 0.57 and
+/// 0.55 (a round trip of 0.008 and 0.004; both copies closed, genus 0;
+/// the D80 finding); with them 0.068 at 20k
+/// (`limb_rests_keep_the_detailed_figure_limbs`).
 #[test]
 fn quarter_copy_round_trip_and_default_on_built_in_shapes() {
     for (name, mesh, tol) in [
@@ -163,9 +165,9 @@ fn geodesic_face_labels(mesh: &TriMesh) -> Vec<u32> {
 
 /// Geodesic levels (docs/segmentation.md#geodesic-levels) on the shapes
 /// of the ¼-copy test above, and on the lattice-built detailed figure,
-/// whose default segmentation differs from its ¼ copy's by 0.569 because
-/// its hop metric is not the copy's: the bands follow the surface, not the
-/// triangulation. Measured 1 − RI against the original (¼ copy, 4×):
+/// whose default segmentation differed from its ¼ copy's by 0.569 before
+/// the limb rests (D101; 0.068 with them) because its hop metric is not
+/// the copy's: the bands follow the surface, not the triangulation. Measured 1 − RI against the original (¼ copy, 4×):
 /// detailed figure 20k 0.0051, 0.0119; figure 10k 0.0136, 0.0477 (the
 /// default: 0.0282 at ¼); star 10k 0.0480, 0.0033 (default 0.0441).
 #[test]
@@ -189,7 +191,7 @@ fn geodesic_levels_hold_on_the_quarter_copy() {
         assert!(dq <= tol_q, "{name}: 1 - RI {dq} between 1x and the ¼ copy");
         if name == "detailed figure" {
             // Torso, two legs, two arms, head at both resolutions (the
-            // default: six parts here, fourteen on the ¼ copy).
+            // default before D101: six parts here, fourteen on the ¼ copy).
             let parts = |l: &[u32]| l.iter().max().map_or(0, |&m| m as usize + 1);
             assert_eq!((parts(&lo), parts(&lq)), (6, 6), "{name}: part counts");
         }
@@ -199,4 +201,42 @@ fn geodesic_levels_hold_on_the_quarter_copy() {
         let d4 = one_minus_ri(&lo, &l4);
         assert!(d4 <= tol_4, "{name}: 1 - RI {d4} between 1x and 4x");
     }
+}
+
+/// Limb rests (D101, docs/segmentation.md#limb-rests) on the detailed
+/// figure, the standing man: without them the default's torso
+/// took the arms and the legs (one segment of 85% of the faces, each tip
+/// cut ending at a finger or a toe). With them no segment holds more than
+/// a quarter of the faces at any resolution (measured: the largest is
+/// 22.7% at 1×, 16.4% on the ¼ copy, 22.6% at 4×), and the ¼ copy's
+/// segmentation differs from the original's by 1 − RI 0.068 (before
+/// D101: 0.569), the 4× copy's by 0.002.
+#[test]
+fn limb_rests_keep_the_detailed_figure_limbs() {
+    let mesh = shapes::detailed_figure(20_000);
+    let lo = default_face_labels(&mesh);
+    let largest = |l: &[u32]| {
+        let mut n = vec![0usize; l.iter().max().map_or(0, |&m| m as usize + 1)];
+        for &x in l {
+            n[x as usize] += 1;
+        }
+        n.into_iter().max().unwrap_or(0) as f64 / l.len() as f64
+    };
+    let q = simplify_uniform(&mesh, mesh.face_count() / 4, &UniformOptions::default()).mesh;
+    let near = nearest_faces(&q, &mesh);
+    let lq = default_face_labels(&q);
+    let lq: Vec<u32> = near.iter().map(|&g| lq[g as usize]).collect();
+    let fine = subdivide_midpoint(&mesh).unwrap();
+    let l4 = majority_to_parent(
+        &default_face_labels(&fine.mesh),
+        &fine.parent,
+        mesh.face_count(),
+    );
+    for (what, l) in [("1x", &lo), ("the ¼ copy", &lq), ("4x", &l4)] {
+        let big = largest(l);
+        assert!(big <= 0.25, "{what}: a segment of {big} of the faces");
+    }
+    let (dq, d4) = (one_minus_ri(&lo, &lq), one_minus_ri(&lo, &l4));
+    assert!(dq <= 0.1, "1 - RI {dq} between 1x and the ¼ copy");
+    assert!(d4 <= 0.01, "1 - RI {d4} between 1x and 4x");
 }
