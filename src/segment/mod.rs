@@ -11,7 +11,9 @@
 //!   the fronts changes, limbs that end in small junctions (hands with
 //!   fingers) cut like tips (`refine_limb.rs`), thin bridges between
 //!   junctions (handles, rungs) kept apart, elongated branches that
-//!   distillation trimmed made parts again (`refine_trimmed.rs`), then small
+//!   distillation trimmed made parts again (`refine_trimmed.rs`), a limb's
+//!   rest after its tip cut kept off the body when it is long for its
+//!   girth (an arm whose hand the cut ended), then small
 //!   segments merged (`refine.rs`): the setting that measured best on the
 //!   Princeton benchmark.
 //!
