@@ -92,7 +92,8 @@ pub struct RefineOptions {
     /// the same on a finer mesh); then they are a `Tip` segment of their
     /// own (the arm whose hand the cut ended). Default 6
     /// ([`RefineOptions::limb_rests`]); `f64::INFINITY` (NaN) is off, as in
-    /// every other preset.
+    /// every other preset; 0 or less makes every rest of at least one
+    /// front a segment.
     pub limb_rest: f64,
     /// Fallback cut of a *junction-free* chain (a cap-to-cap path or a
     /// cycle, decision D43): when no boundary of it reaches `split_ratio`,
