@@ -148,14 +148,20 @@ fn median_f64(v: impl Iterator<Item = f64>) -> f64 {
     s.get(s.len() / 2).copied().unwrap_or(1.0).max(0.1)
 }
 
-/// The (upper) median core size of chain `c`'s fronts. O(len log len).
-fn core_median(bfg: &Bfg, c: &Chain, scratch: &mut Vec<usize>) -> f64 {
-    let core: Vec<usize> = c
-        .fronts
-        .iter()
-        .map(|&x| bfg.core(x as usize).len())
-        .collect();
+/// The (upper) median core size of `fronts`. O(len log len).
+fn core_median(bfg: &Bfg, fronts: &[u32], scratch: &mut Vec<usize>) -> f64 {
+    let core: Vec<usize> = fronts.iter().map(|&x| bfg.core(x as usize).len()).collect();
     median(&core, scratch)
+}
+
+/// The median front size the windows of `fronts` are converted with
+/// ([`WindowScale`](crate::WindowScale)): the measure's girth where it has
+/// one, else `core_m`, the fronts' [`core_median`]. O(len log len).
+fn window_median(fronts: &[u32], girth: Option<&[f64]>, core_m: f64) -> f64 {
+    match girth {
+        Some(g) => median_f64(fronts.iter().map(|&x| g[x as usize])),
+        None => core_m,
+    }
 }
 
 /// Whether chain `c`, whose fronts' median core size is `core_m`
@@ -174,9 +180,9 @@ fn is_bridge(bfg: &Bfg, c: &Chain, core_m: f64, ratio: f64) -> bool {
 /// Whether the fronts `rest` of a tip chain after its cut (cut first,
 /// anchor last) are a limb's rest (decision D101,
 /// docs/segmentation.md#limb-rests): at least `limb_rest` fronts long in
-/// the unit of `scale`, converted with the rest's *own* median front size
-/// (`girth` where the measure has one, else core counts), i.e. long for
-/// its own girth. False when `limb_rest` is NaN or infinite. O(len log len).
+/// the unit of `scale`, converted with the rest's *own* [`window_median`],
+/// i.e. long for its own girth. False when `limb_rest` is NaN or infinite.
+/// O(len log len).
 fn is_limb_rest(
     bfg: &Bfg,
     rest: &[u32],
@@ -187,13 +193,7 @@ fn is_limb_rest(
     if !base.limb_rest.is_finite() {
         return false;
     }
-    let m = match girth {
-        Some(g) => median_f64(rest.iter().map(|&x| g[x as usize])),
-        None => {
-            let core: Vec<usize> = rest.iter().map(|&x| bfg.core(x as usize).len()).collect();
-            median(&core, scratch)
-        }
-    };
+    let m = window_median(rest, girth, core_median(bfg, rest, scratch));
     rest.len() as f64 >= base.for_chain(m).limb_rest.max(1.0)
 }
 
@@ -368,11 +368,8 @@ pub(super) fn refine<G: Graph + ?Sized>(
     let (measured, girth) =
         super::front_measure::sizes_and_windows(graph, bfg, geometry, opts.measure);
     for (ci, c) in chains.iter().enumerate() {
-        let core_m = core_median(bfg, c, &mut scratch);
-        let m = match &girth {
-            Some(g) => median_f64(c.fronts.iter().map(|&x| g[x as usize])),
-            None => core_m,
-        };
+        let core_m = core_median(bfg, &c.fronts, &mut scratch);
+        let m = window_median(&c.fronts, girth.as_deref(), core_m);
         let opts = &base.for_chain(m);
         let mut sizes: Vec<usize> = c.fronts.iter().map(|&x| measured[x as usize]).collect();
         let mut fronts: &[u32] = &c.fronts;

@@ -371,11 +371,11 @@ fn a_thin_chain_between_junctions_is_a_bridge() {
     let mut sc = Vec::new();
     let thin: Vec<bool> = between
         .iter()
-        .map(|c| is_bridge(&b, c, core_median(&b, c, &mut sc), 0.3))
+        .map(|c| is_bridge(&b, c, core_median(&b, &c.fronts, &mut sc), 0.3))
         .collect();
     assert_eq!(thin.iter().filter(|&&t| t).count(), 1);
     for c in &between {
-        let core_m = core_median(&b, c, &mut sc);
+        let core_m = core_median(&b, &c.fronts, &mut sc);
         assert!(!is_bridge(&b, c, core_m, 0.0));
         assert!(!is_bridge(&b, c, core_m, f64::NAN));
     }
