@@ -306,6 +306,11 @@ struct AnalysisArgs {
     /// `inf` turns it off; docs/segmentation.md#trimmed-branches).
     #[arg(long, value_name = "E", conflicts_with_all = ["literal", "absorb_junctions"])]
     trimmed_elongation: Option<f64>,
+    /// Refinement: do not cut a trimmed piece that is not elongated (several
+    /// short limbs trimmed off one front, joined where they leave it) at
+    /// its branchings (docs/segmentation.md#branching-pieces).
+    #[arg(long, conflicts_with_all = ["literal", "absorb_junctions"])]
+    no_trimmed_split: bool,
     /// Refinement: limb rests — the part of a limb between its tip cut
     /// (the end of a hand or finger) and the body stays a segment of its
     /// own when it is at least this long, in fronts of a chain whose fronts
@@ -435,6 +440,7 @@ impl AnalysisArgs {
                     bridge_ratio: self.bridge_ratio.unwrap_or(base.bridge_ratio),
                     trimmed_elongation: self.trimmed_elongation.unwrap_or(base.trimmed_elongation),
                     limb_rest: self.limb_rest.unwrap_or(base.limb_rest),
+                    trimmed_split: base.trimmed_split && !self.no_trimmed_split,
                     ..base
                 })
             },

@@ -48,6 +48,7 @@ fuzz_target!(|data: &[u8]| {
         limb_whole: d.below(2) == 1,
         bridge_ratio: d.coord(),
         trimmed_elongation: d.coord(),
+        trimmed_split: d.below(2) == 1,
         limb_rest: d.coord(),
         // Any unit, with a drawn (possibly zero, negative or non-finite)
         // reference.

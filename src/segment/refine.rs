@@ -452,9 +452,13 @@ pub(super) fn refine<G: Graph + ?Sized>(
         .map(|&o| if o == NONE { NONE } else { seg[o as usize] })
         .collect();
     let reached = labels.iter().filter(|&&l| l != NONE).count();
+    let min = (opts.min_fraction.max(0.0) * reached as f64).ceil() as usize;
     if opts.trimmed_elongation.is_finite() {
-        // Trimmed branches (refine_trimmed.rs): each elongated piece a tip.
-        for piece in super::refine_trimmed::pieces(graph, bfg, opts.trimmed_elongation) {
+        // Trimmed branches (refine_trimmed.rs): each elongated piece a tip;
+        // with D102 the branches of the others, down to the `min` that
+        // step 4 keeps.
+        let split = opts.trimmed_split.then_some(min);
+        for piece in super::refine_trimmed::pieces(graph, bfg, opts.trimmed_elongation, split) {
             let id = kind.len() as u32;
             kind.push(PartKind::Tip);
             for &v in &piece {
@@ -462,7 +466,6 @@ pub(super) fn refine<G: Graph + ?Sized>(
             }
         }
     }
-    let min = (opts.min_fraction.max(0.0) * reached as f64).ceil() as usize;
     let k = kind.len();
     let root = merge_small(graph, &labels, k, min);
     for l in labels.iter_mut() {

@@ -82,6 +82,19 @@ pub struct RefineOptions {
     /// 0.9 ([`RefineOptions::trimmed`]); `f64::INFINITY` (NaN) is off, as in
     /// every other preset.
     pub trimmed_elongation: f64,
+    /// Branching trimmed pieces (decision D102,
+    /// docs/segmentation.md#branching-pieces): a trimmed piece (see
+    /// `trimmed_elongation`) that is not elongated enough — several short
+    /// limbs that distillation trimmed off one front, joined where they
+    /// leave it — is cut at its first branching, the smallest distance
+    /// (in BFS levels from the front) at which the piece's vertices beyond
+    /// it fall into two connected parts of at least `min_fraction` each;
+    /// each such part is judged by the same elongation and, if it is not
+    /// elongated, cut again at its own first branching. What no branch
+    /// takes stays with its front. Reads the graph and the BFG only.
+    /// Default `true` ([`RefineOptions::branching`]); `false` in every
+    /// other preset; without trimmed branches it does nothing.
+    pub trimmed_split: bool,
     /// Limb rests (decision D101, docs/segmentation.md#limb-rests): the
     /// fronts of a tip chain after its tip cut — between the part the cut
     /// ended (a hand, a finger) and the junction the chain meets — join
@@ -163,13 +176,14 @@ pub enum WindowScale {
 }
 
 impl Default for RefineOptions {
-    /// [`RefineOptions::limb_rests`]: [`RefineOptions::front_size`]
+    /// [`RefineOptions::branching`]: [`RefineOptions::front_size`]
     /// (decision D34) with limb units on (`limb_share` 0.25, decision D70),
     /// thin bridges (`bridge_ratio` 0.5, decision D96), `split_ratio` 1.3
     /// (decision D98), trimmed branches (`trimmed_elongation` 0.9,
-    /// decision D100) and limb rests (`limb_rest` 6, decision D101).
+    /// decision D100), limb rests (`limb_rest` 6, decision D101) and
+    /// branching trimmed pieces (`trimmed_split`, decision D102).
     fn default() -> Self {
-        RefineOptions::limb_rests()
+        RefineOptions::branching()
     }
 }
 
@@ -188,6 +202,7 @@ impl RefineOptions {
             split_ratio: 1.4,
             bridge_ratio: 0.0,
             trimmed_elongation: f64::INFINITY,
+            trimmed_split: false,
             limb_rest: f64::INFINITY,
             free_split_ratio: f64::INFINITY,
             split_window: 4,
@@ -209,7 +224,7 @@ impl RefineOptions {
     /// use bfg::RefineOptions;
     /// let o = RefineOptions::limb_units();
     /// let d = RefineOptions::default();
-    /// assert_eq!(RefineOptions { bridge_ratio: 0.0, split_ratio: 1.4, trimmed_elongation: f64::INFINITY, limb_rest: f64::INFINITY, ..d }, o);
+    /// assert_eq!(RefineOptions { bridge_ratio: 0.0, split_ratio: 1.4, trimmed_elongation: f64::INFINITY, trimmed_split: false, limb_rest: f64::INFINITY, ..d }, o);
     /// assert_eq!(RefineOptions { limb_share: 0.0, ..o }, RefineOptions::front_size());
     /// ```
     pub fn limb_units() -> RefineOptions {
@@ -252,7 +267,7 @@ impl RefineOptions {
     /// ```
     /// use bfg::RefineOptions;
     /// let o = RefineOptions::trimmed();
-    /// assert_eq!(RefineOptions { limb_rest: f64::INFINITY, ..RefineOptions::default() }, o);
+    /// assert_eq!(RefineOptions { limb_rest: f64::INFINITY, trimmed_split: false, ..RefineOptions::default() }, o);
     /// assert_eq!(RefineOptions { trimmed_elongation: f64::INFINITY, ..o }, RefineOptions::bridges());
     /// ```
     pub fn trimmed() -> RefineOptions {
@@ -262,7 +277,7 @@ impl RefineOptions {
         }
     }
 
-    /// The default (decision D101): [`RefineOptions::trimmed`] with limb
+    /// The default before decision D102 (decision D101): [`RefineOptions::trimmed`] with limb
     /// rests at `limb_rest` 6 — the fronts of a tip chain between its tip
     /// cut and the junction it meets stay a segment of their own, instead of
     /// joining the body, when they are at least 6 fronts of a chain whose
@@ -274,13 +289,34 @@ impl RefineOptions {
     /// ```
     /// use bfg::RefineOptions;
     /// let o = RefineOptions::limb_rests();
-    /// assert_eq!(o, RefineOptions::default());
+    /// assert_eq!(o, RefineOptions { trimmed_split: false, ..RefineOptions::default() });
     /// assert_eq!(RefineOptions { limb_rest: f64::INFINITY, ..o }, RefineOptions::trimmed());
     /// ```
     pub fn limb_rests() -> RefineOptions {
         RefineOptions {
             limb_rest: 6.0,
             ..RefineOptions::trimmed()
+        }
+    }
+
+    /// The default (decision D102): [`RefineOptions::limb_rests`] with
+    /// branching trimmed pieces — a trimmed piece that is not elongated
+    /// (a teddy's arms, legs and ears, trimmed off one front and joined
+    /// where they leave it) is cut at its first branching, and each branch
+    /// is judged by the same elongation, 0.9. Measured on both halves of
+    /// the Princeton benchmark's classes, each reported on the other
+    /// (docs/segmentation.md#branching-pieces).
+    ///
+    /// ```
+    /// use bfg::RefineOptions;
+    /// let o = RefineOptions::branching();
+    /// assert_eq!(o, RefineOptions::default());
+    /// assert_eq!(RefineOptions { trimmed_split: false, ..o }, RefineOptions::limb_rests());
+    /// ```
+    pub fn branching() -> RefineOptions {
+        RefineOptions {
+            trimmed_split: true,
+            ..RefineOptions::limb_rests()
         }
     }
 

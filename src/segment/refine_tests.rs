@@ -429,9 +429,9 @@ fn trimmed_branches_are_the_absorbed_pieces() {
     assert_eq!(b.absorbed(f), &[21, 22, 23]);
     use crate::segment::refine_trimmed::pieces;
     // Span 3 levels (11..=13), 3 vertices: elongation π · 9 / 3 = 9.42.
-    assert_eq!(pieces(&g, &b, 0.0), vec![vec![21, 22, 23]]);
-    assert_eq!(pieces(&g, &b, 9.4), vec![vec![21, 22, 23]]);
-    assert!(pieces(&g, &b, 9.5).is_empty());
+    assert_eq!(pieces(&g, &b, 0.0, None), vec![vec![21, 22, 23]]);
+    assert_eq!(pieces(&g, &b, 9.4, None), vec![vec![21, 22, 23]]);
+    assert!(pieces(&g, &b, 9.5, None).is_empty());
 }
 
 #[test]
@@ -460,6 +460,78 @@ fn a_large_trimmed_branch_is_its_own_tip() {
     assert_eq!(run(f64::NAN, 0.0).labels, off.labels);
     // 3 of 24 vertices (0.125) is below a min_fraction of 0.2: merged back.
     assert_eq!(run(9.0, 0.2).labels, run(f64::INFINITY, 0.2).labels);
+}
+
+/// A path 0..=20 seeded at 0 with a forked branch off vertex 10: a stem
+/// 21–22, then three prongs 23–25, 26–28, 29–31 off 22. Cap segments of
+/// 10, 3, 3 and 3 fronts: σ = 3.03 (population) trims the prongs into
+/// front {22}; round 2 (10 and 2 fronts, σ = 4) trims the stem, so front
+/// {10} absorbs 21..=31, one piece of 11 vertices over levels 11..=15.
+fn path_with_fork() -> (Csr, Bfg) {
+    let mut e: Vec<(usize, usize)> = (0..20).map(|i| (i, i + 1)).collect();
+    e.extend([(10, 21), (21, 22)]);
+    for p in [23, 26, 29] {
+        e.extend([(22, p), (p, p + 1), (p + 1, p + 2)]);
+    }
+    let g = Csr::from_edges(32, e).unwrap();
+    let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
+    (g, b)
+}
+
+#[test]
+fn a_forked_trimmed_piece_is_cut_at_its_branching() {
+    let (g, b) = path_with_fork();
+    let f = b.front_of(10).unwrap();
+    let mut absorbed = b.absorbed(f).to_vec();
+    absorbed.sort_unstable();
+    assert_eq!(absorbed, (21..32).collect::<Vec<u32>>());
+    use crate::segment::refine_trimmed::pieces;
+    // The piece: span 5, 11 vertices, elongation π · 25 / 11 = 7.14; each
+    // prong (distance 3..=5 from the front's level 10, beyond the first
+    // branching at distance 3): span 3, 3 vertices, π · 9 / 3 = 9.42.
+    assert!(pieces(&g, &b, 8.0, None).is_empty());
+    let prongs = vec![vec![23, 24, 25], vec![26, 27, 28], vec![29, 30, 31]];
+    let mut got = pieces(&g, &b, 8.0, Some(1));
+    got.iter_mut().for_each(|p| p.sort_unstable());
+    assert_eq!(got, prongs);
+    let mut got = pieces(&g, &b, 8.0, Some(3));
+    got.iter_mut().for_each(|p| p.sort_unstable());
+    assert_eq!(got, prongs);
+    // Prongs below the minimum size: no branching.
+    assert!(pieces(&g, &b, 8.0, Some(4)).is_empty());
+    // Prongs not elongated enough, cut again: a prong never branches.
+    assert!(pieces(&g, &b, 9.5, Some(1)).is_empty());
+    // Elongated as a whole: one piece, split or not.
+    assert_eq!(pieces(&g, &b, 7.0, Some(1)).len(), 1);
+
+    // In the refinement: each prong is a tip of its own; the stem stays.
+    let s = literal(&b);
+    let run = |trimmed_split: bool| {
+        let o = RefineOptions {
+            trimmed_elongation: 8.0,
+            trimmed_split,
+            min_fraction: 0.0,
+            ..RefineOptions::default()
+        };
+        refine(&g, &b, &s, None, &o)
+    };
+    let (off, on) = (run(false), run(true));
+    assert!((21..32).all(|v| off.labels[v] == off.labels[10]));
+    for p in &prongs {
+        let l = on.labels[p[0] as usize];
+        assert!(p.iter().all(|&v| on.labels[v as usize] == l));
+        assert_ne!(l, on.labels[10]);
+        assert_eq!(on.kinds[l as usize], PartKind::Tip);
+    }
+    assert_eq!(on.labels[21], on.labels[10]);
+    assert_eq!(on.labels[22], on.labels[10]);
+    let distinct = |l: &[u32]| {
+        let mut v = l.to_vec();
+        v.sort_unstable();
+        v.dedup();
+        v.len()
+    };
+    assert_eq!(distinct(&on.labels), distinct(&off.labels) + 3);
 }
 
 /// Three limbs on a centre (decision D101's shape): each limb is rows of
@@ -555,5 +627,90 @@ fn a_long_rest_after_the_tip_cut_is_a_limb() {
         // The cut itself is where it was: row 5 is the rest's first.
         assert_eq!(on.labels[firsts[k] + 10], arm(&on, k));
         assert_eq!(on.labels[firsts[k] + 8], finger(&on, k));
+    }
+}
+
+/// The naive reference of [`pieces`](crate::segment::refine_trimmed::pieces)
+/// with branching (D102), from the definition: each connected piece of a
+/// front's absorbed vertices; an elongated piece is kept; any other is
+/// replaced by the parts, of at least `min` vertices, of
+/// `{v : |level(v) − level(f)| ≥ d}` at the smallest `d` where there are
+/// two such parts (each found by a fresh search), judged the same way.
+fn reference_pieces(g: &Csr, b: &Bfg, elongation: f64, min: usize) -> Vec<Vec<u32>> {
+    let long = |p: &[u32]| {
+        let l: Vec<u32> = p.iter().map(|&v| b.level(v as usize).unwrap()).collect();
+        let span = (l.iter().max().unwrap() - l.iter().min().unwrap() + 1) as f64;
+        std::f64::consts::PI * span * span >= elongation * p.len() as f64
+    };
+    // The connected parts of `set` (graph edges inside it), each sorted.
+    let parts = |set: &[u32]| -> Vec<Vec<u32>> {
+        let mut left: Vec<u32> = set.to_vec();
+        let mut out = Vec::new();
+        while let Some(s) = left.pop() {
+            let mut part = vec![s];
+            let mut i = 0;
+            while i < part.len() {
+                let v = part[i] as usize;
+                i += 1;
+                for u in g.neighbors(v) {
+                    if let Some(k) = left.iter().position(|&x| x as usize == u) {
+                        part.push(left.swap_remove(k));
+                    }
+                }
+            }
+            part.sort_unstable();
+            out.push(part);
+        }
+        out
+    };
+    let mut out = Vec::new();
+    for f in 0..b.front_count() {
+        let base = b.front_level(f);
+        let dist = |v: u32| b.level(v as usize).unwrap().abs_diff(base);
+        let mut todo = parts(b.absorbed(f));
+        while let Some(p) = todo.pop() {
+            if long(&p) {
+                out.push(p);
+                continue;
+            }
+            let top = p.iter().map(|&v| dist(v)).max().unwrap();
+            for d in 0..=top {
+                let beyond: Vec<u32> = p.iter().copied().filter(|&v| dist(v) >= d).collect();
+                let big: Vec<Vec<u32>> = parts(&beyond)
+                    .into_iter()
+                    .filter(|q| q.len() >= min)
+                    .collect();
+                if big.len() >= 2 {
+                    todo.extend(big);
+                    break;
+                }
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+proptest::proptest! {
+    /// Branching pieces (D102) against the reference, on random trees with
+    /// a few extra edges, distilled (so fronts absorb trimmed branches).
+    #[test]
+    fn branching_pieces_match_the_reference(
+        parents in proptest::collection::vec(proptest::prelude::any::<proptest::sample::Index>(), 1..80),
+        extra in proptest::collection::vec((0usize..80, 0usize..80), 0..3),
+        elongation in proptest::prop_oneof![proptest::strategy::Just(0.0), 0.5f64..12.0, proptest::strategy::Just(f64::INFINITY)],
+        min in 0usize..6,
+    ) {
+        use crate::segment::refine_trimmed::pieces;
+        let n = parents.len() + 1;
+        let mut e: Vec<(usize, usize)> =
+            parents.iter().enumerate().map(|(i, p)| (i + 1, p.index(i + 1))).collect();
+        e.extend(extra.into_iter().map(|(a, c)| (a % n, c % n)));
+        let g = Csr::from_edges(n, e).unwrap();
+        let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
+        let mut got = pieces(&g, &b, elongation, Some(min));
+        got.iter_mut().for_each(|p| p.sort_unstable());
+        got.sort();
+        proptest::prop_assert_eq!(got, reference_pieces(&g, &b, elongation, min.max(1)));
     }
 }

@@ -16,7 +16,7 @@ use pyo3::types::PyDict;
 use crate::errors::bad_option;
 
 /// The keyword arguments of the analysis, in the CLI's spelling.
-pub const ANALYSIS_KEYS: [&str; 16] = [
+pub const ANALYSIS_KEYS: [&str; 17] = [
     "dual",
     "method",
     "seed",
@@ -32,6 +32,7 @@ pub const ANALYSIS_KEYS: [&str; 16] = [
     "bridge_ratio",
     "trimmed_elongation",
     "limb_rest",
+    "trimmed_split",
     "snap",
 ];
 
@@ -171,13 +172,15 @@ pub fn analyse_options(
     let bridge_ratio: Option<f64> = get(kwargs, "bridge_ratio")?;
     let trimmed_elongation: Option<f64> = get(kwargs, "trimmed_elongation")?;
     let limb_rest: Option<f64> = get(kwargs, "limb_rest")?;
+    let trimmed_split: Option<bool> = get(kwargs, "trimmed_split")?;
     for (key, set) in [
-        ("limb_share", limb_share),
-        ("bridge_ratio", bridge_ratio),
-        ("trimmed_elongation", trimmed_elongation),
-        ("limb_rest", limb_rest),
+        ("limb_share", limb_share.is_some()),
+        ("bridge_ratio", bridge_ratio.is_some()),
+        ("trimmed_elongation", trimmed_elongation.is_some()),
+        ("limb_rest", limb_rest.is_some()),
+        ("trimmed_split", trimmed_split.is_some()),
     ] {
-        if set.is_some() && (literal || absorb) {
+        if set && (literal || absorb) {
             return Err(bad_option(format!(
                 "{key} refines the segmentation: not with literal or absorb_junctions"
             )));
@@ -209,6 +212,7 @@ pub fn analyse_options(
                 bridge_ratio: bridge_ratio.unwrap_or(d.bridge_ratio),
                 trimmed_elongation: trimmed_elongation.unwrap_or(d.trimmed_elongation),
                 limb_rest: limb_rest.unwrap_or(d.limb_rest),
+                trimmed_split: trimmed_split.unwrap_or(d.trimmed_split),
                 ..d
             })
         },

@@ -21,6 +21,7 @@ VARIANTS = [
     ({"bridge_ratio": 0.0}, ["--bridge-ratio", "0"]),
     ({"trimmed_elongation": float("inf")}, ["--trimmed-elongation", "inf"]),
     ({"limb_rest": float("inf")}, ["--limb-rest", "inf"]),
+    ({"trimmed_split": False}, ["--no-trimmed-split"]),
     ({"literal": True, "snap": True}, ["--literal", "--snap"]),
     ({"levels": "geodesic:10"}, ["--levels", "geodesic:10"]),
 ]
@@ -38,6 +39,8 @@ def test_bad_cap_rule_and_limb_share_are_refused():
         mesh.analyse(literal=True, trimmed_elongation=0.9)
     with pytest.raises(ValueError, match="limb_rest"):
         mesh.analyse(absorb_junctions=True, limb_rest=6.0)
+    with pytest.raises(ValueError, match="trimmed_split"):
+        mesh.analyse(literal=True, trimmed_split=False)
     with pytest.raises(ValueError, match="geodesic:K"):
         mesh.analyse(levels="geodesic:0")
 

@@ -114,6 +114,7 @@ pub fn parse(spec: &str) -> SegmentMethod {
             "bridge" => o.bridge_ratio = f,
             "elong" => o.trimmed_elongation = f,
             "rest" => o.limb_rest = f,
+            "tsplit" => o.trimmed_split = f > 0.0,
             "perimeter" => {
                 o.measure = if f > 0.0 {
                     bfg::FrontMeasure::Perimeter

@@ -4,7 +4,7 @@
 //! |---|---|
 //! | `auto-<domain>[-<tips>][-absorb]` | AutoBFG on `primal` (vertex labels → faces by majority), `edge`, `fan` or `vertex` dual; tips `core` (default, no suffix), `vert`, `deepest`; `-absorb` = junction absorption |
 //! | `auto-<domain>-refine` | AutoBFG on the refined seeding (`bfg::SeedOptions::refined`), the literal parts re-cut by front sizes (`bfg::SegmentMethod::Refined`, the default options), face labels snapped (`bfg_mesh::snap`, the default since decision D95) |
-//! | `auto-primal-refine-norest` | the same without limb rests (`bfg::RefineOptions::trimmed()`, `--limb-rest inf`): the default before decision D101 (session 11's) |
+//! | `auto-primal-refine-nosplit` | the same without branching pieces (`bfg::RefineOptions::limb_rests()`, `--no-trimmed-split`): the default before decision D102 (session 12's) |
 //! | `auto-primal-refine-snap05` | without limb rests and trimmed branches, the snap's share and stay at 0.5 (`bfg::RefineOptions::bridges()`, `--limb-rest inf --trimmed-elongation inf --snap-share 0.5 --snap-stay 0.5`): the default before decisions D99, D100 and D101 (session 10's) |
 //! | `auto-primal-refine-counted` | the same with `bfg::RefineOptions::counted()` and SPEC §4 seeding: the refinement as tuned before issue 13, windows counted in fronts |
 //! | `auto-primal-refine-sigma` | the default segmentation on SPEC §4 seeding (the default before decision D62) |
@@ -115,9 +115,9 @@ pub fn topo_groups() -> [TopoGroup; 3] {
 /// - the refined segmentation ([`bfg::SegmentMethod::Refined`]) on the refined seeding
 ///   ([`SeedOptions::refined`]), AutoBFG on the primal graph,
 ///   fan and vertex duals (`auto-<domain>-refine`): 3;
-/// - `auto-primal-refine-norest`: the default without the limb rests of
-///   decision D101 ([`RefineOptions::trimmed`]), session 11's default, for
-///   comparison;
+/// - `auto-primal-refine-nosplit`: the default without the branching
+///   pieces of decision D102 ([`RefineOptions::limb_rests`]), session 12's
+///   default, for comparison;
 /// - `auto-primal-refine-snap05`: [`RefineOptions::bridges`] (no trimmed
 ///   branches either) with the snap's `max_share` and `stay` at 0.5,
 ///   session 10's default (before decisions D99, D100 and D101), for
@@ -200,9 +200,9 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
         });
     }
     out.push(Variant {
-        name: "auto-primal-refine-norest".into(),
+        name: "auto-primal-refine-nosplit".into(),
         options: AnalyseOptions {
-            segment: SegmentMethod::Refined(RefineOptions::trimmed()),
+            segment: SegmentMethod::Refined(RefineOptions::limb_rests()),
             ..AnalyseOptions::default()
         },
     });

@@ -64,6 +64,7 @@ class _AnalysisOptions(TypedDict, total=False):
     bridge_ratio: float
     trimmed_elongation: float
     limb_rest: float
+    trimmed_split: bool
     snap: bool | None
 
 class _AlignOptions(TypedDict, total=False):
