@@ -40,7 +40,10 @@
 //! D100, `trimmed_elongation`): each connected piece of a front's absorbed
 //! vertices — a cap segment distillation trimmed — whose elongation
 //! `π · span² / size` reaches the threshold becomes a tip segment, so a
-//! short limb on a BFG that distilled to a path is not body.
+//! short limb on a BFG that distilled to a path is not body; with
+//! `trimmed_split` (decision D102) a piece below it is cut at its first
+//! branching and each branch judged again (several limbs trimmed off one
+//! front).
 //!
 //! 4. **Small segments** with fewer than `min_fraction · n` vertices merge
 //!    into the neighbouring segment they share most graph edges with,
