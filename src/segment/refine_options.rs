@@ -301,7 +301,7 @@ impl RefineOptions {
 
     /// The default (decision D102): [`RefineOptions::limb_rests`] with
     /// branching trimmed pieces — a trimmed piece that is not elongated
-    /// (a teddy's arms, legs and ears, trimmed off one front and joined
+    /// (a teddy's legs and tail, trimmed off one front and joined
     /// where they leave it) is cut at its first branching, and each branch
     /// is judged by the same elongation, 0.9. Measured on both halves of
     /// the Princeton benchmark's classes, each reported on the other

@@ -28,9 +28,11 @@ use crate::graph::Graph;
 /// ([`Branches::split`]), depth first, in the order found.
 ///
 /// Cost O(V + E) without `split`; one `u8` a vertex and the pieces
-/// themselves. With `split`, O(s · (d + α)) for a piece of `s` vertices
-/// cut `d` times deep (each cut removes at least `2 · min` vertices), and
-/// four words a vertex of scratch once a piece is split.
+/// themselves. With `split`, O(s · (d + α)) more for a piece of `s`
+/// vertices cut `d` times deep (each nested branch is at least `min`
+/// vertices smaller than the piece it came from), with one `u32` a graph
+/// vertex of scratch (allocated at the first cut) and a few words a piece
+/// vertex.
 pub(super) fn pieces<G: Graph + ?Sized>(
     graph: &G,
     bfg: &Bfg,
@@ -69,18 +71,13 @@ pub(super) fn pieces<G: Graph + ?Sized>(
                     }
                 }
             }
-            if is_long(bfg, &piece, elongation) {
-                out.push(piece.clone());
-                continue;
-            }
-            let Some(min) = split else { continue };
-            // Depth first: a branch is kept when elongated, else cut again.
-            let mut todo = branches.split(graph, bfg, f, &piece, min);
-            todo.reverse();
+            // Depth first: a piece or branch is kept when elongated, else
+            // (with `split`) cut at its first branching.
+            let mut todo = vec![piece.clone()];
             while let Some(b) = todo.pop() {
                 if is_long(bfg, &b, elongation) {
                     out.push(b);
-                } else {
+                } else if let Some(min) = split {
                     let mut next = branches.split(graph, bfg, f, &b, min);
                     next.reverse();
                     todo.append(&mut next);
