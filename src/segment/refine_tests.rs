@@ -415,9 +415,15 @@ fn a_thin_chain_between_junctions_is_a_bridge() {
 /// cap segments of 10, 3 and 10 fronts, σ = 3.30 (population), so round 1
 /// trims the branch and front {10} absorbs 21, 22, 23.
 fn path_with_branch() -> (Csr, Bfg) {
+    distilled_path_with(24, [(10, 21), (21, 22), (22, 23)])
+}
+
+/// The path 0..=20 plus `extra` edges on `n` vertices, seeded at 0 and
+/// distilled (SPEC §3).
+fn distilled_path_with(n: usize, extra: impl IntoIterator<Item = (usize, usize)>) -> (Csr, Bfg) {
     let mut e: Vec<(usize, usize)> = (0..20).map(|i| (i, i + 1)).collect();
-    e.extend([(10, 21), (21, 22), (22, 23)]);
-    let g = Csr::from_edges(24, e).unwrap();
+    e.extend(extra);
+    let g = Csr::from_edges(n, e).unwrap();
     let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
     (g, b)
 }
@@ -468,14 +474,13 @@ fn a_large_trimmed_branch_is_its_own_tip() {
 /// front {22}; round 2 (10 and 2 fronts, σ = 4) trims the stem, so front
 /// {10} absorbs 21..=31, one piece of 11 vertices over levels 11..=15.
 fn path_with_fork() -> (Csr, Bfg) {
-    let mut e: Vec<(usize, usize)> = (0..20).map(|i| (i, i + 1)).collect();
-    e.extend([(10, 21), (21, 22)]);
-    for p in [23, 26, 29] {
-        e.extend([(22, p), (p, p + 1), (p + 1, p + 2)]);
-    }
-    let g = Csr::from_edges(32, e).unwrap();
-    let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
-    (g, b)
+    let prongs = [23, 26, 29].map(|p| [(22, p), (p, p + 1), (p + 1, p + 2)]);
+    distilled_path_with(
+        32,
+        [(10, 21), (21, 22)]
+            .into_iter()
+            .chain(prongs.into_iter().flatten()),
+    )
 }
 
 #[test]

@@ -214,13 +214,12 @@ impl Branches {
                     }
                     let ri = crate::union_find::find(&mut self.parent[..], i);
                     let rj = crate::union_find::find(&mut self.parent[..], j);
-                    if ri == rj {
+                    if !crate::union_find::union(&mut self.parent[..], ri, rj) {
                         continue;
                     }
+                    // `union` keeps the smaller root.
                     let (a, b) = (self.size[ri as usize], self.size[rj as usize]);
-                    let (lo, hi) = (ri.min(rj), ri.max(rj));
-                    self.parent[hi as usize] = lo;
-                    self.size[lo as usize] = a + b;
+                    self.size[ri.min(rj) as usize] = a + b;
                     big -= usize::from(a >= min) + usize::from(b >= min);
                     big += usize::from(a + b >= min);
                 }
