@@ -214,8 +214,8 @@ proptest! {
         }
     }
 
-    /// Limb units (D69), trimmed branches (D100), limb rests (D101) and
-    /// branching pieces (D102) keep the refined
+    /// Limb units (D69), trimmed branches (D100), limb rests (D101),
+    /// branching pieces (D102) and trimmed bodies (D103) keep the refined
     /// segmentation a partition of the reached vertices (§5.1 invariants),
     /// with every core vertex labelled as its front's segment (every
     /// vertex, without trimmed branches), and are deterministic; on sparse tree-like
@@ -231,6 +231,7 @@ proptest! {
         trimmed in prop_oneof![Just(f64::INFINITY), Just(0.0), Just(0.9), Just(f64::NAN)],
         rest in prop_oneof![Just(f64::INFINITY), Just(0.0), Just(6.0), 0.0f64..20.0, Just(f64::NAN)],
         split in any::<bool>(),
+        body in prop_oneof![Just(f64::INFINITY), Just(0.0), 0.0f64..0.5, Just(f64::NAN)],
     ) {
         let g = Csr::from_edges(n, e.iter().copied()).unwrap();
         let raw = Bfg::new(&g, &s).unwrap();
@@ -242,6 +243,7 @@ proptest! {
             trimmed_elongation: trimmed,
             limb_rest: rest,
             trimmed_split: split,
+            trimmed_body: body,
             ..bfg::RefineOptions::default()
         });
         let r = bfg::segment(&g, &b, &m);

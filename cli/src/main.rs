@@ -311,6 +311,13 @@ struct AnalysisArgs {
     /// its branchings (docs/segmentation.md#branching-pieces).
     #[arg(long, conflicts_with_all = ["literal", "absorb_junctions"])]
     no_trimmed_split: bool,
+    /// Refinement: trimmed bodies — on a shape whose BFG distilled to a
+    /// path (no junction left), a front whose trimmed vertices that no
+    /// branch took hold at least this share of the mesh's vertices is the
+    /// body, a segment of its own that cuts the path on both sides
+    /// (default 0.18; `inf` turns it off; docs/segmentation.md#trimmed-bodies).
+    #[arg(long, value_name = "SHARE", conflicts_with_all = ["literal", "absorb_junctions"])]
+    trimmed_body: Option<f64>,
     /// Refinement: limb rests — the part of a limb between its tip cut
     /// (the end of a hand or finger) and the body stays a segment of its
     /// own when it is at least this long, in fronts of a chain whose fronts
@@ -441,6 +448,7 @@ impl AnalysisArgs {
                     trimmed_elongation: self.trimmed_elongation.unwrap_or(base.trimmed_elongation),
                     limb_rest: self.limb_rest.unwrap_or(base.limb_rest),
                     trimmed_split: base.trimmed_split && !self.no_trimmed_split,
+                    trimmed_body: self.trimmed_body.unwrap_or(base.trimmed_body),
                     ..base
                 })
             },

@@ -52,7 +52,7 @@ fn limit_one_on_three_classes() {
         "gallery.png",
         "seg/topo-primal-s1/21.seg",
         "seg/auto-primal-refine-counted/41.seg",
-        "seg/auto-primal-refine-nosplit/41.seg",
+        "seg/auto-primal-refine-nobody/41.seg",
         "seg/auto-primal-refine-snap05/41.seg",
         "seg/auto-primal-refine-nosnap/41.seg",
         "seg/auto-primal-refine-front-size/41.seg",
@@ -66,7 +66,7 @@ fn limit_one_on_three_classes() {
     let csv = std::fs::read_to_string(out.join("segmentation.csv")).unwrap();
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines[0], "method,class,CD,HD,Rm,Rf,RI,GCE,LCE");
-    // 20 literal AutoBFG + 3 refined + refine-nosplit + refine-snap05 + refine-front-size
+    // 20 literal AutoBFG + 3 refined + refine-nobody + refine-snap05 + refine-front-size
     // + refine-nobridge + refine-counted + refine-sigma + refine-nosnap + refine-geodesic
     // + 3×2 TopoBFG seeds
     // + 3 TopoBFG means + None, Every, Human, each with 3 classes and ALL.

@@ -49,6 +49,7 @@ fuzz_target!(|data: &[u8]| {
         bridge_ratio: d.coord(),
         trimmed_elongation: d.coord(),
         trimmed_split: d.below(2) == 1,
+        trimmed_body: d.coord(),
         limb_rest: d.coord(),
         // Any unit, with a drawn (possibly zero, negative or non-finite)
         // reference.

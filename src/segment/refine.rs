@@ -43,7 +43,11 @@
 //! short limb on a BFG that distilled to a path is not body; with
 //! `trimmed_split` (decision D102) a piece below it is cut at its first
 //! branching and each branch judged again (several limbs trimmed off one
-//! front).
+//! front). **Trimmed bodies** (decision D103, `trimmed_body`), read before
+//! step 3: on a junction-free component, a front whose absorbed vertices
+//! that no tip took hold at least `trimmed_body` of the reached vertices
+//! is a body segment of its own, and step 3 cuts its chain on both sides
+//! of it.
 //!
 //! 4. **Small segments** with fewer than `min_fraction · n` vertices merge
 //!    into the neighbouring segment they share most graph edges with,
@@ -365,6 +369,22 @@ pub(super) fn refine<G: Graph + ?Sized>(
         }
     }
 
+    // Trimmed branches and bodies (refine_trimmed.rs), read before the
+    // chain splits: a trimmed body cuts its chain. Tips down to the `min`
+    // that step 4 keeps.
+    let reached = bfg.owners().iter().filter(|&&o| o != NONE).count();
+    let min = (opts.min_fraction.max(0.0) * reached as f64).ceil() as usize;
+    let branches = opts.trimmed_elongation.is_finite();
+    let body_min = if opts.trimmed_body.is_nan() || opts.trimmed_body == f64::INFINITY {
+        None
+    } else {
+        Some(((opts.trimmed_body.max(0.0) * reached as f64).ceil() as u32).max(1))
+    };
+    let trimmed = (branches || body_min.is_some()).then(|| {
+        let split = (branches && opts.trimmed_split).then_some(min);
+        super::refine_trimmed::pieces(graph, bfg, opts.trimmed_elongation, split)
+    });
+
     // 2 and 3. Tip cuts and chain splits, by core sizes.
     let mut scratch = Vec::new();
     let base = *opts;
@@ -437,6 +457,17 @@ pub(super) fn refine<G: Graph + ?Sized>(
                 // Its first piece leaves the body too.
                 bounds.insert(0, 0);
             }
+            if let (Some(t), Some(at_least), [NONE, NONE]) = (&trimmed, body_min, c.ends) {
+                // Trimmed bodies (D103): a front of its own, cut both sides.
+                for (i, &x) in c.fronts.iter().enumerate() {
+                    if t.rest[x as usize] >= at_least {
+                        bounds.extend([i, i + 1]);
+                    }
+                }
+                bounds.sort_unstable();
+                bounds.dedup();
+                bounds.retain(|&b| b < c.fronts.len());
+            }
             bounds.push(c.fronts.len());
             for p in 0..bounds.len() - 1 {
                 let id = kind.len() as u32;
@@ -454,19 +485,12 @@ pub(super) fn refine<G: Graph + ?Sized>(
         .iter()
         .map(|&o| if o == NONE { NONE } else { seg[o as usize] })
         .collect();
-    let reached = labels.iter().filter(|&&l| l != NONE).count();
-    let min = (opts.min_fraction.max(0.0) * reached as f64).ceil() as usize;
-    if opts.trimmed_elongation.is_finite() {
-        // Trimmed branches (refine_trimmed.rs): each elongated piece a tip;
-        // with D102 the branches of the others, down to the `min` that
-        // step 4 keeps.
-        let split = opts.trimmed_split.then_some(min);
-        for piece in super::refine_trimmed::pieces(graph, bfg, opts.trimmed_elongation, split) {
-            let id = kind.len() as u32;
-            kind.push(PartKind::Tip);
-            for &v in &piece {
-                labels[v as usize] = id;
-            }
+    // Trimmed branches: each elongated piece (with D102, branch) a tip.
+    for piece in trimmed.iter().flat_map(|t| &t.tips) {
+        let id = kind.len() as u32;
+        kind.push(PartKind::Tip);
+        for &v in piece {
+            labels[v as usize] = id;
         }
     }
     let k = kind.len();

@@ -7,10 +7,10 @@ use super::front_measure::FrontMeasure;
 /// Parameters of [`SegmentMethod::Refined`](crate::SegmentMethod::Refined)
 /// (the four steps are in the module documentation of `segment/refine.rs`,
 /// summarised at [`crate::segment`]). The defaults
-/// ([`RefineOptions::limb_rests`]: decision D34's
+/// ([`RefineOptions::trimmed_bodies`]: decision D34's
 /// [`RefineOptions::front_size`] with the limb units of D69/D70, the
-/// thin bridges of D96, the trimmed branches of D100 and the limb rests of
-/// D101) count the windows in units of each
+/// thin bridges of D96, the trimmed branches of D100, the limb rests of
+/// D101, the branching pieces of D102 and the trimmed bodies of D103) count the windows in units of each
 /// chain's median front size ([`WindowScale::FrontSize`]`(14)`), so that the
 /// same surface meshed finer or coarser is cut in (nearly) the same places,
 /// with `tip_jump` 1.7 and the thick-tip rule off; these
@@ -95,6 +95,18 @@ pub struct RefineOptions {
     /// Default `true` ([`RefineOptions::branching`]); `false` in every
     /// other preset; without trimmed branches it does nothing.
     pub trimmed_split: bool,
+    /// Trimmed bodies (decision D103, docs/segmentation.md#trimmed-bodies):
+    /// on a BFG component without junctions (one that distilled to a path
+    /// or a cycle), a front whose absorbed vertices that no trimmed branch
+    /// took hold at least this share of the reached vertices — the body of
+    /// a teddy or a bird whose limbs distillation trimmed, with the limbs
+    /// no branch rule recovered — is a `Body` segment of its own, with its
+    /// core, and cuts its chain on both sides. A share of the vertices, so
+    /// it does not change with the resolution of a uniformly meshed
+    /// surface. Reads the graph and the BFG only. `f64::INFINITY` (NaN) is
+    /// off, as in every other preset; 0 or less makes every
+    /// front of such a component that absorbed a vertex a segment.
+    pub trimmed_body: f64,
     /// Limb rests (decision D101, docs/segmentation.md#limb-rests): the
     /// fronts of a tip chain after its tip cut — between the part the cut
     /// ended (a hand, a finger) and the junction the chain meets — join
@@ -176,14 +188,15 @@ pub enum WindowScale {
 }
 
 impl Default for RefineOptions {
-    /// [`RefineOptions::branching`]: [`RefineOptions::front_size`]
+    /// [`RefineOptions::trimmed_bodies`]: [`RefineOptions::front_size`]
     /// (decision D34) with limb units on (`limb_share` 0.25, decision D70),
     /// thin bridges (`bridge_ratio` 0.5, decision D96), `split_ratio` 1.3
     /// (decision D98), trimmed branches (`trimmed_elongation` 0.9,
-    /// decision D100), limb rests (`limb_rest` 6, decision D101) and
-    /// branching trimmed pieces (`trimmed_split`, decision D102).
+    /// decision D100), limb rests (`limb_rest` 6, decision D101),
+    /// branching trimmed pieces (`trimmed_split`, decision D102) and
+    /// trimmed bodies (`trimmed_body` 0.18, decision D103).
     fn default() -> Self {
-        RefineOptions::branching()
+        RefineOptions::trimmed_bodies()
     }
 }
 
@@ -203,6 +216,7 @@ impl RefineOptions {
             bridge_ratio: 0.0,
             trimmed_elongation: f64::INFINITY,
             trimmed_split: false,
+            trimmed_body: f64::INFINITY,
             limb_rest: f64::INFINITY,
             free_split_ratio: f64::INFINITY,
             split_window: 4,
@@ -224,7 +238,7 @@ impl RefineOptions {
     /// use bfg::RefineOptions;
     /// let o = RefineOptions::limb_units();
     /// let d = RefineOptions::default();
-    /// assert_eq!(RefineOptions { bridge_ratio: 0.0, split_ratio: 1.4, trimmed_elongation: f64::INFINITY, trimmed_split: false, limb_rest: f64::INFINITY, ..d }, o);
+    /// assert_eq!(RefineOptions { bridge_ratio: 0.0, split_ratio: 1.4, trimmed_elongation: f64::INFINITY, trimmed_split: false, trimmed_body: f64::INFINITY, limb_rest: f64::INFINITY, ..d }, o);
     /// assert_eq!(RefineOptions { limb_share: 0.0, ..o }, RefineOptions::front_size());
     /// ```
     pub fn limb_units() -> RefineOptions {
@@ -267,7 +281,7 @@ impl RefineOptions {
     /// ```
     /// use bfg::RefineOptions;
     /// let o = RefineOptions::trimmed();
-    /// assert_eq!(RefineOptions { limb_rest: f64::INFINITY, trimmed_split: false, ..RefineOptions::default() }, o);
+    /// assert_eq!(RefineOptions { limb_rest: f64::INFINITY, trimmed_split: false, trimmed_body: f64::INFINITY, ..RefineOptions::default() }, o);
     /// assert_eq!(RefineOptions { trimmed_elongation: f64::INFINITY, ..o }, RefineOptions::bridges());
     /// ```
     pub fn trimmed() -> RefineOptions {
@@ -289,7 +303,7 @@ impl RefineOptions {
     /// ```
     /// use bfg::RefineOptions;
     /// let o = RefineOptions::limb_rests();
-    /// assert_eq!(o, RefineOptions { trimmed_split: false, ..RefineOptions::default() });
+    /// assert_eq!(o, RefineOptions { trimmed_split: false, trimmed_body: f64::INFINITY, ..RefineOptions::default() });
     /// assert_eq!(RefineOptions { limb_rest: f64::INFINITY, ..o }, RefineOptions::trimmed());
     /// ```
     pub fn limb_rests() -> RefineOptions {
@@ -299,7 +313,7 @@ impl RefineOptions {
         }
     }
 
-    /// The default (decision D102): [`RefineOptions::limb_rests`] with
+    /// The default before decision D103 (decision D102): [`RefineOptions::limb_rests`] with
     /// branching trimmed pieces — a trimmed piece that is not elongated
     /// (a teddy's legs and tail, trimmed off one front and joined
     /// where they leave it) is cut at its first branching, and each branch
@@ -310,13 +324,35 @@ impl RefineOptions {
     /// ```
     /// use bfg::RefineOptions;
     /// let o = RefineOptions::branching();
-    /// assert_eq!(o, RefineOptions::default());
+    /// assert_eq!(o, RefineOptions { trimmed_body: f64::INFINITY, ..RefineOptions::default() });
     /// assert_eq!(RefineOptions { trimmed_split: false, ..o }, RefineOptions::limb_rests());
     /// ```
     pub fn branching() -> RefineOptions {
         RefineOptions {
             trimmed_split: true,
             ..RefineOptions::limb_rests()
+        }
+    }
+
+    /// The default (decision D103): [`RefineOptions::branching`] with
+    /// trimmed bodies at `trimmed_body` 0.18 — on a BFG component without
+    /// junctions (distilled to a path: a bird from wing tip to wing tip, a
+    /// teddy from foot to nose), a front whose absorbed vertices that no
+    /// trimmed branch took hold at least 18% of the reached vertices is the
+    /// body, a segment of its own that cuts the path on both sides. Chosen
+    /// on half A of the Princeton benchmark's classes and reported on
+    /// half B (docs/segmentation.md#trimmed-bodies).
+    ///
+    /// ```
+    /// use bfg::RefineOptions;
+    /// let o = RefineOptions::trimmed_bodies();
+    /// assert_eq!(o, RefineOptions::default());
+    /// assert_eq!(RefineOptions { trimmed_body: f64::INFINITY, ..o }, RefineOptions::branching());
+    /// ```
+    pub fn trimmed_bodies() -> RefineOptions {
+        RefineOptions {
+            trimmed_body: 0.18,
+            ..RefineOptions::branching()
         }
     }
 

@@ -435,9 +435,9 @@ fn trimmed_branches_are_the_absorbed_pieces() {
     assert_eq!(b.absorbed(f), &[21, 22, 23]);
     use crate::segment::refine_trimmed::pieces;
     // Span 3 levels (11..=13), 3 vertices: elongation π · 9 / 3 = 9.42.
-    assert_eq!(pieces(&g, &b, 0.0, None), vec![vec![21, 22, 23]]);
-    assert_eq!(pieces(&g, &b, 9.4, None), vec![vec![21, 22, 23]]);
-    assert!(pieces(&g, &b, 9.5, None).is_empty());
+    assert_eq!(pieces(&g, &b, 0.0, None).tips, vec![vec![21, 22, 23]]);
+    assert_eq!(pieces(&g, &b, 9.4, None).tips, vec![vec![21, 22, 23]]);
+    assert!(pieces(&g, &b, 9.5, None).tips.is_empty());
 }
 
 #[test]
@@ -494,20 +494,20 @@ fn a_forked_trimmed_piece_is_cut_at_its_branching() {
     // The piece: span 5, 11 vertices, elongation π · 25 / 11 = 7.14; each
     // prong (distance 3..=5 from the front's level 10, beyond the first
     // branching at distance 3): span 3, 3 vertices, π · 9 / 3 = 9.42.
-    assert!(pieces(&g, &b, 8.0, None).is_empty());
+    assert!(pieces(&g, &b, 8.0, None).tips.is_empty());
     let prongs = vec![vec![23, 24, 25], vec![26, 27, 28], vec![29, 30, 31]];
-    let mut got = pieces(&g, &b, 8.0, Some(1));
+    let mut got = pieces(&g, &b, 8.0, Some(1)).tips;
     got.iter_mut().for_each(|p| p.sort_unstable());
     assert_eq!(got, prongs);
-    let mut got = pieces(&g, &b, 8.0, Some(3));
+    let mut got = pieces(&g, &b, 8.0, Some(3)).tips;
     got.iter_mut().for_each(|p| p.sort_unstable());
     assert_eq!(got, prongs);
     // Prongs below the minimum size: no branching.
-    assert!(pieces(&g, &b, 8.0, Some(4)).is_empty());
+    assert!(pieces(&g, &b, 8.0, Some(4)).tips.is_empty());
     // Prongs not elongated enough, cut again: a prong never branches.
-    assert!(pieces(&g, &b, 9.5, Some(1)).is_empty());
+    assert!(pieces(&g, &b, 9.5, Some(1)).tips.is_empty());
     // Elongated as a whole: one piece, split or not.
-    assert_eq!(pieces(&g, &b, 7.0, Some(1)).len(), 1);
+    assert_eq!(pieces(&g, &b, 7.0, Some(1)).tips.len(), 1);
 
     // In the refinement: each prong is a tip of its own; the stem stays.
     let s = literal(&b);
@@ -515,6 +515,7 @@ fn a_forked_trimmed_piece_is_cut_at_its_branching() {
         let o = RefineOptions {
             trimmed_elongation: 8.0,
             trimmed_split,
+            trimmed_body: f64::INFINITY,
             min_fraction: 0.0,
             ..RefineOptions::default()
         };
@@ -537,6 +538,72 @@ fn a_forked_trimmed_piece_is_cut_at_its_branching() {
         v.len()
     };
     assert_eq!(distinct(&on.labels), distinct(&off.labels) + 3);
+}
+
+/// The path 0..=20 seeded at 0 with a bushy branch off vertex 10: vertex
+/// 21, then a ring 22..=37 of 16 vertices all joined to 21. Cap segments of
+/// 10, 10 and 2 fronts: σ = 3.77 trims the branch into front {10}, and the
+/// BFG is a path. The piece (17 vertices over 2 levels) has elongation
+/// π · 2² / 17 = 0.74 and no branching. With `ring_far`, a branch of 10
+/// more vertices 38..=47 off vertex 5 keeps a junction at {5}: σ of
+/// 5, 10, 10 and 2 trims only the ring, then 5, 10 and 15 (σ = 4.08)
+/// nothing.
+fn path_with_ring(with_junction: bool) -> (Csr, Bfg) {
+    let ring = (22..38).flat_map(|v| [(21, v), (v, if v == 37 { 22 } else { v + 1 })]);
+    let far = (38..48).map(|v| (if v == 38 { 5 } else { v - 1 }, v));
+    let n = if with_junction { 48 } else { 38 };
+    let extra: Vec<(usize, usize)> = std::iter::once((10, 21))
+        .chain(ring)
+        .chain(far.filter(|_| with_junction))
+        .collect();
+    distilled_path_with(n, extra)
+}
+
+#[test]
+fn a_large_trimmed_remainder_on_a_path_is_the_body() {
+    let (g, b) = path_with_ring(false);
+    assert!((0..b.front_count()).all(|f| b.degree(f) <= 2));
+    let f = b.front_of(10).unwrap();
+    assert_eq!(b.absorbed(f).len(), 17);
+    use crate::segment::refine_trimmed::pieces;
+    let t = pieces(&g, &b, 0.9, Some(1));
+    assert!(t.tips.is_empty());
+    assert_eq!(t.rest[f], 17);
+    assert_eq!(t.rest.iter().sum::<u32>(), 17);
+    let run = |g: &Csr, b: &Bfg, trimmed_body: f64| {
+        let o = RefineOptions {
+            trimmed_body,
+            min_fraction: 0.0,
+            ..RefineOptions::default()
+        };
+        refine(g, b, &literal(b), None, &o)
+    };
+    // 17 of 38 reached vertices = 0.447: a body at 0.4, not at 0.45.
+    let off = run(&g, &b, f64::INFINITY);
+    assert!(off.labels.iter().all(|&l| l == off.labels[0]));
+    assert_eq!(run(&g, &b, 0.45).labels, off.labels);
+    assert_eq!(run(&g, &b, f64::NAN).labels, off.labels);
+    let on = run(&g, &b, 0.4);
+    assert_eq!(on.segment_count(), 3);
+    let body = on.labels[10];
+    assert!((21..38).all(|v| on.labels[v] == body));
+    assert_eq!(on.kinds[body as usize], PartKind::Body);
+    // The path is cut on both sides of front {10}.
+    assert!((0..10).all(|v| on.labels[v] == on.labels[0]));
+    assert!((11..21).all(|v| on.labels[v] == on.labels[11]));
+    assert_ne!(on.labels[0], body);
+    assert_ne!(on.labels[11], body);
+    assert_ne!(on.labels[0], on.labels[11]);
+    assert_eq!(on.front_segment[f], body);
+    // With a junction left in the component the rule does not apply.
+    let (g2, b2) = path_with_ring(true);
+    assert!((0..b2.front_count()).any(|f| b2.degree(f) >= 3));
+    let f2 = b2.front_of(10).unwrap();
+    assert_eq!(b2.absorbed(f2).len(), 17);
+    assert_eq!(
+        run(&g2, &b2, 0.0).labels,
+        run(&g2, &b2, f64::INFINITY).labels
+    );
 }
 
 /// Three limbs on a centre (decision D101's shape): each limb is rows of
@@ -713,7 +780,14 @@ proptest::proptest! {
         e.extend(extra.into_iter().map(|(a, c)| (a % n, c % n)));
         let g = Csr::from_edges(n, e).unwrap();
         let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
-        let mut got = pieces(&g, &b, elongation, Some(min));
+        let t = pieces(&g, &b, elongation, Some(min));
+        // Every absorbed vertex is a tip's or counted in its front's rest.
+        for f in 0..b.front_count() {
+            let taken = t.tips.iter().filter(|p| b.owners()[p[0] as usize] as usize == f);
+            let taken: usize = taken.map(|p| p.len()).sum();
+            proptest::prop_assert_eq!(t.rest[f] as usize + taken, b.absorbed(f).len());
+        }
+        let mut got = t.tips;
         got.iter_mut().for_each(|p| p.sort_unstable());
         got.sort();
         proptest::prop_assert_eq!(got, reference_pieces(&g, &b, elongation, min.max(1)));

@@ -16,7 +16,7 @@ use pyo3::types::PyDict;
 use crate::errors::bad_option;
 
 /// The keyword arguments of the analysis, in the CLI's spelling.
-pub const ANALYSIS_KEYS: [&str; 17] = [
+pub const ANALYSIS_KEYS: [&str; 18] = [
     "dual",
     "method",
     "seed",
@@ -33,6 +33,7 @@ pub const ANALYSIS_KEYS: [&str; 17] = [
     "trimmed_elongation",
     "limb_rest",
     "trimmed_split",
+    "trimmed_body",
     "snap",
 ];
 
@@ -173,12 +174,14 @@ pub fn analyse_options(
     let trimmed_elongation: Option<f64> = get(kwargs, "trimmed_elongation")?;
     let limb_rest: Option<f64> = get(kwargs, "limb_rest")?;
     let trimmed_split: Option<bool> = get(kwargs, "trimmed_split")?;
+    let trimmed_body: Option<f64> = get(kwargs, "trimmed_body")?;
     for (key, set) in [
         ("limb_share", limb_share.is_some()),
         ("bridge_ratio", bridge_ratio.is_some()),
         ("trimmed_elongation", trimmed_elongation.is_some()),
         ("limb_rest", limb_rest.is_some()),
         ("trimmed_split", trimmed_split.is_some()),
+        ("trimmed_body", trimmed_body.is_some()),
     ] {
         if set && (literal || absorb) {
             return Err(bad_option(format!(
@@ -213,6 +216,7 @@ pub fn analyse_options(
                 trimmed_elongation: trimmed_elongation.unwrap_or(d.trimmed_elongation),
                 limb_rest: limb_rest.unwrap_or(d.limb_rest),
                 trimmed_split: trimmed_split.unwrap_or(d.trimmed_split),
+                trimmed_body: trimmed_body.unwrap_or(d.trimmed_body),
                 ..d
             })
         },

@@ -22,6 +22,8 @@ VARIANTS = [
     ({"trimmed_elongation": float("inf")}, ["--trimmed-elongation", "inf"]),
     ({"limb_rest": float("inf")}, ["--limb-rest", "inf"]),
     ({"trimmed_split": False}, ["--no-trimmed-split"]),
+    ({"trimmed_body": float("inf")}, ["--trimmed-body", "inf"]),
+    ({"trimmed_body": 0.05}, ["--trimmed-body", "0.05"]),
     ({"literal": True, "snap": True}, ["--literal", "--snap"]),
     ({"levels": "geodesic:10"}, ["--levels", "geodesic:10"]),
 ]
@@ -41,6 +43,8 @@ def test_bad_cap_rule_and_limb_share_are_refused():
         mesh.analyse(absorb_junctions=True, limb_rest=6.0)
     with pytest.raises(ValueError, match="trimmed_split"):
         mesh.analyse(literal=True, trimmed_split=False)
+    with pytest.raises(ValueError, match="trimmed_body"):
+        mesh.analyse(absorb_junctions=True, trimmed_body=0.2)
     with pytest.raises(ValueError, match="geodesic:K"):
         mesh.analyse(levels="geodesic:0")
 

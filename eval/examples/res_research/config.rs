@@ -115,6 +115,7 @@ pub fn parse(spec: &str) -> SegmentMethod {
             "elong" => o.trimmed_elongation = f,
             "rest" => o.limb_rest = f,
             "tsplit" => o.trimmed_split = f > 0.0,
+            "tbody" => o.trimmed_body = f,
             "perimeter" => {
                 o.measure = if f > 0.0 {
                     bfg::FrontMeasure::Perimeter

@@ -4,12 +4,12 @@
 //! |---|---|
 //! | `auto-<domain>[-<tips>][-absorb]` | AutoBFG on `primal` (vertex labels → faces by majority), `edge`, `fan` or `vertex` dual; tips `core` (default, no suffix), `vert`, `deepest`; `-absorb` = junction absorption |
 //! | `auto-<domain>-refine` | AutoBFG on the refined seeding (`bfg::SeedOptions::refined`), the literal parts re-cut by front sizes (`bfg::SegmentMethod::Refined`, the default options), face labels snapped (`bfg_mesh::snap`, the default since decision D95) |
-//! | `auto-primal-refine-nosplit` | the same without branching pieces (`bfg::RefineOptions::limb_rests()`, `--no-trimmed-split`): the default before decision D102 (session 12's) |
-//! | `auto-primal-refine-snap05` | without limb rests and trimmed branches, the snap's share and stay at 0.5 (`bfg::RefineOptions::bridges()`, `--limb-rest inf --trimmed-elongation inf --snap-share 0.5 --snap-stay 0.5`): the default before decisions D99, D100 and D101 (session 10's) |
+//! | `auto-primal-refine-nobody` | the same without trimmed bodies (`bfg::RefineOptions::branching()`, `--trimmed-body inf`): the default before decision D103 (session 13's) |
+//! | `auto-primal-refine-snap05` | without limb rests and trimmed branches, the snap's share and stay at 0.5 (`bfg::RefineOptions::bridges()`, `--limb-rest inf --trimmed-elongation inf --trimmed-body inf --snap-share 0.5 --snap-stay 0.5`): the default before decisions D99, D100 and D101 (session 10's) |
 //! | `auto-primal-refine-counted` | the same with `bfg::RefineOptions::counted()` and SPEC §4 seeding: the refinement as tuned before issue 13, windows counted in fronts |
 //! | `auto-primal-refine-sigma` | the default segmentation on SPEC §4 seeding (the default before decision D62) |
 //! | `auto-primal-refine-nosnap` | the default without the boundary snap of its face labels (`--no-snap`): the default before decision D95 |
-//! | `auto-primal-refine-nobridge` | `bfg::RefineOptions::limb_units()`, no thin bridges, no trimmed branches, no limb rests and `split_ratio` 1.4 (`--bridge-ratio 0 --split-ratio 1.4 --trimmed-elongation inf --limb-rest inf`): the refinement before decisions D96, D98, D100 and D101 |
+//! | `auto-primal-refine-nobridge` | `bfg::RefineOptions::limb_units()`, no thin bridges, no trimmed branches, no limb rests and `split_ratio` 1.4 (`--bridge-ratio 0 --split-ratio 1.4 --trimmed-elongation inf --trimmed-body inf --limb-rest inf`): the refinement before decisions D96, D98, D100 and D101 |
 //! | `auto-primal-refine-front-size` | the same with `bfg::RefineOptions::front_size()`: the default of decision D34, before limb units (D69, D70) and bridges (D96) |
 //! | `topo-<group>-s<k>` | TopoBFG with SplitMix64 seed `k` ([`topo_groups`]: `topo-fan`, `topo-primal` literal, `topo-vertex-refine`) |
 //! | `topo-<group>` | the mean over the seeds (an aggregate row, not run) |
@@ -115,8 +115,8 @@ pub fn topo_groups() -> [TopoGroup; 3] {
 /// - the refined segmentation ([`bfg::SegmentMethod::Refined`]) on the refined seeding
 ///   ([`SeedOptions::refined`]), AutoBFG on the primal graph,
 ///   fan and vertex duals (`auto-<domain>-refine`): 3;
-/// - `auto-primal-refine-nosplit`: the default without the branching
-///   pieces of decision D102 ([`RefineOptions::limb_rests`]), session 12's
+/// - `auto-primal-refine-nobody`: the default without the trimmed
+///   bodies of decision D103 ([`RefineOptions::branching`]), session 13's
 ///   default, for comparison;
 /// - `auto-primal-refine-snap05`: [`RefineOptions::bridges`] (no trimmed
 ///   branches either) with the snap's `max_share` and `stay` at 0.5,
@@ -200,9 +200,9 @@ pub fn variants(topo_seeds: u64) -> Vec<Variant> {
         });
     }
     out.push(Variant {
-        name: "auto-primal-refine-nosplit".into(),
+        name: "auto-primal-refine-nobody".into(),
         options: AnalyseOptions {
-            segment: SegmentMethod::Refined(RefineOptions::limb_rests()),
+            segment: SegmentMethod::Refined(RefineOptions::branching()),
             ..AnalyseOptions::default()
         },
     });

@@ -65,6 +65,7 @@ class _AnalysisOptions(TypedDict, total=False):
     trimmed_elongation: float
     limb_rest: float
     trimmed_split: bool
+    trimmed_body: float
     snap: bool | None
 
 class _AlignOptions(TypedDict, total=False):
