@@ -11,9 +11,11 @@
 //!   the fronts changes, limbs that end in small junctions (hands with
 //!   fingers) cut like tips (`refine_limb.rs`), thin bridges between
 //!   junctions (handles, rungs) kept apart, elongated branches that
-//!   distillation trimmed made parts again (`refine_trimmed.rs`), a limb's
+//!   distillation trimmed made parts again, cut at their branchings when
+//!   several were trimmed off one front (`refine_trimmed.rs`), a limb's
 //!   rest after its tip cut kept off the body when it is long for its
-//!   girth (an arm whose hand the cut ended), then small
+//!   girth (an arm whose hand the cut ended), on a BFG that distilled to a
+//!   path the front holding the trimmed body made a part of its own, then small
 //!   segments merged (`refine.rs`): the setting that measured best on the
 //!   Princeton benchmark.
 //!
