@@ -369,21 +369,31 @@ pub(super) fn refine<G: Graph + ?Sized>(
         }
     }
 
-    // Trimmed branches and bodies (refine_trimmed.rs), read before the
+    // Trimmed branches (refine_trimmed.rs) and bodies, found before the
     // chain splits: a trimmed body cuts its chain. Tips down to the `min`
     // that step 4 keeps.
     let reached = bfg.owners().iter().filter(|&&o| o != NONE).count();
     let min = (opts.min_fraction.max(0.0) * reached as f64).ceil() as usize;
-    let branches = opts.trimmed_elongation.is_finite();
+    let tips = if opts.trimmed_elongation.is_finite() {
+        let split = opts.trimmed_split.then_some(min);
+        super::refine_trimmed::pieces(graph, bfg, opts.trimmed_elongation, split)
+    } else {
+        Vec::new()
+    };
+    // Per front: the absorbed vertices no tip took (a tip lies in one
+    // front's absorbed vertices).
     let body_min = if opts.trimmed_body.is_nan() || opts.trimmed_body == f64::INFINITY {
         None
     } else {
-        Some(((opts.trimmed_body.max(0.0) * reached as f64).ceil() as u32).max(1))
+        Some(((opts.trimmed_body.max(0.0) * reached as f64).ceil() as usize).max(1))
     };
-    let trimmed = (branches || body_min.is_some()).then(|| {
-        let split = (branches && opts.trimmed_split).then_some(min);
-        super::refine_trimmed::pieces(graph, bfg, opts.trimmed_elongation, split)
-    });
+    let mut rest: Vec<usize> = Vec::new();
+    if body_min.is_some() {
+        rest = (0..f).map(|x| bfg.absorbed(x).len()).collect();
+        for t in &tips {
+            rest[bfg.owners()[t[0] as usize] as usize] -= t.len();
+        }
+    }
 
     // 2 and 3. Tip cuts and chain splits, by core sizes.
     let mut scratch = Vec::new();
@@ -457,10 +467,10 @@ pub(super) fn refine<G: Graph + ?Sized>(
                 // Its first piece leaves the body too.
                 bounds.insert(0, 0);
             }
-            if let (Some(t), Some(at_least), [NONE, NONE]) = (&trimmed, body_min, c.ends) {
+            if let (Some(at_least), [NONE, NONE]) = (body_min, c.ends) {
                 // Trimmed bodies (D103): a front of its own, cut both sides.
                 for (i, &x) in c.fronts.iter().enumerate() {
-                    if t.rest[x as usize] >= at_least {
+                    if rest[x as usize] >= at_least {
                         bounds.extend([i, i + 1]);
                     }
                 }
@@ -486,7 +496,7 @@ pub(super) fn refine<G: Graph + ?Sized>(
         .map(|&o| if o == NONE { NONE } else { seg[o as usize] })
         .collect();
     // Trimmed branches: each elongated piece (with D102, branch) a tip.
-    for piece in trimmed.iter().flat_map(|t| &t.tips) {
+    for piece in &tips {
         let id = kind.len() as u32;
         kind.push(PartKind::Tip);
         for &v in piece {

@@ -435,9 +435,9 @@ fn trimmed_branches_are_the_absorbed_pieces() {
     assert_eq!(b.absorbed(f), &[21, 22, 23]);
     use crate::segment::refine_trimmed::pieces;
     // Span 3 levels (11..=13), 3 vertices: elongation π · 9 / 3 = 9.42.
-    assert_eq!(pieces(&g, &b, 0.0, None).tips, vec![vec![21, 22, 23]]);
-    assert_eq!(pieces(&g, &b, 9.4, None).tips, vec![vec![21, 22, 23]]);
-    assert!(pieces(&g, &b, 9.5, None).tips.is_empty());
+    assert_eq!(pieces(&g, &b, 0.0, None), vec![vec![21, 22, 23]]);
+    assert_eq!(pieces(&g, &b, 9.4, None), vec![vec![21, 22, 23]]);
+    assert!(pieces(&g, &b, 9.5, None).is_empty());
 }
 
 #[test]
@@ -494,20 +494,20 @@ fn a_forked_trimmed_piece_is_cut_at_its_branching() {
     // The piece: span 5, 11 vertices, elongation π · 25 / 11 = 7.14; each
     // prong (distance 3..=5 from the front's level 10, beyond the first
     // branching at distance 3): span 3, 3 vertices, π · 9 / 3 = 9.42.
-    assert!(pieces(&g, &b, 8.0, None).tips.is_empty());
+    assert!(pieces(&g, &b, 8.0, None).is_empty());
     let prongs = vec![vec![23, 24, 25], vec![26, 27, 28], vec![29, 30, 31]];
-    let mut got = pieces(&g, &b, 8.0, Some(1)).tips;
+    let mut got = pieces(&g, &b, 8.0, Some(1));
     got.iter_mut().for_each(|p| p.sort_unstable());
     assert_eq!(got, prongs);
-    let mut got = pieces(&g, &b, 8.0, Some(3)).tips;
+    let mut got = pieces(&g, &b, 8.0, Some(3));
     got.iter_mut().for_each(|p| p.sort_unstable());
     assert_eq!(got, prongs);
     // Prongs below the minimum size: no branching.
-    assert!(pieces(&g, &b, 8.0, Some(4)).tips.is_empty());
+    assert!(pieces(&g, &b, 8.0, Some(4)).is_empty());
     // Prongs not elongated enough, cut again: a prong never branches.
-    assert!(pieces(&g, &b, 9.5, Some(1)).tips.is_empty());
+    assert!(pieces(&g, &b, 9.5, Some(1)).is_empty());
     // Elongated as a whole: one piece, split or not.
-    assert_eq!(pieces(&g, &b, 7.0, Some(1)).tips.len(), 1);
+    assert_eq!(pieces(&g, &b, 7.0, Some(1)).len(), 1);
 
     // In the refinement: each prong is a tip of its own; the stem stays.
     let s = literal(&b);
@@ -566,10 +566,7 @@ fn a_large_trimmed_remainder_on_a_path_is_the_body() {
     let f = b.front_of(10).unwrap();
     assert_eq!(b.absorbed(f).len(), 17);
     use crate::segment::refine_trimmed::pieces;
-    let t = pieces(&g, &b, 0.9, Some(1));
-    assert!(t.tips.is_empty());
-    assert_eq!(t.rest[f], 17);
-    assert_eq!(t.rest.iter().sum::<u32>(), 17);
+    assert!(pieces(&g, &b, 0.9, Some(1)).is_empty());
     let run = |g: &Csr, b: &Bfg, trimmed_body: f64| {
         let o = RefineOptions {
             trimmed_body,
@@ -780,14 +777,18 @@ proptest::proptest! {
         e.extend(extra.into_iter().map(|(a, c)| (a % n, c % n)));
         let g = Csr::from_edges(n, e).unwrap();
         let b = Bfg::new(&g, &[0]).unwrap().distill().bfg;
-        let t = pieces(&g, &b, elongation, Some(min));
-        // Every absorbed vertex is a tip's or counted in its front's rest.
-        for f in 0..b.front_count() {
-            let taken = t.tips.iter().filter(|p| b.owners()[p[0] as usize] as usize == f);
-            let taken: usize = taken.map(|p| p.len()).sum();
-            proptest::prop_assert_eq!(t.rest[f] as usize + taken, b.absorbed(f).len());
+        let mut got = pieces(&g, &b, elongation, Some(min));
+        // Trimmed bodies (D103) count a front's rest as its absorbed
+        // vertices less its tips: every tip lies in one front's absorbed
+        // vertices, and no vertex is in two tips.
+        let mut taken = vec![false; n];
+        for p in &got {
+            let f = b.owners()[p[0] as usize] as usize;
+            for &v in p {
+                proptest::prop_assert!(b.absorbed(f).contains(&v) && !taken[v as usize]);
+                taken[v as usize] = true;
+            }
         }
-        let mut got = t.tips;
         got.iter_mut().for_each(|p| p.sort_unstable());
         got.sort();
         proptest::prop_assert_eq!(got, reference_pieces(&g, &b, elongation, min.max(1)));

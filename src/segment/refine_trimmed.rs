@@ -14,9 +14,9 @@
 //! branch judged again: several limbs trimmed off one front are one piece,
 //! joined where they leave the front.
 //!
-//! What no elongated piece or branch takes is counted per front: the
+//! What no elongated piece or branch takes stays its front's: the
 //! refinement's trimmed bodies (decision D103,
-//! docs/segmentation.md#trimmed-bodies) read that count.
+//! docs/segmentation.md#trimmed-bodies) count those vertices per front.
 
 use crate::bfg::Bfg;
 use crate::graph::Graph;
@@ -25,16 +25,14 @@ use crate::graph::Graph;
 /// through graph edges between absorbed vertices of the same front) with an
 /// elongation `π · span² / size` of at least `elongation` (`span`: the BFS
 /// levels it covers, `size`: its vertex count), each as its vertex list in
-/// the order found; pieces in front order, deterministic. Also counts, per
-/// front, the absorbed vertices that no such piece took (decision D103's
-/// trimmed bodies read it).
+/// the order found; pieces in front order, deterministic.
 ///
 /// With `split` (at least `min` vertices a branch, at least 1), a piece
 /// that is not elongated is replaced by its elongated branches
 /// ([`Branches::split`]), depth first, in the order found.
 ///
-/// Cost O(V + E) without `split`; one `u8` a vertex, one `u32` a front and
-/// the pieces themselves. With `split`, O(s · (d + α)) more for a piece of `s`
+/// Cost O(V + E) without `split`; one `u8` a vertex and the pieces
+/// themselves. With `split`, O(s · (d + α)) more for a piece of `s`
 /// vertices cut `d` times deep (each nested branch is at least `min`
 /// vertices smaller than the piece it came from), with one `u32` a graph
 /// vertex of scratch (allocated at the first cut) and a few words a piece
@@ -44,7 +42,7 @@ pub(super) fn pieces<G: Graph + ?Sized>(
     bfg: &Bfg,
     elongation: f64,
     split: Option<usize>,
-) -> Trimmed {
+) -> Vec<Vec<u32>> {
     const UNSEEN: u8 = 0;
     const CORE: u8 = 1;
     const SEEN: u8 = 2;
@@ -55,10 +53,7 @@ pub(super) fn pieces<G: Graph + ?Sized>(
             state[v as usize] = CORE;
         }
     }
-    let mut out = Trimmed {
-        tips: Vec::new(),
-        rest: vec![0; bfg.front_count()],
-    };
+    let mut out = Vec::new();
     let mut piece: Vec<u32> = Vec::new();
     let mut branches = Branches::default();
     for f in 0..bfg.front_count() {
@@ -82,30 +77,19 @@ pub(super) fn pieces<G: Graph + ?Sized>(
             }
             // Depth first: a piece or branch is kept when elongated, else
             // (with `split`) cut at its first branching.
-            let mut rest = piece.len();
             let mut todo = vec![piece.clone()];
             while let Some(b) = todo.pop() {
                 if is_long(bfg, &b, elongation) {
-                    rest -= b.len();
-                    out.tips.push(b);
+                    out.push(b);
                 } else if let Some(min) = split {
                     let mut next = branches.split(graph, bfg, f, &b, min);
                     next.reverse();
                     todo.append(&mut next);
                 }
             }
-            out.rest[f] += rest as u32;
         }
     }
     out
-}
-
-/// What [`pieces`] found.
-pub(super) struct Trimmed {
-    /// The elongated pieces and branches, each a vertex list.
-    pub(super) tips: Vec<Vec<u32>>,
-    /// Per front: how many of its absorbed vertices no tip took.
-    pub(super) rest: Vec<u32>,
 }
 
 /// Whether `piece`'s elongation `π · span² / size` reaches `elongation`
